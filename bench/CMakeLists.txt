@@ -1,0 +1,1 @@
+# bench/CMakeLists.txt — the benchmarks behind README's figures.

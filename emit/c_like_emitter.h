@@ -1,0 +1,56 @@
+// emit/c_like_emitter.h — the one printer core behind every target (Slang's CLikeSourceEmitter shape).
+// It owns traversal, local naming, precedence, indentation, the function shell and the file layout;
+// a target overrides only type names, literal spelling, its intrinsic table, and its file frame.
+// Inline rule: a value the spec named becomes a local with that name; an unnamed value used more than
+// once becomes a local unless it is one op over leaves and locals (then it is re-printed); everything
+// else is inlined. In precise mode every arithmetic result is its own `precise` local.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "emit/emit_options.h"
+#include "gen/ir/module.h"
+
+namespace brdf::emit {
+
+// One file's worth: the module (after passes), the term functions to emit, and their metadata.
+struct EmitUnit {
+  const ir::Module* module = nullptr;
+  std::vector<uint32_t> term_functions;
+  std::vector<const spec::TermInfo*> infos;  // parallel to term_functions
+};
+
+class CLikeEmitter {
+ public:
+  virtual ~CLikeEmitter() = default;
+  std::string emit_file(const EmitUnit& unit, const EmitOptions& options);
+
+ protected:
+  // Per-target spelling of an intrinsic: a function name ("mix"), or a template where $0 is an operand
+  // in argument position and $u0 an operand that must bind at least as tightly as a unary op.
+  using IntrinsicTable = std::array<std::string_view, 64>;
+
+  virtual std::string type_name_impl(ir::Type t) const = 0;
+  virtual std::string literal_impl(float v) const = 0;
+  virtual const IntrinsicTable& intrinsics_impl() const = 0;
+  virtual std::string file_begin_impl(const EmitOptions& o) const = 0;
+  virtual std::string file_end_impl(const EmitOptions& o) const = 0;
+  virtual std::string constant_decl_impl(const std::string& name, float value) const = 0;
+  // Whether this frame defines |f| itself (false: the host engine already has it).
+  virtual bool defines_impl(const ir::Function& f, const EmitOptions& o) const;
+  virtual bool defines_symbols_impl(const EmitOptions& o) const;
+  virtual std::string function_qualifier_impl() const { return ""; }
+  virtual std::string precise_impl() const { return "precise "; }
+  // Real semantic exceptions (C++ has no swizzle syntax for several components). Return true if handled.
+  virtual bool try_emit_swizzle_impl(const std::string& operand, uint32_t aux, ir::Type result, std::string& out) const;
+
+  // Shortest round-trip decimal that reads as a float literal ("1.0", "0.5", "1e-05").
+  static std::string decimal(float v);
+
+ private:
+  class FunctionPrinter;
+  std::string emit_function(const ir::Module& m, uint32_t fn, const spec::TermInfo* info, const EmitOptions& o);
+};
+
+}  // namespace brdf::emit

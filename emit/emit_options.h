@@ -1,0 +1,30 @@
+// emit/emit_options.h — what to emit: target language, API profile, HLSL frame, precise mode.
+#pragma once
+#include <optional>
+#include <string_view>
+
+#include "spec/term.h"
+
+namespace brdf::emit {
+
+enum class Target { Hlsl, Glsl, Cpp };
+// HLSL only: |Unreal| uses Common.ush's helpers and PI and defines none of them; |Standalone| brings its
+// own prelude. GLSL and C++ files are always self-contained.
+enum class Frame { Unreal, Standalone };
+
+struct EmitOptions {
+  Target target = Target::Hlsl;
+  spec::Profile profile = spec::Profile::Ue4;
+  Frame frame = Frame::Unreal;
+  bool precise = false;  // every arithmetic result `precise` (HLSL, GLSL): no reordering or contraction
+};
+
+std::string_view to_string(Target t);
+std::string_view to_string(Frame f);
+std::optional<Target> parse_target(std::string_view s);
+std::optional<Frame> parse_frame(std::string_view s);
+std::optional<spec::Profile> parse_profile(std::string_view s);
+// The conventional file extension: "ush", "glsl", "h".
+std::string_view file_extension(Target t);
+
+}  // namespace brdf::emit

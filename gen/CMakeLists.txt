@@ -1,0 +1,6 @@
+# gen/CMakeLists.txt — the IR, its evaluators and the passes (the CLI is in gen/cli).
+add_library(brdfgen_ir STATIC
+  ir/op.cpp ir/graph.cpp ir/module.cpp ir/mutator.cpp ir/printer.cpp ir/float_evaluator.cpp
+  passes/pass.cpp passes/const_fold_pass.cpp passes/cse_pass.cpp passes/dce_pass.cpp
+  passes/dependency_closure.cpp)
+target_link_libraries(brdfgen_ir PUBLIC fmt::fmt)

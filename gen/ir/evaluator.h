@@ -1,0 +1,147 @@
+// gen/ir/evaluator.h — one generic interpreter of the IR over many numeric types (Dr.Jit style).
+// |Ops| supplies the scalar type T, the Bool type B and every scalar op; vector ops are component-wise
+// and the composite intrinsics are formulas over scalar ops: dot sums left to right, length = sqrt(dot),
+// normalize = v * rsqrt(dot). A float Ops with the C++ target's semantics lives in float_evaluator.h.
+#pragma once
+#include <array>
+#include <span>
+#include <vector>
+
+#include "gen/ir/diagnostics.h"
+#include "gen/ir/module.h"
+
+namespace brdf::ir {
+
+template <class T, class B>
+struct Value {
+  std::array<T, 4> c{};
+  B b{};
+};
+
+template <class Ops>
+class Evaluator {
+ public:
+  using T = typename Ops::T;
+  using B = typename Ops::B;
+  using V = Value<T, B>;
+
+  explicit Evaluator(const Module& m, Ops ops = {}) : module_(m), ops_(ops), plans_(m.size()) {}
+
+  // Evaluates function |fn| of the module on |args| (one Value per parameter).
+  V run(uint32_t fn, std::span<const V> args) {
+    const Function& f = module_.at(fn);
+    internal_check(args.size() == f.params.size()) << f.name << ": wrong argument count";
+    const std::vector<NodeId>& order = plan(fn);
+    std::vector<V> vals(f.graph.size());
+    for (NodeId id : order) vals[id] = eval_node(f.graph, f.graph.node(id), vals, args);
+    return vals[f.result];
+  }
+
+  Ops& ops() { return ops_; }
+  const Module& module() const { return module_; }
+
+ private:
+  // The nodes reachable from the result, in topological (creation) order.
+  const std::vector<NodeId>& plan(uint32_t fn) {
+    std::vector<NodeId>& p = plans_[fn];
+    if (!p.empty()) return p;
+    const Function& f = module_.at(fn);
+    std::vector<char> live(f.graph.size(), 0);
+    live[f.result] = 1;
+    for (size_t i = f.graph.size(); i-- > 0;)
+      if (live[i])
+        for (NodeId a : f.graph.node(static_cast<NodeId>(i)).operands()) live[a] = 1;
+    for (size_t i = 0; i < live.size(); ++i)
+      if (live[i]) p.push_back(static_cast<NodeId>(i));
+    return p;
+  }
+
+  V eval_node(const Graph& g, const Node& n, const std::vector<V>& vals, std::span<const V> args) {
+    const int w = n.type.width;
+    auto arg = [&](int k) -> const V& { return vals[n.args[k]]; };
+    // Component i of operand k, broadcasting a scalar operand.
+    auto comp = [&](int k, int i) -> const T& {
+      const Node& a = g.node(n.args[k]);
+      return arg(k).c[a.type.width == 1 ? 0 : i];
+    };
+    V r{};
+    auto map1 = [&](auto f) {
+      for (int i = 0; i < w; ++i) r.c[i] = f(comp(0, i));
+    };
+    auto map2 = [&](auto f) {
+      for (int i = 0; i < w; ++i) r.c[i] = f(comp(0, i), comp(1, i));
+    };
+    auto map3 = [&](auto f) {
+      for (int i = 0; i < w; ++i) r.c[i] = f(comp(0, i), comp(1, i), comp(2, i));
+    };
+    Ops& o = ops_;
+    switch (n.op) {
+      case Op::Param: return args[n.aux];
+      case Op::Const:
+        if (n.type.is_float()) r.c[0] = o.constant(n.value);
+        else r.b = o.bool_constant(n.value != 0);
+        return r;
+      case Op::Neg: map1([&](const T& a) { return o.neg(a); }); return r;
+      case Op::Add: map2([&](const T& a, const T& b) { return o.add(a, b); }); return r;
+      case Op::Sub: map2([&](const T& a, const T& b) { return o.sub(a, b); }); return r;
+      case Op::Mul: map2([&](const T& a, const T& b) { return o.mul(a, b); }); return r;
+      case Op::Div: map2([&](const T& a, const T& b) { return o.div(a, b); }); return r;
+      case Op::Lt: r.b = o.lt(arg(0).c[0], arg(1).c[0]); return r;
+      case Op::Le: r.b = o.le(arg(0).c[0], arg(1).c[0]); return r;
+      case Op::Gt: r.b = o.lt(arg(1).c[0], arg(0).c[0]); return r;
+      case Op::Ge: r.b = o.le(arg(1).c[0], arg(0).c[0]); return r;
+      case Op::Eq: r.b = o.eq(arg(0).c[0], arg(1).c[0]); return r;
+      case Op::Ne: r.b = o.ne(arg(0).c[0], arg(1).c[0]); return r;
+      case Op::Select:
+        for (int i = 0; i < w; ++i) r.c[i] = o.select(arg(0).b, arg(1).c[i], arg(2).c[i]);
+        return r;
+      case Op::Min: map2([&](const T& a, const T& b) { return o.min(a, b); }); return r;
+      case Op::Max: map2([&](const T& a, const T& b) { return o.max(a, b); }); return r;
+      case Op::Clamp: map3([&](const T& x, const T& lo, const T& hi) { return o.clamp(x, lo, hi); }); return r;
+      case Op::Saturate: map1([&](const T& a) { return o.saturate(a); }); return r;
+      case Op::Abs: map1([&](const T& a) { return o.abs(a); }); return r;
+      case Op::Sqrt: map1([&](const T& a) { return o.sqrt(a); }); return r;
+      case Op::Rsqrt: map1([&](const T& a) { return o.rsqrt(a); }); return r;
+      case Op::Rcp: map1([&](const T& a) { return o.rcp(a); }); return r;
+      case Op::Pow: map2([&](const T& a, const T& b) { return o.pow(a, b); }); return r;
+      case Op::Exp: map1([&](const T& a) { return o.exp(a); }); return r;
+      case Op::Exp2: map1([&](const T& a) { return o.exp2(a); }); return r;
+      case Op::Log: map1([&](const T& a) { return o.log(a); }); return r;
+      case Op::Log2: map1([&](const T& a) { return o.log2(a); }); return r;
+      case Op::Lerp: map3([&](const T& a, const T& b, const T& t) { return o.lerp(a, b, t); }); return r;
+      case Op::Dot: r.c[0] = dot(arg(0), arg(1), g.node(n.args[0]).type.width); return r;
+      case Op::Length: r.c[0] = o.sqrt(dot(arg(0), arg(0), g.node(n.args[0]).type.width)); return r;
+      case Op::Normalize: {
+        T s = o.rsqrt(dot(arg(0), arg(0), w));
+        for (int i = 0; i < w; ++i) r.c[i] = o.mul(arg(0).c[i], s);
+        return r;
+      }
+      case Op::Swizzle:
+        for (int i = 0; i < w; ++i) r.c[i] = arg(0).c[swizzle_component(n.aux, i)];
+        return r;
+      case Op::Construct:
+        for (int i = 0; i < w; ++i) r.c[i] = arg(i).c[0];
+        return r;
+      case Op::Call: {
+        std::array<V, kMaxArgs> call_args;
+        for (int k = 0; k < n.nargs; ++k) call_args[k] = arg(k);
+        return run(n.aux, std::span<const V>(call_args.data(), n.nargs));
+      }
+    }
+    internal_check(false) << "unknown op";
+    return r;
+  }
+
+  T dot(const V& a, const V& b, int w) {
+    T s = ops_.mul(a.c[0], b.c[0]);
+    for (int i = 1; i < w; ++i) s = ops_.add(s, ops_.mul(a.c[i], b.c[i]));
+    return s;
+  }
+
+ private:
+  const Module& module_;
+  Ops ops_;
+  std::vector<std::vector<NodeId>> plans_;
+};
+
+}  // namespace brdf::ir

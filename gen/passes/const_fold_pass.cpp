@@ -1,0 +1,86 @@
+// gen/passes/const_fold_pass.cpp — bit-exact literal folding as a graph mutator.
+#include "gen/passes/const_fold_pass.h"
+
+#include <bit>
+#include <optional>
+
+#include "gen/ir/mutator.h"
+#include "emit/cpp_prelude.h"
+
+namespace brdf::passes {
+namespace {
+using namespace brdf::ir;
+
+class Folder : public Mutator {
+ protected:
+  NodeId visit(Graph& out, const Node& old, std::span<const NodeId> a) override {
+    auto lit = [&](int k) -> std::optional<float> {
+      const Node& n = out.node(a[k]);
+      if (n.op == Op::Const && n.aux == 0 && n.type == Type::f32()) return n.value;
+      return std::nullopt;
+    };
+    auto is = [&](int k, float v) {
+      auto x = lit(k);
+      return x && std::bit_cast<uint32_t>(*x) == std::bit_cast<uint32_t>(v);
+    };
+    auto same_type = [&](int k) { return out.node(a[k]).type == old.type; };
+    const bool scalar = old.type == Type::f32();
+    switch (old.op) {
+      case Op::Neg:
+        if (auto x = lit(0)) return out.constant(-*x);
+        break;
+      case Op::Add:
+      case Op::Sub:
+      case Op::Mul:
+        if (scalar && lit(0) && lit(1)) {
+          float x = *lit(0), y = *lit(1);
+          return out.constant(old.op == Op::Add ? x + y : old.op == Op::Sub ? x - y : x * y);
+        }
+        if (old.op == Op::Mul && is(1, 1.0f) && same_type(0)) return a[0];
+        if (old.op == Op::Mul && is(0, 1.0f) && same_type(1)) return a[1];
+        if (old.op == Op::Sub && is(1, 0.0f) && same_type(0)) return a[0];
+        break;
+      case Op::Div:
+        if (is(1, 1.0f) && same_type(0)) return a[0];
+        break;
+      case Op::Min:
+        if (scalar && lit(0) && lit(1)) return out.constant(brdf::min(*lit(0), *lit(1)));
+        break;
+      case Op::Max:
+        if (scalar && lit(0) && lit(1)) return out.constant(brdf::max(*lit(0), *lit(1)));
+        break;
+      case Op::Abs:
+        if (scalar && lit(0)) return out.constant(brdf::abs(*lit(0)));
+        break;
+      case Op::Saturate:
+        if (scalar && lit(0)) return out.constant(brdf::saturate(*lit(0)));
+        break;
+      case Op::Clamp:
+        if (scalar && lit(0) && lit(1) && lit(2)) return out.constant(brdf::clamp(*lit(0), *lit(1), *lit(2)));
+        break;
+      case Op::Select: {
+        const Node& c = out.node(a[0]);
+        if (c.op == Op::Const) return c.value != 0 ? a[1] : a[2];
+        break;
+      }
+      case Op::Swizzle: {
+        const Node& v = out.node(a[0]);
+        if (v.op == Op::Construct && swizzle_count(old.aux) == 1) return v.args[swizzle_component(old.aux, 0)];
+        break;
+      }
+      default:
+        break;
+    }
+    return Mutator::visit(out, old, a);
+  }
+};
+
+}  // namespace
+
+Status ConstFoldPass::run(ir::Module& m) {
+  bool changed = false;
+  for (uint32_t i = 0; i < m.size(); ++i) changed |= Folder().mutate(m.at(i));
+  return changed ? Status::Changed : Status::Unchanged;
+}
+
+}  // namespace brdf::passes

@@ -1,0 +1,48 @@
+// spec/define.h — how a spec file declares a term: parameter metadata builders and define_term, which
+// takes the parameter types from the definition's own signature (so no type is written twice).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "spec/dsl.h"
+#include "spec/term.h"
+
+namespace brdf::spec {
+
+// Parameter metadata; the type comes from the definition's signature.
+inline ParamInfo roughness(const char* name) { return {name, {}, Semantic::Roughness, {Domain::Interval, 0, 1}}; }
+inline ParamInfo alpha(const char* name) { return {name, {}, Semantic::Alpha, {Domain::Interval, 0, 1}}; }
+inline ParamInfo alpha2(const char* name) { return {name, {}, Semantic::Alpha2, {Domain::Interval, 0, 1}}; }
+inline ParamInfo colour(const char* name) { return {name, {}, Semantic::Color, {Domain::Color, 0, 1}}; }
+inline ParamInfo weight(const char* name, float lo, float hi) { return {name, {}, Semantic::Weight, {Domain::Interval, lo, hi}}; }
+// A cosine of two unit vectors of the sampled geometry, clamped to the front hemisphere by the caller.
+inline ParamInfo cosine(const char* name, Semantic s) { return {name, {}, s, {Domain::Geometric, 0, 1}}; }
+// A tangent-frame projection (XoH, YoV, ...): any sign.
+inline ParamInfo projection(const char* name, Semantic s) { return {name, {}, s, {Domain::Geometric, -1, 1}}; }
+inline ParamInfo unit_vector(const char* name, Semantic s) { return {name, {}, s, {Domain::UnitVector, -1, 1}}; }
+
+// Declares a term from |info| (name, family, profiles, citation, parameters, reference) and |body|.
+template <class R, class... A>
+Term define_term(TermInfo info, R (*body)(A...)) {
+  if (info.params.size() != sizeof...(A))
+    throw DslError(Diag::TermSignature, info.name + ": metadata lists " + std::to_string(info.params.size()) +
+                                            " parameters, the definition takes " + std::to_string(sizeof...(A)));
+  size_t i = 0;
+  ((info.params[i++].type = A::type()), ...);
+  info.result = R::type();
+  for (const ParamInfo& p : info.params) {
+    bool vec3 = p.type == ir::Type::f32(3);
+    bool wants_vec3 = p.domain.kind == Domain::Color || p.domain.kind == Domain::UnitVector;
+    if (vec3 != wants_vec3)
+      throw DslError(Diag::TermSignature, info.name + ": parameter " + p.name + " has type " +
+                                              ir::to_string(p.type) + ", which its domain does not fit");
+  }
+  std::vector<std::string> names;
+  for (const ParamInfo& p : info.params) names.push_back(p.name);
+  std::string name = info.name;
+  return Term{std::move(info), [name, names, body](ir::Module& m) {
+                return dsl::trace_function(m, name, names, body, ir::Origin::Term);
+              }};
+}
+
+}  // namespace brdf::spec

@@ -1,0 +1,60 @@
+// spec/term.cpp — names of families, profiles and semantics; term keys and signatures.
+#include "spec/term.h"
+
+#include <algorithm>
+
+namespace brdf::spec {
+
+std::string_view to_string(Family f) {
+  switch (f) {
+    case Family::Diffuse: return "diffuse";
+    case Family::Ndf: return "ndf";
+    case Family::Visibility: return "visibility";
+    case Family::Fresnel: return "fresnel";
+    case Family::Environment: return "environment";
+  }
+  return "?";
+}
+
+std::string_view to_string(Profile p) { return p == Profile::Ue4 ? "ue4" : "ue5"; }
+
+std::string_view to_string(Semantic s) {
+  switch (s) {
+    case Semantic::Roughness: return "roughness";
+    case Semantic::Alpha: return "alpha";
+    case Semantic::Alpha2: return "alpha2";
+    case Semantic::NoV: return "NoV";
+    case Semantic::NoL: return "NoL";
+    case Semantic::NoH: return "NoH";
+    case Semantic::VoH: return "VoH";
+    case Semantic::LoH: return "LoH";
+    case Semantic::XoH: return "XoH";
+    case Semantic::YoH: return "YoH";
+    case Semantic::XoV: return "XoV";
+    case Semantic::XoL: return "XoL";
+    case Semantic::YoV: return "YoV";
+    case Semantic::YoL: return "YoL";
+    case Semantic::HalfVector: return "H";
+    case Semantic::TangentX: return "X";
+    case Semantic::TangentY: return "Y";
+    case Semantic::Color: return "colour";
+    case Semantic::Weight: return "weight";
+  }
+  return "?";
+}
+
+bool TermInfo::in_profile(Profile p) const { return std::find(profiles.begin(), profiles.end(), p) != profiles.end(); }
+
+std::string TermInfo::key() const {
+  std::vector<ir::Type> types;
+  for (const ParamInfo& p : params) types.push_back(p.type);
+  return ir::function_key(name, types);
+}
+
+std::string TermInfo::signature() const {
+  std::string s = ir::to_string(result) + " " + name + "(";
+  for (size_t i = 0; i < params.size(); ++i) s += (i ? ", " : "") + ir::to_string(params[i].type) + " " + params[i].name;
+  return s + ")";
+}
+
+}  // namespace brdf::spec

@@ -1,0 +1,48 @@
+// spec/terms/environment.cpp — split-sum environment BRDF approximations [Lazarov 2013].
+#include "spec/define.h"
+#include "spec/registry.h"
+#include "spec/terms/helpers.h"
+
+namespace brdf::spec {
+namespace {
+using namespace brdf::dsl;
+
+// Adaptation to fit Unreal's G term.
+Float3 env_brdf_approx(Float3 SpecularColor, Float Roughness, Float NoV) {
+  Float4 c0 = let("c0", Float4(-1, -0.0275f, -0.572f, 0.022f));
+  Float4 c1 = let("c1", Float4(1, 0.0425f, 1.04f, -0.04f));
+  Float4 r = let("r", Roughness * c0 + c1);
+  Float a004 = let("a004", min(r.x() * r.x(), exp2(-9.28f * NoV)) * r.x() + r.y());
+  Float2 AB = let("AB", Float2(-1.04f, 1.04f) * a004 + r.zw());
+  // Anything less than 2% is physically impossible and is instead considered to be shadowing.
+  Float ABy = let("ABy", AB.y() * saturate(50.0f * SpecularColor.g()));
+  return SpecularColor * AB.x() + ABy;
+}
+
+// Same as EnvBRDFApprox(0.04, Roughness, NoV).
+Float env_brdf_approx_nonmetal(Float Roughness, Float NoV) {
+  Float2 c0 = let("c0", Float2(-1, -0.0275f));
+  Float2 c1 = let("c1", Float2(1, 0.0425f));
+  Float2 r = let("r", Roughness * c0 + c1);
+  return min(r.x() * r.x(), exp2(-9.28f * NoV)) * r.x() + r.y();
+}
+
+}  // namespace
+
+void add_environment_terms(std::vector<Term>& terms) {
+  const std::vector<Profile> both{Profile::Ue4, Profile::Ue5};
+  const char* lazarov = "[Lazarov 2013, \"Getting More Physical in Call of Duty: Black Ops II\"]";
+  const char* reference = "split-sum pre-integrated GGX Smith Schlick";
+  const ParamInfo NoV = cosine("NoV", Semantic::NoV);
+  terms.push_back(define_term({.name = "EnvBRDFApprox", .family = Family::Environment, .profiles = both,
+                               .citation = lazarov,
+                               .params = {colour("SpecularColor"), roughness("Roughness"), NoV},
+                               .result = {}, .reference = reference},
+                              &env_brdf_approx));
+  terms.push_back(define_term({.name = "EnvBRDFApproxNonmetal", .family = Family::Environment, .profiles = both,
+                               .citation = lazarov, .params = {roughness("Roughness"), NoV}, .result = {},
+                               .reference = reference},
+                              &env_brdf_approx_nonmetal));
+}
+
+}  // namespace brdf::spec

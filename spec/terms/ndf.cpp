@@ -1,0 +1,128 @@
+// spec/terms/ndf.cpp — normal distribution functions: GGX, Blinn, Beckmann, anisotropic GGX, the inverted
+// (cloth) distributions and Charlie. ue4 takes perceptual roughness, ue5 takes a2 (or the two alphas);
+// each distribution's math is written once, over a2, and the ue4 form derives a2 as Unreal does.
+#include "spec/define.h"
+#include "spec/registry.h"
+#include "spec/terms/helpers.h"
+
+namespace brdf::spec {
+namespace {
+using namespace brdf::dsl;
+using namespace helpers;
+
+// a = r·r; a2 = a·a, named as Unreal names them (|m| for the inverted distributions).
+Float a2_from_roughness(Float Roughness, const char* a_name, const char* a2_name) {
+  Float a = let(a_name, Roughness * Roughness);
+  return let(a2_name, a * a);
+}
+
+Float d_ggx(Float a2, Float NoH) {
+  Float d = let("d", (NoH * a2 - NoH) * NoH + 1);  // 2 mad
+  return a2 / (PI * d * d);                        // 4 mul, 1 rcp
+}
+Float d_ggx_ue4(Float Roughness, Float NoH) { return d_ggx(a2_from_roughness(Roughness, "a", "a2"), NoH); }
+
+Float d_blinn(Float a2, Float NoH) {
+  Float n = let("n", 2 / a2 - 2);
+  return (n + 2) / (2 * PI) * PhongShadingPow(NoH, n);  // 1 mad, 1 exp, 1 mul, 1 log
+}
+Float d_blinn_ue4(Float Roughness, Float NoH) { return d_blinn(a2_from_roughness(Roughness, "a", "a2"), NoH); }
+
+Float d_beckmann(Float a2, Float NoH) {
+  Float NoH2 = let("NoH2", NoH * NoH);
+  return exp((NoH2 - 1) / (a2 * NoH2)) / (PI * a2 * NoH2 * NoH2);
+}
+Float d_beckmann_ue4(Float Roughness, Float NoH) { return d_beckmann(a2_from_roughness(Roughness, "a", "a2"), NoH); }
+
+Float d_inv_blinn(Float m2, Float NoH) {
+  Float A = let("A", 4.0f);
+  Float Cos2h = let("Cos2h", NoH * NoH);
+  return rcp(PI * (1 + A * m2)) * (1 + A * exp(-Cos2h / m2));
+}
+Float d_inv_blinn_ue4(Float Roughness, Float NoH) { return d_inv_blinn(a2_from_roughness(Roughness, "m", "m2"), NoH); }
+
+Float d_inv_beckmann(Float m2, Float NoH) {
+  Float A = let("A", 4.0f);
+  Float Cos2h = let("Cos2h", NoH * NoH);
+  Float Sin2h = let("Sin2h", 1 - Cos2h);
+  Float Sin4h = let("Sin4h", Sin2h * Sin2h);
+  return rcp(PI * (1 + A * m2) * Sin4h) * (Sin4h + A * exp(-Cos2h / (m2 * Sin2h)));
+}
+Float d_inv_beckmann_ue4(Float Roughness, Float NoH) {
+  return d_inv_beckmann(a2_from_roughness(Roughness, "m", "m2"), NoH);
+}
+
+Float d_inv_ggx(Float a2, Float NoH) {
+  Float A = let("A", 4.0f);
+  Float d = let("d", (NoH - a2 * NoH) * NoH + a2);
+  return rcp(PI * (1 + A * a2)) * (1 + 4 * a2 * a2 / (d * d));
+}
+Float d_inv_ggx_ue4(Float Roughness, Float NoH) { return d_inv_ggx(a2_from_roughness(Roughness, "a", "a2"), NoH); }
+
+// [Burley 2012]; the seed article's "h−x" is the dot product h·x.
+Float d_ggx_aniso_ue4(Float RoughnessX, Float RoughnessY, Float NoH, Float3 H, Float3 X, Float3 Y) {
+  Float ax = let("ax", RoughnessX * RoughnessX);
+  Float ay = let("ay", RoughnessY * RoughnessY);
+  Float XoH = let("XoH", dot(X, H));
+  Float YoH = let("YoH", dot(Y, H));
+  Float d = let("d", XoH * XoH / (ax * ax) + YoH * YoH / (ay * ay) + NoH * NoH);
+  return 1 / (PI * ax * ay * d * d);
+}
+
+Float d_ggx_aniso_ue5(Float ax, Float ay, Float NoH, Float XoH, Float YoH) {
+  Float a2 = let("a2", ax * ay);
+  Float3 V = let("V", Float3(ay * XoH, ax * YoH, a2 * NoH));
+  Float S = let("S", dot(V, V));
+  return (1 / PI) * a2 * Square(a2 / S);
+}
+
+Float d_charlie(Float Roughness, Float NoH) {
+  Float invR = let("invR", 1 / Roughness);
+  Float cos2h = let("cos2h", NoH * NoH);
+  Float sin2h = let("sin2h", 1 - cos2h);
+  return (2 + invR) * pow(sin2h, invR * 0.5f) / (2 * PI);
+}
+
+const ParamInfo kNoH = cosine("NoH", Semantic::NoH);
+
+}  // namespace
+
+void add_ndf_terms(std::vector<Term>& terms) {
+  auto ndf = [](const char* name, Profile p, std::vector<ParamInfo> params, const char* citation,
+                const char* reference = "") {
+    return TermInfo{.name = name, .family = Family::Ndf, .profiles = {p}, .citation = citation,
+                    .params = std::move(params), .result = {}, .reference = reference};
+  };
+  const char* walter = "[Walter et al. 2007, \"Microfacet models for refraction through rough surfaces\"]";
+  const char* blinn = "[Blinn 1977, \"Models of light reflection for computer synthesized pictures\"]";
+  const char* beckmann = "[Beckmann 1963, \"The scattering of electromagnetic waves from rough surfaces\"]";
+  const char* burley = "[Burley 2012, \"Physically-Based Shading at Disney\"]";
+  const char* charlie = "[Estevez and Kulla 2017, \"Production Friendly Microfacet Sheen BRDF\"]";
+  for (Profile p : {Profile::Ue4, Profile::Ue5}) {
+    bool ue4 = p == Profile::Ue4;
+    ParamInfo r = ue4 ? roughness("Roughness") : alpha2("a2");
+    terms.push_back(define_term(ndf("D_GGX", p, {r, kNoH}, walter), ue4 ? &d_ggx_ue4 : &d_ggx));
+    terms.push_back(define_term(ndf("D_Blinn", p, {r, kNoH}, blinn, "D_Beckmann"), ue4 ? &d_blinn_ue4 : &d_blinn));
+    terms.push_back(define_term(ndf("D_Beckmann", p, {r, kNoH}, beckmann), ue4 ? &d_beckmann_ue4 : &d_beckmann));
+    if (ue4) {
+      terms.push_back(define_term(
+          ndf("D_GGXaniso", p,
+              {roughness("RoughnessX"), roughness("RoughnessY"), kNoH, unit_vector("H", Semantic::HalfVector),
+               unit_vector("X", Semantic::TangentX), unit_vector("Y", Semantic::TangentY)},
+              burley),
+          &d_ggx_aniso_ue4));
+    } else {
+      terms.push_back(define_term(ndf("D_GGXaniso", p,
+                                      {alpha("ax"), alpha("ay"), kNoH, projection("XoH", Semantic::XoH),
+                                       projection("YoH", Semantic::YoH)},
+                                      burley),
+                                  &d_ggx_aniso_ue5));
+    }
+    terms.push_back(define_term(ndf("D_InvBlinn", p, {r, kNoH}, ""), ue4 ? &d_inv_blinn_ue4 : &d_inv_blinn));
+    terms.push_back(define_term(ndf("D_InvBeckmann", p, {r, kNoH}, ""), ue4 ? &d_inv_beckmann_ue4 : &d_inv_beckmann));
+    terms.push_back(define_term(ndf("D_InvGGX", p, {r, kNoH}, ""), ue4 ? &d_inv_ggx_ue4 : &d_inv_ggx));
+  }
+  terms.push_back(define_term(ndf("D_Charlie", Profile::Ue5, {roughness("Roughness"), kNoH}, charlie), &d_charlie));
+}
+
+}  // namespace brdf::spec

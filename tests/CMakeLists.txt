@@ -1,0 +1,10 @@
+# tests/CMakeLists.txt — one doctest executable over every tests/<module>/*_test.cpp, registered with ctest.
+file(GLOB_RECURSE BRDFGEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(brdfgen_tests test_main.cpp ${BRDFGEN_TEST_SOURCES})
+target_link_libraries(brdfgen_tests PRIVATE brdfgen_verify brdfgen_emit brdfgen_spec brdfgen_ir doctest::doctest fmt::fmt)
+target_compile_definitions(brdfgen_tests PRIVATE
+  BRDFGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BRDFGEN_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  BRDFGEN_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+include(doctest)
+doctest_discover_tests(brdfgen_tests)
