@@ -3,7 +3,9 @@
 // and the composite intrinsics are formulas over scalar ops: dot sums left to right, length = sqrt(dot),
 // normalize = v * rsqrt(dot). A float Ops with the C++ target's semantics lives in float_evaluator.h.
 #pragma once
+#include <algorithm>
 #include <array>
+#include <deque>
 #include <span>
 #include <vector>
 
@@ -32,9 +34,14 @@ class Evaluator {
     const Function& f = module_.at(fn);
     internal_check(args.size() == f.params.size()) << f.name << ": wrong argument count";
     const std::vector<NodeId>& order = plan(fn);
-    std::vector<V> vals(f.graph.size());
+    // One scratch buffer per call depth, reused across runs (helpers call recursively).
+    if (scratch_.size() <= depth_) scratch_.emplace_back();
+    std::vector<V>& vals = scratch_[depth_];
+    if (vals.size() < f.graph.size()) vals.resize(f.graph.size());
+    ++depth_;
     for (NodeId id : order) vals[id] = eval_node(f.graph, f.graph.node(id), vals, args);
-    return vals[f.result];
+    --depth_;
+    return scratch_[depth_][f.result];
   }
 
   Ops& ops() { return ops_; }
@@ -124,8 +131,9 @@ class Evaluator {
         return r;
       case Op::Call: {
         std::array<V, kMaxArgs> call_args;
-        for (int k = 0; k < n.nargs; ++k) call_args[k] = arg(k);
-        return run(n.aux, std::span<const V>(call_args.data(), n.nargs));
+        const int nargs = std::min<int>(n.nargs, kMaxArgs);
+        for (int k = 0; k < nargs; ++k) call_args[k] = arg(k);
+        return run(n.aux, std::span<const V>(call_args.data(), static_cast<size_t>(nargs)));
       }
     }
     internal_check(false) << "unknown op";
@@ -142,6 +150,8 @@ class Evaluator {
   const Module& module_;
   Ops ops_;
   std::vector<std::vector<NodeId>> plans_;
+  std::deque<std::vector<V>> scratch_;  // deque: references stay valid as calls nest deeper
+  size_t depth_ = 0;
 };
 
 }  // namespace brdf::ir

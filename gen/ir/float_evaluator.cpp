@@ -33,4 +33,19 @@ std::vector<float> evaluate_float(FloatEvaluator& e, uint32_t fn, std::span<cons
   return {r.c.begin(), r.c.begin() + f.result_type.width};
 }
 
+std::vector<std::vector<float>> evaluate_float_streams(FloatEvaluator& e, uint32_t fn,
+                                                       const std::vector<std::vector<float>>& inputs, size_t n) {
+  const Function& f = e.module().at(fn);
+  std::vector<std::vector<float>> out(f.result_type.width, std::vector<float>(n));
+  std::vector<FloatValue> vals(f.params.size());
+  for (size_t i = 0; i < n; ++i) {
+    size_t stream = 0;
+    for (size_t p = 0; p < f.params.size(); ++p)
+      for (int c = 0; c < f.params[p].type.width; ++c) vals[p].c[c] = inputs[stream++][i];
+    FloatValue r = e.run(fn, vals);
+    for (int c = 0; c < f.result_type.width; ++c) out[c][i] = r.c[c];
+  }
+  return out;
+}
+
 }  // namespace brdf::ir

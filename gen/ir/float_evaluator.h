@@ -47,4 +47,9 @@ using FloatValue = FloatEvaluator::V;
 // result (one to four floats).
 std::vector<float> evaluate_float(FloatEvaluator& e, uint32_t fn, std::span<const float> args);
 
+// Batch form over structure-of-arrays streams: one input stream per parameter component, |n| elements;
+// returns one stream per result component.
+std::vector<std::vector<float>> evaluate_float_streams(FloatEvaluator& e, uint32_t fn,
+                                                       const std::vector<std::vector<float>>& inputs, size_t n);
+
 }  // namespace brdf::ir

@@ -1,0 +1,20 @@
+# verify/CMakeLists.txt — brdfgen_verify: glslang/SPIRV-Tools compilation, Vulkan context, compute harness.
+add_library(brdfgen_verify STATIC)
+target_sources(brdfgen_verify PRIVATE
+  shader_compiler.cpp
+  vulkan_context.cpp
+  compute_harness.cpp)
+target_include_directories(brdfgen_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(brdfgen_verify PRIVATE ENABLE_HLSL)
+target_link_libraries(brdfgen_verify
+  PUBLIC Vulkan::Vulkan fmt::fmt
+  PRIVATE glslang::glslang glslang::SPIRV glslang::HLSL glslang::glslang-default-resource-limits
+          SPIRV-Tools-static SPIRV-Tools-opt)
+# glslang is built without RTTI: UBSan's vptr check (BRDFGEN_SANITIZE) would need its typeinfo symbols.
+set_source_files_properties(shader_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+# Shader wrappers around emitted functions (needs the IR's function signatures).
+target_sources(brdfgen_verify PRIVATE kernel_source.cpp)
+target_link_libraries(brdfgen_verify PUBLIC brdfgen_ir)
+# The C++ backend: compiles the emitted header with a real compiler and runs it.
+target_sources(brdfgen_verify PRIVATE process.cpp cpp_backend.cpp)
+target_compile_definitions(brdfgen_verify PRIVATE BRDFGEN_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
