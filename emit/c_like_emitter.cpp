@@ -67,7 +67,8 @@ class CLikeEmitter::FunctionPrinter {
       std::string value = expr(id).text;  // printed before it becomes a local
       local_[id] = 1;
       names_[id] = name;
-      out += fmt::format("\t{}{} {} = {};\n", precise_ ? e_.precise_impl() : "", e_.type_name_impl(n.type), name, value);
+      out +=
+          fmt::format("\t{}{} {} = {};\n", precise_ ? e_.precise_impl() : "", e_.type_name_impl(n.type), name, value);
     }
     return out + fmt::format("\treturn {};\n", expr(f_.result).text);
   }
@@ -128,8 +129,7 @@ class CLikeEmitter::FunctionPrinter {
         for (int k = 0; k < n.nargs; ++k) s += (k ? ", " : "") + operand(k, Prec::Conditional);
         return {s + ")", Prec::Postfix};
       }
-      default:
-        break;
+      default: break;
     }
     internal_check(ir::has_flag(n.op, ir::kIntrinsic)) << "no printing rule for " << info.name;
     std::string_view spell = e_.intrinsics_impl()[static_cast<int>(n.op)];

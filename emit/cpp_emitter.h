@@ -18,7 +18,8 @@ class CppEmitter : public CLikeEmitter {
   std::string constant_decl_impl(const std::string& name, float value) const override;
   std::string function_qualifier_impl() const override { return "inline "; }
   std::string precise_impl() const override { return ""; }
-  bool try_emit_swizzle_impl(const std::string& operand, uint32_t aux, ir::Type result, std::string& out) const override;
+  bool try_emit_swizzle_impl(const std::string& operand, uint32_t aux, ir::Type result,
+                             std::string& out) const override;
 };
 
 }  // namespace brdf::emit

@@ -38,8 +38,8 @@ inline float4 operator/(float4 a, float4 b) { return {a.x / b.x, a.y / b.y, a.z 
 inline float2 splat2(float s) { return {s, s}; }
 inline float3 splat3(float s) { return {s, s, s}; }
 inline float4 splat4(float s) { return {s, s, s, s}; }
-#define BRDF_BROADCAST(V, S, op)                               \
-  inline V operator op(V a, float s) { return a op S(s); }     \
+#define BRDF_BROADCAST(V, S, op)                           \
+  inline V operator op(V a, float s) { return a op S(s); } \
   inline V operator op(float s, V a) { return S(s) op a; }
 #define BRDF_BROADCAST_ALL(V, S) \
   BRDF_BROADCAST(V, S, +) BRDF_BROADCAST(V, S, -) BRDF_BROADCAST(V, S, *) BRDF_BROADCAST(V, S, /)
@@ -69,23 +69,28 @@ inline float log2(float x) { return std::log2(x); }
 inline float lerp(float a, float b, float t) { return a + (b - a) * t; }
 
 // Component-wise forms.
-#define BRDF_MAP1(f)                                                                       \
-  inline float2 f(float2 a) { return {f(a.x), f(a.y)}; }                                   \
-  inline float3 f(float3 a) { return {f(a.x), f(a.y), f(a.z)}; }                           \
+// clang-format off
+#define BRDF_MAP1(f)                                             \
+  inline float2 f(float2 a) { return {f(a.x), f(a.y)}; }         \
+  inline float3 f(float3 a) { return {f(a.x), f(a.y), f(a.z)}; } \
   inline float4 f(float4 a) { return {f(a.x), f(a.y), f(a.z), f(a.w)}; }
-BRDF_MAP1(saturate) BRDF_MAP1(abs) BRDF_MAP1(sqrt) BRDF_MAP1(rsqrt) BRDF_MAP1(rcp)
-BRDF_MAP1(exp) BRDF_MAP1(exp2) BRDF_MAP1(log) BRDF_MAP1(log2)
+BRDF_MAP1(saturate)
+BRDF_MAP1(abs) BRDF_MAP1(sqrt) BRDF_MAP1(rsqrt) BRDF_MAP1(rcp) BRDF_MAP1(exp) BRDF_MAP1(exp2) BRDF_MAP1(log)
+    BRDF_MAP1(log2)
 #undef BRDF_MAP1
-#define BRDF_MAP2(f)                                                                               \
-  inline float2 f(float2 a, float2 b) { return {f(a.x, b.x), f(a.y, b.y)}; }                       \
-  inline float3 f(float3 a, float3 b) { return {f(a.x, b.x), f(a.y, b.y), f(a.z, b.z)}; }          \
+#define BRDF_MAP2(f)                                                                                   \
+  inline float2 f(float2 a, float2 b) { return {f(a.x, b.x), f(a.y, b.y)}; }                           \
+  inline float3 f(float3 a, float3 b) { return {f(a.x, b.x), f(a.y, b.y), f(a.z, b.z)}; }              \
   inline float4 f(float4 a, float4 b) { return {f(a.x, b.x), f(a.y, b.y), f(a.z, b.z), f(a.w, b.w)}; } \
-  inline float2 f(float2 a, float s) { return f(a, splat2(s)); }                                   \
-  inline float3 f(float3 a, float s) { return f(a, splat3(s)); }                                   \
+  inline float2 f(float2 a, float s) { return f(a, splat2(s)); }                                       \
+  inline float3 f(float3 a, float s) { return f(a, splat3(s)); }                                       \
   inline float4 f(float4 a, float s) { return f(a, splat4(s)); }
-BRDF_MAP2(min) BRDF_MAP2(max) BRDF_MAP2(pow)
+        BRDF_MAP2(min) BRDF_MAP2(max) BRDF_MAP2(pow)
 #undef BRDF_MAP2
-inline float2 clamp(float2 x, float lo, float hi) { return min(max(x, lo), hi); }
+    // clang-format on
+    inline float2 clamp(float2 x, float lo, float hi) {
+  return min(max(x, lo), hi);
+}
 inline float3 clamp(float3 x, float lo, float hi) { return min(max(x, lo), hi); }
 inline float4 clamp(float4 x, float lo, float hi) { return min(max(x, lo), hi); }
 inline float2 lerp(float2 a, float2 b, float t) { return a + (b - a) * t; }

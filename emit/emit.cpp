@@ -22,8 +22,7 @@ std::unique_ptr<CLikeEmitter> make_emitter(Target t) {
 
 std::string emit_terms(const std::vector<const spec::Term*>& terms, const EmitOptions& options) {
   spec::TracedModule tm = spec::trace_terms(terms);
-  if (passes::default_pipeline().run(tm.module) == passes::Status::Failure)
-    throw std::runtime_error("a pass failed");
+  if (passes::default_pipeline().run(tm.module) == passes::Status::Failure) throw std::runtime_error("a pass failed");
   EmitUnit unit{&tm.module, tm.term_functions, {}};
   for (const spec::Term* t : terms) unit.infos.push_back(&t->info);
   return make_emitter(options.target)->emit_file(unit, options);

@@ -14,7 +14,9 @@ inline ParamInfo roughness(const char* name) { return {name, {}, Semantic::Rough
 inline ParamInfo alpha(const char* name) { return {name, {}, Semantic::Alpha, {Domain::Interval, 0, 1}}; }
 inline ParamInfo alpha2(const char* name) { return {name, {}, Semantic::Alpha2, {Domain::Interval, 0, 1}}; }
 inline ParamInfo colour(const char* name) { return {name, {}, Semantic::Color, {Domain::Color, 0, 1}}; }
-inline ParamInfo weight(const char* name, float lo, float hi) { return {name, {}, Semantic::Weight, {Domain::Interval, lo, hi}}; }
+inline ParamInfo weight(const char* name, float lo, float hi) {
+  return {name, {}, Semantic::Weight, {Domain::Interval, lo, hi}};
+}
 // A cosine of two unit vectors of the sampled geometry, clamped to the front hemisphere by the caller.
 inline ParamInfo cosine(const char* name, Semantic s) { return {name, {}, s, {Domain::Geometric, 0, 1}}; }
 // A tangent-frame projection (XoH, YoV, ...): any sign.
@@ -34,8 +36,8 @@ Term define_term(TermInfo info, R (*body)(A...)) {
     bool vec3 = p.type == ir::Type::f32(3);
     bool wants_vec3 = p.domain.kind == Domain::Color || p.domain.kind == Domain::UnitVector;
     if (vec3 != wants_vec3)
-      throw DslError(Diag::TermSignature, info.name + ": parameter " + p.name + " has type " +
-                                              ir::to_string(p.type) + ", which its domain does not fit");
+      throw DslError(Diag::TermSignature, info.name + ": parameter " + p.name + " has type " + ir::to_string(p.type) +
+                                              ", which its domain does not fit");
   }
   std::vector<std::string> names;
   for (const ParamInfo& p : info.params) names.push_back(p.name);

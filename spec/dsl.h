@@ -51,8 +51,7 @@ class FloatN {
     current_graph().set_name(id_, s.name);
   }
   template <class... A>
-    requires(W > 1 && sizeof...(A) == W)
-  explicit FloatN(const A&... parts) {
+  requires(W > 1 && sizeof...(A) == W) explicit FloatN(const A&... parts) {
     std::array<ir::NodeId, W> ids{FloatN<1>(parts).node()...};
     id_ = current_graph().make(ir::Op::Construct, ids);
   }
@@ -100,9 +99,12 @@ template <>
 struct operand_width<Symbol> : std::integral_constant<int, 1> {};
 
 template <class T>
-concept Operand = operand_width<std::remove_cvref_t<T>>::value > 0;
+concept Operand = operand_width<std::remove_cvref_t<T>>::value >
+0;
 template <class T>
-concept Traced = requires { std::remove_cvref_t<T>::type(); };
+concept Traced = requires {
+  std::remove_cvref_t<T>::type();
+};
 template <class T>
 concept TracedOrSymbol = Traced<T> || std::is_same_v<std::remove_cvref_t<T>, Symbol>;
 template <class... T>
@@ -128,10 +130,10 @@ FloatN<W> make_value(ir::Op op, const A&... a) {
 }
 
 // ---- arithmetic ----
-#define BRDF_DSL_BINARY(opname, sym)                                  \
-  template <class A, class B>                                         \
-    requires AnyTraced<A, B>                                          \
-  auto operator sym(const A& a, const B& b) {                         \
+#define BRDF_DSL_BINARY(opname, sym)                                           \
+  template <class A, class B>                                                  \
+  requires AnyTraced<A, B>                                                     \
+  auto operator sym(const A& a, const B& b) {                                  \
     return make_value<std::max(width_v<A>, width_v<B>)>(ir::Op::opname, a, b); \
   }
 BRDF_DSL_BINARY(Add, +)
@@ -145,17 +147,14 @@ FloatN<W> operator-(const FloatN<W>& a) {
   return make_value<W>(ir::Op::Neg, a);
 }
 template <int W, class B>
-  requires Operand<B>
-FloatN<W>& operator*=(FloatN<W>& a, const B& b) {
-  return a = a * b;
-}
+requires Operand<B> FloatN<W>
+&operator*=(FloatN<W>& a, const B& b) { return a = a * b; }
 
-#define BRDF_DSL_COMPARE(opname, sym)                                             \
-  template <class A, class B>                                                     \
-    requires AnyTraced<A, B>                                                      \
-  Bool operator sym(const A& a, const B& b) {                                     \
-    std::array<ir::NodeId, 2> ids{node_of(a), node_of(b)};                        \
-    return Bool::from_node(current_graph().make(ir::Op::opname, ids));            \
+#define BRDF_DSL_COMPARE(opname, sym)                                  \
+  template <class A, class B>                                          \
+  requires AnyTraced<A, B> Bool operator sym(const A& a, const B& b) { \
+    std::array<ir::NodeId, 2> ids{node_of(a), node_of(b)};             \
+    return Bool::from_node(current_graph().make(ir::Op::opname, ids)); \
   }
 BRDF_DSL_COMPARE(Lt, <)
 BRDF_DSL_COMPARE(Le, <=)
@@ -166,12 +165,10 @@ BRDF_DSL_COMPARE(Ne, !=)
 #undef BRDF_DSL_COMPARE
 
 // ---- intrinsics (HLSL names; each target spells them its own way) ----
-#define BRDF_DSL_UNARY(fname, opname)               \
-  template <class A>                                \
-    requires AnyTraced<A>                           \
-  auto fname(const A& a) {                          \
-    return make_value<width_v<A>>(ir::Op::opname, a); \
-  }
+#define BRDF_DSL_UNARY(fname, opname) \
+  template <class A>                  \
+  requires AnyTraced<A>               \
+  auto fname(const A& a) { return make_value<width_v<A>>(ir::Op::opname, a); }
 BRDF_DSL_UNARY(saturate, Saturate)
 BRDF_DSL_UNARY(abs, Abs)
 BRDF_DSL_UNARY(sqrt, Sqrt)
@@ -185,28 +182,34 @@ BRDF_DSL_UNARY(normalize, Normalize)
 #undef BRDF_DSL_UNARY
 
 template <class A, class B>
-  requires AnyTraced<A, B>
+requires AnyTraced<A, B>
 auto min(const A& a, const B& b) { return make_value<std::max(width_v<A>, width_v<B>)>(ir::Op::Min, a, b); }
 template <class A, class B>
-  requires AnyTraced<A, B>
+requires AnyTraced<A, B>
 auto max(const A& a, const B& b) { return make_value<std::max(width_v<A>, width_v<B>)>(ir::Op::Max, a, b); }
 template <class A, class B>
-  requires AnyTraced<A, B>
+requires AnyTraced<A, B>
 auto pow(const A& a, const B& b) { return make_value<std::max(width_v<A>, width_v<B>)>(ir::Op::Pow, a, b); }
 template <class X, class L, class H>
-  requires AnyTraced<X>
+requires AnyTraced<X>
 auto clamp(const X& x, const L& lo, const H& hi) { return make_value<width_v<X>>(ir::Op::Clamp, x, lo, hi); }
 template <class A, class B, class T>
-  requires AnyTraced<A, B, T>
-auto lerp(const A& a, const B& b, const T& t) { return make_value<std::max(width_v<A>, width_v<B>)>(ir::Op::Lerp, a, b, t); }
+requires AnyTraced<A, B, T>
+auto lerp(const A& a, const B& b, const T& t) {
+  return make_value<std::max(width_v<A>, width_v<B>)>(ir::Op::Lerp, a, b, t);
+}
 template <int W>
-Float dot(const FloatN<W>& a, const FloatN<W>& b) { return make_value<1>(ir::Op::Dot, a, b); }
+Float dot(const FloatN<W>& a, const FloatN<W>& b) {
+  return make_value<1>(ir::Op::Dot, a, b);
+}
 template <int W>
-Float length(const FloatN<W>& a) { return make_value<1>(ir::Op::Length, a); }
+Float length(const FloatN<W>& a) {
+  return make_value<1>(ir::Op::Length, a);
+}
 
 // select(c, a, b): c ? a : b (C++ `if` cannot branch on a traced value).
 template <class A, class B>
-  requires AnyTraced<A, B>
+requires AnyTraced<A, B>
 auto select(const Bool& c, const A& a, const B& b) {
   return make_value<std::max(width_v<A>, width_v<B>)>(ir::Op::Select, c, a, b);
 }

@@ -53,7 +53,8 @@ std::string TermInfo::key() const {
 
 std::string TermInfo::signature() const {
   std::string s = ir::to_string(result) + " " + name + "(";
-  for (size_t i = 0; i < params.size(); ++i) s += (i ? ", " : "") + ir::to_string(params[i].type) + " " + params[i].name;
+  for (size_t i = 0; i < params.size(); ++i)
+    s += (i ? ", " : "") + ir::to_string(params[i].type) + " " + params[i].name;
   return s + ")";
 }
 

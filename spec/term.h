@@ -18,14 +18,25 @@ std::string_view to_string(Profile p);
 
 // What a parameter means; the input generator derives geometric ones from sampled N, V, L, X, Y.
 enum class Semantic {
-  Roughness,   // perceptual roughness r
-  Alpha,       // GGX alpha = r^2 (ax, ay, alpha)
-  Alpha2,      // alpha^2 = r^4
-  NoV, NoL, NoH, VoH, LoH,   // cosines of unit vectors
-  XoH, YoH, XoV, XoL, YoV, YoL,  // tangent-frame projections (X = tangent, Y = bitangent)
-  HalfVector, TangentX, TangentY,  // unit vectors
-  Color,       // a colour in [0,1]^3 (DiffuseColor, SpecularColor, F0, F90)
-  Weight,      // a plain scalar weight
+  Roughness,  // perceptual roughness r
+  Alpha,      // GGX alpha = r^2 (ax, ay, alpha)
+  Alpha2,     // alpha^2 = r^4
+  NoV,
+  NoL,
+  NoH,
+  VoH,
+  LoH,  // cosines of unit vectors
+  XoH,
+  YoH,
+  XoV,
+  XoL,
+  YoV,
+  YoL,  // tangent-frame projections (X = tangent, Y = bitangent)
+  HalfVector,
+  TangentX,
+  TangentY,  // unit vectors
+  Color,     // a colour in [0,1]^3 (DiffuseColor, SpecularColor, F0, F90)
+  Weight,    // a plain scalar weight
 };
 std::string_view to_string(Semantic s);
 
@@ -35,25 +46,25 @@ struct Domain {
 };
 
 struct ParamInfo {
-  std::string name;      // "Roughness", as Unreal spells it
+  std::string name;  // "Roughness", as Unreal spells it
   ir::Type type;
   Semantic semantic;
   Domain domain;
 };
 
 struct TermInfo {
-  std::string name;                // emitted function name: "D_GGX"
+  std::string name;  // emitted function name: "D_GGX"
   Family family;
-  std::vector<Profile> profiles;   // the API profiles whose signature this definition is
-  std::string citation;            // "[Walter et al. 2007, ...]"; may be empty
+  std::vector<Profile> profiles;  // the API profiles whose signature this definition is
+  std::string citation;           // "[Walter et al. 2007, ...]"; may be empty
   std::vector<ParamInfo> params;
   ir::Type result;
-  std::string reference;           // the model it approximates (TERMS.md's last table), or empty
+  std::string reference;  // the model it approximates (TERMS.md's last table), or empty
   std::vector<Precision> precisions{Precision::Fp32};
 
   bool in_profile(Profile p) const;
-  std::string key() const;         // "D_GGX(float,float)"
-  std::string signature() const;   // "float D_GGX(float Roughness, float NoH)"
+  std::string key() const;        // "D_GGX(float,float)"
+  std::string signature() const;  // "float D_GGX(float Roughness, float NoH)"
 };
 
 // A term: metadata plus the traced definition. trace(module) records it and returns its function index.

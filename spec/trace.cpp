@@ -7,8 +7,7 @@ thread_local std::vector<Tracer> tracers;
 }
 
 Tracer& current_tracer() {
-  if (tracers.empty())
-    throw DslError(Diag::TraceOutsideTerm, "a DSL value was used outside a traced term or helper");
+  if (tracers.empty()) throw DslError(Diag::TraceOutsideTerm, "a DSL value was used outside a traced term or helper");
   return tracers.back();
 }
 

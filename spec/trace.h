@@ -30,11 +30,11 @@ class TraceScope {
 
 // Traces |body| as a new function |name| with |param_names| into |m| and returns its index there.
 template <class R, class... A>
-uint32_t trace_function(ir::Module& m, std::string name, const std::vector<std::string>& param_names,
-                        R (*body)(A...), ir::Origin origin) {
+uint32_t trace_function(ir::Module& m, std::string name, const std::vector<std::string>& param_names, R (*body)(A...),
+                        ir::Origin origin) {
   if (param_names.size() != sizeof...(A))
-    throw DslError(Diag::TermSignature, name + ": " + std::to_string(param_names.size()) +
-                                            " parameter names for " + std::to_string(sizeof...(A)) + " parameters");
+    throw DslError(Diag::TermSignature, name + ": " + std::to_string(param_names.size()) + " parameter names for " +
+                                            std::to_string(sizeof...(A)) + " parameters");
   auto f = std::make_unique<ir::Function>();
   f->name = std::move(name);
   f->origin = origin;
@@ -43,14 +43,14 @@ uint32_t trace_function(ir::Module& m, std::string name, const std::vector<std::
     TraceScope scope(m, *f);
     uint32_t i = 0;
     ((f->params.push_back({param_names[i], A::type()}), ++i), ...);
-    auto make_arg = [&]<class T>(uint32_t k) {
-      ir::NodeId id = f->graph.param(k, T::type());
-      f->graph.set_name(id, param_names[k]);
-      return T::from_node(id);
-    };
-    [&]<size_t... I>(std::index_sequence<I...>) {
-      f->result = body(make_arg.template operator()<A>(static_cast<uint32_t>(I))...).node();
-    }(std::index_sequence_for<A...>{});
+    // Parameters first, in order (argument evaluation order is unspecified), so node ids are stable.
+    std::vector<ir::NodeId> ids;
+    for (uint32_t k = 0; k < sizeof...(A); ++k) {
+      ids.push_back(f->graph.param(k, f->params[k].type));
+      f->graph.set_name(ids.back(), param_names[k]);
+    }
+    [&]<size_t... I>(std::index_sequence<I...>) { f->result = body(A::from_node(ids[I])...).node(); }
+    (std::index_sequence_for<A...>{});
   }
   return m.add(std::move(f));
 }

@@ -5,6 +5,10 @@ target_link_libraries(brdfgen_tests PRIVATE brdfgen_verify brdfgen_emit brdfgen_
 target_compile_definitions(brdfgen_tests PRIVATE
   BRDFGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BRDFGEN_BINARY_DIR="${PROJECT_BINARY_DIR}"
-  BRDFGEN_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+  BRDFGEN_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
+  BRDFGEN_CLI_PATH="$<TARGET_FILE:brdfgen>"
+  BRDFGEN_VERSION_STRING="${PROJECT_VERSION}")
+add_dependencies(brdfgen_tests brdfgen)
+target_include_directories(brdfgen_tests PRIVATE ${PROJECT_BINARY_DIR}/generated)
 include(doctest)
 doctest_discover_tests(brdfgen_tests)

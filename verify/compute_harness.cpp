@@ -29,19 +29,19 @@ DeviceHandle<Handle> own(VkDevice device, Handle handle, typename DeviceHandle<H
 
 }  // namespace
 
-ComputeKernel::ComputeKernel(VulkanContext& context, std::vector<uint32_t> spirv, uint32_t inputs,
-                             uint32_t outputs, KernelOptions options)
+ComputeKernel::ComputeKernel(VulkanContext& context, std::vector<uint32_t> spirv, uint32_t inputs, uint32_t outputs,
+                             KernelOptions options)
     : context_(context), inputs_(inputs), outputs_(outputs), options_(options) {
   const VkDevice device = context_.device();
   const VkPhysicalDeviceLimits& limits = context_.limits();
   if (outputs_ == 0) throw std::invalid_argument("compute kernel needs at least one output stream");
   if (!workgroup_size_allowed(limits, options_.workgroup_size))
-    throw std::invalid_argument(fmt::format("workgroup size {} is outside this device's limits (max {}, {} invocations)",
-                                            options_.workgroup_size, limits.maxComputeWorkGroupSize[0],
-                                            limits.maxComputeWorkGroupInvocations));
+    throw std::invalid_argument(
+        fmt::format("workgroup size {} is outside this device's limits (max {}, {} invocations)",
+                    options_.workgroup_size, limits.maxComputeWorkGroupSize[0], limits.maxComputeWorkGroupInvocations));
   const size_t buffer_bytes = std::min<size_t>(limits.maxStorageBufferRange, kMaxBufferBytes);
-  chunk_elements_ = std::min(buffer_bytes / sizeof(float),
-                             size_t{limits.maxComputeWorkGroupCount[0]} * options_.workgroup_size);
+  chunk_elements_ =
+      std::min(buffer_bytes / sizeof(float), size_t{limits.maxComputeWorkGroupCount[0]} * options_.workgroup_size);
   if (options_.max_chunk_elements != 0) chunk_elements_ = std::min(chunk_elements_, options_.max_chunk_elements);
 
   spirv = make_workgroup_size_x_specializable(spirv, 0);
@@ -76,8 +76,13 @@ ComputeKernel::ComputeKernel(VulkanContext& context, std::vector<uint32_t> spirv
   const VkSpecializationMapEntry entry{0, 0, sizeof(uint32_t)};
   const VkSpecializationInfo spec{1, &entry, sizeof(uint32_t), &options_.workgroup_size};
   auto pipeline_info = vk_struct<VkComputePipelineCreateInfo>(VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO);
-  pipeline_info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
-                         VK_SHADER_STAGE_COMPUTE_BIT, module, "main", &spec};
+  pipeline_info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                         nullptr,
+                         0,
+                         VK_SHADER_STAGE_COMPUTE_BIT,
+                         module,
+                         "main",
+                         &spec};
   pipeline_info.layout = pipeline_layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
   check_vk(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipeline_info, nullptr, &pipeline),
@@ -155,8 +160,8 @@ void ComputeKernel::ensure_capacity(size_t elements) {
     check_vk(vkBindBufferMemory(device, buffer, memory, 0), "vkBindBufferMemory");
     check_vk(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &buffers_[i].mapped), "vkMapMemory");
     infos[i] = {buffer, 0, VK_WHOLE_SIZE};
-    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, descriptor_set_, i, 0, 1,
-                 VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, nullptr, &infos[i], nullptr};
+    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, descriptor_set_, i,      0, 1,
+                 VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,      nullptr, &infos[i],       nullptr};
   }
   vkUpdateDescriptorSets(device, static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
   capacity_ = elements;
@@ -179,8 +184,7 @@ double ComputeKernel::submit_and_wait(uint32_t count, uint32_t offset, double* d
   const uint32_t push[2] = {count, offset};
   vkCmdPushConstants(command_buffer_, pipeline_layout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), push);
   vkCmdDispatch(command_buffer_, (count + options_.workgroup_size - 1) / options_.workgroup_size, 1, 1);
-  if (queries != VK_NULL_HANDLE)
-    vkCmdWriteTimestamp(command_buffer_, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, 1);
+  if (queries != VK_NULL_HANDLE) vkCmdWriteTimestamp(command_buffer_, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, 1);
   VkMemoryBarrier to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr, VK_ACCESS_SHADER_WRITE_BIT,
                           VK_ACCESS_HOST_READ_BIT};
   vkCmdPipelineBarrier(command_buffer_, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1,
@@ -214,8 +218,8 @@ std::vector<std::vector<float>> ComputeKernel::run(const std::vector<std::vector
     throw std::invalid_argument(fmt::format("kernel takes {} input streams, got {}", inputs_, inputs.size()));
   for (size_t k = 0; k < inputs.size(); ++k)
     if (inputs[k].size() < n)
-      throw std::invalid_argument(fmt::format("input stream {} holds {} floats, fewer than n = {}", k,
-                                              inputs[k].size(), n));
+      throw std::invalid_argument(
+          fmt::format("input stream {} holds {} floats, fewer than n = {}", k, inputs[k].size(), n));
   if (n > std::numeric_limits<uint32_t>::max())
     throw std::invalid_argument(fmt::format("n = {} exceeds the 32-bit element index of the kernel interface", n));
 

@@ -48,8 +48,8 @@ namespace brdf::verify {
 // are compiled and run there.
 
 struct KernelOptions {
-  uint32_t workgroup_size = 64;      // local size x, passed as specialization constant 0
-  size_t max_chunk_elements = 0;     // 0: only the device limits below bound a chunk
+  uint32_t workgroup_size = 64;   // local size x, passed as specialization constant 0
+  size_t max_chunk_elements = 0;  // 0: only the device limits below bound a chunk
 };
 
 // Timing of the last run(). Wall times are host steady_clock around vkQueueSubmit..fence wait (they

@@ -1,12 +1,12 @@
 // verify/cpp_backend.cpp — driver generation, compilation and batch runs of the emitted C++.
 #include "verify/cpp_backend.h"
 
+#include <fmt/format.h>
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fmt/format.h>
 #include <fstream>
-#include <unistd.h>
 
 #include "verify/kernel_source.h"
 #include "verify/process.h"
@@ -130,11 +130,12 @@ std::vector<std::vector<float>> CppBackend::run(size_t k, const std::vector<std:
   if (inputs.size() != ins) throw std::invalid_argument("C++ backend: wrong number of input streams");
   {
     std::ofstream f(dir_ / "in.bin", std::ios::binary);
-    for (const auto& s : inputs) f.write(reinterpret_cast<const char*>(s.data()), static_cast<std::streamsize>(n * sizeof(float)));
+    for (const auto& s : inputs)
+      f.write(reinterpret_cast<const char*>(s.data()), static_cast<std::streamsize>(n * sizeof(float)));
     if (!f) throw CppBackendError("C++ backend: cannot write inputs");
   }
-  ProcessResult r = run_process({exe_.string(), std::to_string(k), (dir_ / "in.bin").string(),
-                                 (dir_ / "out.bin").string(), std::to_string(n)});
+  ProcessResult r = run_process(
+      {exe_.string(), std::to_string(k), (dir_ / "in.bin").string(), (dir_ / "out.bin").string(), std::to_string(n)});
   if (r.status != 0) throw CppBackendError(fmt::format("C++ backend driver failed with status {}", r.status));
   std::vector<std::vector<float>> out(outs, std::vector<float>(n));
   std::ifstream f(dir_ / "out.bin", std::ios::binary);

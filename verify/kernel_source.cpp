@@ -58,11 +58,13 @@ std::string hlsl_kernel(std::string_view library, const ir::Function& f) {
   KernelShape shape = kernel_shape(f);
   std::string s(library);
   s += "\n";
-  for (uint32_t k = 0; k < shape.inputs; ++k) s += fmt::format("[[vk::binding({}, 0)]] StructuredBuffer<float> in{};\n", k, k);
+  for (uint32_t k = 0; k < shape.inputs; ++k)
+    s += fmt::format("[[vk::binding({}, 0)]] StructuredBuffer<float> in{};\n", k, k);
   for (uint32_t k = 0; k < shape.outputs; ++k)
     s += fmt::format("[[vk::binding({}, 0)]] RWStructuredBuffer<float> out{};\n", shape.inputs + k, k);
   s += "struct Params { uint count; uint offset; };\n[[vk::push_constant]] ConstantBuffer<Params> params;\n";
-  s += "[numthreads(64, 1, 1)]\nvoid main(uint3 id : SV_DispatchThreadID)\n{\n\tuint i = id.x;\n\tif (i >= params.count) return;\n";
+  s += "[numthreads(64, 1, 1)]\nvoid main(uint3 id : SV_DispatchThreadID)\n{\n\tuint i = id.x;\n\tif (i >= "
+       "params.count) return;\n";
   return s + call_and_store(f, "float") + "}\n";
 }
 

@@ -75,8 +75,8 @@ constexpr uint32_t kMagic = 0x07230203u;
 
 std::vector<Instruction> parse_instructions(const std::vector<uint32_t>& words) {
   if (words.size() < 5 || words[0] != kMagic)
-    throw CompileError(fmt::format("malformed SPIR-V: {} words, magic {:#010x}", words.size(),
-                                   words.empty() ? 0u : words[0]));
+    throw CompileError(
+        fmt::format("malformed SPIR-V: {} words, magic {:#010x}", words.size(), words.empty() ? 0u : words[0]));
   std::vector<Instruction> out;
   for (size_t pos = 5; pos < words.size();) {
     uint32_t count = words[pos] >> 16;
@@ -91,14 +91,31 @@ std::vector<Instruction> parse_instructions(const std::vector<uint32_t>& words) 
 // Opcodes that come before the types/constants/globals section (SPIR-V logical layout 2.4).
 bool is_preamble(uint32_t op) {
   switch (op) {
-    case 2: case 3: case 4: case 5: case 6: case 7:   // OpSourceContinued..OpString
-    case 10: case 11: case 14: case 15: case 16: case 17:  // Extension, ExtInstImport, MemoryModel,
-                                                       // EntryPoint, ExecutionMode, Capability
-    case 71: case 72: case 73: case 74: case 75:       // decorations
-    case 330: case 331: case 332: case 5632: case 5633:  // ModuleProcessed, ExecutionModeId, Decorate*
+    case 2:
+    case 3:
+    case 4:
+    case 5:
+    case 6:
+    case 7:  // OpSourceContinued..OpString
+    case 10:
+    case 11:
+    case 14:
+    case 15:
+    case 16:
+    case 17:  // Extension, ExtInstImport, MemoryModel,
+              // EntryPoint, ExecutionMode, Capability
+    case 71:
+    case 72:
+    case 73:
+    case 74:
+    case 75:  // decorations
+    case 330:
+    case 331:
+    case 332:
+    case 5632:
+    case 5633:  // ModuleProcessed, ExecutionModeId, Decorate*
       return true;
-    default:
-      return false;
+    default: return false;
   }
 }
 
@@ -116,12 +133,13 @@ std::vector<uint32_t> compile_to_spirv(std::string_view source, ShaderLanguage l
   shader.setStringsWithLengths(&text, &length, 1);
   shader.setEntryPoint("main");
   shader.setSourceEntryPoint("main");
-  shader.setEnvInput(hlsl ? glslang::EShSourceHlsl : glslang::EShSourceGlsl, EShLangCompute,
-                     glslang::EShClientVulkan, 100);
+  shader.setEnvInput(hlsl ? glslang::EShSourceHlsl : glslang::EShSourceGlsl, EShLangCompute, glslang::EShClientVulkan,
+                     100);
   shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_1);
   shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_3);
   if (hlsl && options.hlsl_functionality1) shader.setEnvTargetHlslFunctionality1();
-  auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules | (hlsl ? EShMsgReadHlsl : EShMsgDefault));
+  auto messages =
+      static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules | (hlsl ? EShMsgReadHlsl : EShMsgDefault));
 
   if (!shader.parse(GetDefaultResources(), hlsl ? 100 : 450, false, messages))
     throw CompileError(first_error(name, lang, shader.getInfoLog()));
@@ -135,8 +153,8 @@ std::vector<uint32_t> compile_to_spirv(std::string_view source, ShaderLanguage l
   std::vector<uint32_t> spirv;
   glslang::GlslangToSpv(*program.getIntermediate(EShLangCompute), spirv, &logger, &spv_options);
   if (spirv.empty())
-    throw CompileError(fmt::format("{}: {} SPIR-V generation failed: {}", name, to_string(lang),
-                                   one_line(logger.getAllMessages())));
+    throw CompileError(
+        fmt::format("{}: {} SPIR-V generation failed: {}", name, to_string(lang), one_line(logger.getAllMessages())));
   return spirv;
 }
 
@@ -170,8 +188,7 @@ std::string disassemble_spirv(const std::vector<uint32_t>& words) {
     if (first.empty()) first = one_line(msg);
   });
   std::string text;
-  if (!tools.Disassemble(words, &text,
-                         SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES | SPV_BINARY_TO_TEXT_OPTION_INDENT))
+  if (!tools.Disassemble(words, &text, SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES | SPV_BINARY_TO_TEXT_OPTION_INDENT))
     throw CompileError("SPIR-V disassembly failed: " + first);
   return text;
 }
@@ -181,7 +198,7 @@ InstructionCount count_instructions_detailed(const std::vector<uint32_t>& words)
   bool inside = false;
   for (const Instruction& insn : parse_instructions(words)) {
     ++count.total;
-    if (insn.opcode == 54) {         // OpFunction
+    if (insn.opcode == 54) {  // OpFunction
       inside = true;
     } else if (insn.opcode == 56) {  // OpFunctionEnd
       inside = false;
@@ -198,7 +215,7 @@ std::vector<uint32_t> make_workgroup_size_x_specializable(const std::vector<uint
   const std::vector<Instruction> insns = parse_instructions(words);
   uint32_t uint_id = 0, uvec3_id = 0, builtin_id = 0;
   std::optional<std::array<uint32_t, 3>> local_size;
-  std::map<uint32_t, uint32_t> spec_ids;                          // target id -> SpecId
+  std::map<uint32_t, uint32_t> spec_ids;                         // target id -> SpecId
   std::map<uint32_t, std::pair<uint32_t, uint32_t>> composites;  // id -> (opcode, first constituent)
   size_t globals_begin = words.size(), functions_begin = words.size();
   for (const Instruction& insn : insns) {
@@ -219,16 +236,18 @@ std::vector<uint32_t> make_workgroup_size_x_specializable(const std::vector<uint
       auto spec = spec_ids.find(it->second.second);
       if (spec != spec_ids.end() && spec->second == spec_id) return words;
     }
-    throw CompileError(fmt::format("workgroup size x is not specialization constant {}: the module fixes it "
-                                   "with a WorkgroupSize built-in",
-                                   spec_id));
+    throw CompileError(
+        fmt::format("workgroup size x is not specialization constant {}: the module fixes it "
+                    "with a WorkgroupSize built-in",
+                    spec_id));
   }
   if (!local_size) throw CompileError("SPIR-V module has no LocalSize execution mode (not a compute shader?)");
   for (const auto& [target, id] : spec_ids)
     if (id == spec_id)
-      throw CompileError(fmt::format("specialization constant {} is already used by %{}; it is reserved for "
-                                     "the workgroup size x",
-                                     spec_id, target));
+      throw CompileError(
+          fmt::format("specialization constant {} is already used by %{}; it is reserved for "
+                      "the workgroup size x",
+                      spec_id, target));
 
   uint32_t bound = words[3];
   std::vector<uint32_t> globals;
@@ -244,9 +263,9 @@ std::vector<uint32_t> make_workgroup_size_x_specializable(const std::vector<uint
   globals.insert(globals.end(), {(4u << 16) | 50u, uint_id, x, (*local_size)[0]});  // OpSpecConstant
   globals.insert(globals.end(), {(4u << 16) | 43u, uint_id, y, (*local_size)[1]});  // OpConstant
   globals.insert(globals.end(), {(4u << 16) | 43u, uint_id, z, (*local_size)[2]});
-  globals.insert(globals.end(), {(6u << 16) | 51u, uvec3_id, size, x, y, z});  // OpSpecConstantComposite
-  const std::vector<uint32_t> decorations = {(4u << 16) | 71u, x,    1u,  spec_id,   // OpDecorate SpecId
-                                             (4u << 16) | 71u, size, 11u, 25u};      // BuiltIn WorkgroupSize
+  globals.insert(globals.end(), {(6u << 16) | 51u, uvec3_id, size, x, y, z});       // OpSpecConstantComposite
+  const std::vector<uint32_t> decorations = {(4u << 16) | 71u, x,    1u,  spec_id,  // OpDecorate SpecId
+                                             (4u << 16) | 71u, size, 11u, 25u};     // BuiltIn WorkgroupSize
 
   std::vector<uint32_t> out(words.begin(), words.begin() + static_cast<std::ptrdiff_t>(globals_begin));
   out.insert(out.end(), decorations.begin(), decorations.end());

@@ -72,7 +72,6 @@ size_t count_instructions(const std::vector<uint32_t>& words);
 //   built-in takes precedence over LocalSize makes the specialization constant the effective size.
 // Throws CompileError when x is fixed another way (a constant WorkgroupSize built-in) or `spec_id`
 // already names a different specialization constant.
-std::vector<uint32_t> make_workgroup_size_x_specializable(const std::vector<uint32_t>& words,
-                                                          uint32_t spec_id = 0);
+std::vector<uint32_t> make_workgroup_size_x_specializable(const std::vector<uint32_t>& words, uint32_t spec_id = 0);
 
 }  // namespace brdf::verify

@@ -63,9 +63,10 @@ VkInstance create_instance(bool validation, const VkDebugUtilsMessengerCreateInf
   }
   if (validation) {
     if (!layer_present(kValidationLayer))
-      throw VulkanUnavailable(fmt::format("validation requested but {} is not installed (Debian: apt-get "
-                                          "install vulkan-validationlayers)",
-                                          kValidationLayer));
+      throw VulkanUnavailable(
+          fmt::format("validation requested but {} is not installed (Debian: apt-get "
+                      "install vulkan-validationlayers)",
+                      kValidationLayer));
     layers.push_back(kValidationLayer);
     if (!has_extension(available, VK_EXT_DEBUG_UTILS_EXTENSION_NAME) &&
         !has_extension(instance_extensions(kValidationLayer), VK_EXT_DEBUG_UTILS_EXTENSION_NAME))
@@ -164,18 +165,24 @@ size_t select_device(const std::vector<DeviceInfo>& infos, const DeviceSelector&
 
 std::string_view vk_result_name(VkResult result) {
 #define BRDFGEN_VK_RESULT(r) \
-  case r:                    \
-    return #r;
+  case r: return #r
   switch (result) {
-    BRDFGEN_VK_RESULT(VK_SUCCESS) BRDFGEN_VK_RESULT(VK_NOT_READY) BRDFGEN_VK_RESULT(VK_TIMEOUT)
-    BRDFGEN_VK_RESULT(VK_INCOMPLETE) BRDFGEN_VK_RESULT(VK_ERROR_OUT_OF_HOST_MEMORY)
-    BRDFGEN_VK_RESULT(VK_ERROR_OUT_OF_DEVICE_MEMORY) BRDFGEN_VK_RESULT(VK_ERROR_INITIALIZATION_FAILED)
-    BRDFGEN_VK_RESULT(VK_ERROR_DEVICE_LOST) BRDFGEN_VK_RESULT(VK_ERROR_MEMORY_MAP_FAILED)
-    BRDFGEN_VK_RESULT(VK_ERROR_LAYER_NOT_PRESENT) BRDFGEN_VK_RESULT(VK_ERROR_EXTENSION_NOT_PRESENT)
-    BRDFGEN_VK_RESULT(VK_ERROR_FEATURE_NOT_PRESENT) BRDFGEN_VK_RESULT(VK_ERROR_INCOMPATIBLE_DRIVER)
-    BRDFGEN_VK_RESULT(VK_ERROR_TOO_MANY_OBJECTS) BRDFGEN_VK_RESULT(VK_ERROR_INVALID_SHADER_NV)
-    default:
-      return "VkResult(unknown)";
+    BRDFGEN_VK_RESULT(VK_SUCCESS);
+    BRDFGEN_VK_RESULT(VK_NOT_READY);
+    BRDFGEN_VK_RESULT(VK_TIMEOUT);
+    BRDFGEN_VK_RESULT(VK_INCOMPLETE);
+    BRDFGEN_VK_RESULT(VK_ERROR_OUT_OF_HOST_MEMORY);
+    BRDFGEN_VK_RESULT(VK_ERROR_OUT_OF_DEVICE_MEMORY);
+    BRDFGEN_VK_RESULT(VK_ERROR_INITIALIZATION_FAILED);
+    BRDFGEN_VK_RESULT(VK_ERROR_DEVICE_LOST);
+    BRDFGEN_VK_RESULT(VK_ERROR_MEMORY_MAP_FAILED);
+    BRDFGEN_VK_RESULT(VK_ERROR_LAYER_NOT_PRESENT);
+    BRDFGEN_VK_RESULT(VK_ERROR_EXTENSION_NOT_PRESENT);
+    BRDFGEN_VK_RESULT(VK_ERROR_FEATURE_NOT_PRESENT);
+    BRDFGEN_VK_RESULT(VK_ERROR_INCOMPATIBLE_DRIVER);
+    BRDFGEN_VK_RESULT(VK_ERROR_TOO_MANY_OBJECTS);
+    BRDFGEN_VK_RESULT(VK_ERROR_INVALID_SHADER_NV);
+    default: return "VkResult(unknown)";
   }
 #undef BRDFGEN_VK_RESULT
 }
@@ -233,7 +240,8 @@ VulkanContext::VulkanContext(const DeviceSelector& selector, bool enable_validat
 VulkanContext::~VulkanContext() { destroy(); }
 
 void VulkanContext::create(const DeviceSelector& selector, bool enable_validation) {
-  auto messenger_info = vk_struct<VkDebugUtilsMessengerCreateInfoEXT>(VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT);
+  auto messenger_info =
+      vk_struct<VkDebugUtilsMessengerCreateInfoEXT>(VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT);
   messenger_info.messageSeverity =
       VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
   messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
@@ -280,7 +288,8 @@ void VulkanContext::create(const DeviceSelector& selector, bool enable_validatio
   VkPhysicalDeviceFeatures features{};
   vkGetPhysicalDeviceFeatures(physical_device_, &features);
   std::vector<const char*> extensions;
-  auto f16 = vk_struct<VkPhysicalDeviceShaderFloat16Int8Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_FLOAT16_INT8_FEATURES);
+  auto f16 = vk_struct<VkPhysicalDeviceShaderFloat16Int8Features>(
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_FLOAT16_INT8_FEATURES);
   const bool core12 = info_.api_version >= VK_API_VERSION_1_2;
   const auto available = device_extensions(physical_device_);
   const bool f16_ext = has_extension(available, VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME);
@@ -296,9 +305,11 @@ void VulkanContext::create(const DeviceSelector& selector, bool enable_validatio
                          has_extension(available, VK_GOOGLE_DECORATE_STRING_EXTENSION_NAME);
   float64_ = features.shaderFloat64 == VK_TRUE;
   float16_ = f16.shaderFloat16 == VK_TRUE;
-  auto enable_f16 = vk_struct<VkPhysicalDeviceShaderFloat16Int8Features>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_FLOAT16_INT8_FEATURES);
+  auto enable_f16 = vk_struct<VkPhysicalDeviceShaderFloat16Int8Features>(
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_FLOAT16_INT8_FEATURES);
   enable_f16.shaderFloat16 = float16_ ? VK_TRUE : VK_FALSE;
-  auto enable = vk_struct<VkPhysicalDeviceFeatures2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, float16_ ? &enable_f16 : nullptr);
+  auto enable = vk_struct<VkPhysicalDeviceFeatures2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2,
+                                                     float16_ ? &enable_f16 : nullptr);
   enable.features.shaderFloat64 = float64_ ? VK_TRUE : VK_FALSE;
 
   const float priority = 1.0f;

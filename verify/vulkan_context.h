@@ -42,13 +42,13 @@ T vk_struct(VkStructureType type, const void* next = nullptr) {
 }
 
 struct DeviceInfo {
-  uint32_t index = 0;            // position in vkEnumeratePhysicalDevices order
-  std::string name;              // VkPhysicalDeviceProperties::deviceName
-  std::string driver_name;       // VkPhysicalDeviceDriverProperties::driverName ("" if not reported)
-  VkDriverId driver_id{};        // 0 if the driver does not report VkPhysicalDeviceDriverProperties
-  uint32_t api_version = 0;      // VK_MAKE_API_VERSION encoded
+  uint32_t index = 0;        // position in vkEnumeratePhysicalDevices order
+  std::string name;          // VkPhysicalDeviceProperties::deviceName
+  std::string driver_name;   // VkPhysicalDeviceDriverProperties::driverName ("" if not reported)
+  VkDriverId driver_id{};    // 0 if the driver does not report VkPhysicalDeviceDriverProperties
+  uint32_t api_version = 0;  // VK_MAKE_API_VERSION encoded
   VkPhysicalDeviceType type{};
-  bool is_lavapipe = false;      // driver_id == VK_DRIVER_ID_MESA_LLVMPIPE
+  bool is_lavapipe = false;  // driver_id == VK_DRIVER_ID_MESA_LLVMPIPE
 };
 
 // "1.3.230"
@@ -57,8 +57,8 @@ std::string format_api_version(uint32_t version);
 struct DeviceSelector {
   enum class Kind { Lavapipe, Name, Index };
   Kind kind = Kind::Lavapipe;
-  std::string name;   // Kind::Name: an exact device name wins, else a unique case-insensitive substring
-  uint32_t index = 0; // Kind::Index: position in list_devices()
+  std::string name;    // Kind::Name: an exact device name wins, else a unique case-insensitive substring
+  uint32_t index = 0;  // Kind::Index: position in list_devices()
 
   static DeviceSelector lavapipe() { return {}; }
   static DeviceSelector by_name(std::string name) { return {Kind::Name, std::move(name), 0}; }
@@ -151,8 +151,7 @@ class VulkanContext {
  private:
   static VKAPI_ATTR VkBool32 VKAPI_CALL debug_callback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                        VkDebugUtilsMessageTypeFlagsEXT types,
-                                                       const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                       void* user);
+                                                       const VkDebugUtilsMessengerCallbackDataEXT* data, void* user);
   void create(const DeviceSelector& selector, bool enable_validation);
   void destroy() noexcept;
 

@@ -1,8 +1,8 @@
 // gen/cli/emit_command.cpp — option checking, output naming and atomic writing for `brdfgen emit`.
 #include "gen/cli/emit_command.h"
 
-#include <filesystem>
 #include <fmt/format.h>
+#include <filesystem>
 
 #include "emit/emit.h"
 #include "gen/cli/exit_status.h"
@@ -16,7 +16,8 @@ CLI::App* add_emit_command(CLI::App& app, EmitArgs& a) {
   cmd->add_option("--target", a.targets, "hlsl, glsl, cpp, or a comma list of them")
       ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--api", a.api, "API profile: ue4 (Unreal 4.19 signatures) or ue5 (4.27 / 5.x)")->capture_default_str();
+  cmd->add_option("--api", a.api, "API profile: ue4 (Unreal 4.19 signatures) or ue5 (4.27 / 5.x)")
+      ->capture_default_str();
   cmd->add_option("--frame", a.frame,
                   "HLSL frame: unreal (use Common.ush's helpers and PI) or standalone (own prelude)")
       ->capture_default_str();
@@ -47,8 +48,7 @@ int run_emit(const EmitArgs& a) {
 
   namespace fs = std::filesystem;
   bool to_dir = targets.size() > 1 || (!a.output.empty() && (a.output.back() == '/' || fs::is_directory(a.output)));
-  if (a.output.empty() && targets.size() > 1)
-    throw CliError{kBadInput, "several --target values need -o DIRECTORY"};
+  if (a.output.empty() && targets.size() > 1) throw CliError{kBadInput, "several --target values need -o DIRECTORY"};
   if (to_dir) {
     std::error_code ec;
     fs::create_directories(a.output, ec);
@@ -59,7 +59,8 @@ int run_emit(const EmitArgs& a) {
     emit::EmitOptions o = base;
     o.target = t;
     std::string text = emit::emit_terms(terms, o);
-    std::string path = to_dir ? (fs::path(a.output) / fmt::format("brdf.{}", emit::file_extension(t))).string() : a.output;
+    std::string path =
+        to_dir ? (fs::path(a.output) / fmt::format("brdf.{}", emit::file_extension(t))).string() : a.output;
     files.push_back({path, std::move(text)});
   }
   if (a.output.empty()) {

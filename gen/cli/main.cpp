@@ -1,7 +1,7 @@
 // gen/cli/main.cpp — the brdfgen command line: subcommand dispatch, one-line errors, exit statuses.
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 #include <exception>
-#include <fmt/format.h>
 
 #include "gen/cli/emit_command.h"
 #include "gen/cli/exit_status.h"

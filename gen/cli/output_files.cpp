@@ -1,11 +1,11 @@
 // gen/cli/output_files.cpp — temp-then-rename writing.
 #include "gen/cli/output_files.h"
 
+#include <fmt/format.h>
+#include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fmt/format.h>
-#include <unistd.h>
 
 #include "gen/cli/exit_status.h"
 

@@ -17,11 +17,11 @@ std::vector<const spec::Term*> select_terms(spec::Profile profile, const std::ve
     if (spec::find_terms(profile, n).empty()) {
       spec::Profile other = profile == spec::Profile::Ue4 ? spec::Profile::Ue5 : spec::Profile::Ue4;
       if (!spec::find_terms(other, n).empty())
-        throw CliError{kBadInput, fmt::format("term '{}' is not in the {} profile (it is in {}: use --api {})", n,
-                                              spec::to_string(profile), spec::to_string(other),
-                                              spec::to_string(other))};
-      throw CliError{kBadInput, fmt::format("unknown term '{}'; closest: {}", n,
-                                            fmt::join(spec::closest_names(n), ", "))};
+        throw CliError{kBadInput,
+                       fmt::format("term '{}' is not in the {} profile (it is in {}: use --api {})", n,
+                                   spec::to_string(profile), spec::to_string(other), spec::to_string(other))};
+      throw CliError{kBadInput,
+                     fmt::format("unknown term '{}'; closest: {}", n, fmt::join(spec::closest_names(n), ", "))};
     }
     wanted.insert(n);
   }

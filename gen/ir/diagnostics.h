@@ -9,11 +9,11 @@ namespace brdf {
 
 // Stable diagnostic ids: a test or a user can grep for "BRDF0003".
 enum class Diag : int {
-  TypeMismatch = 1,     // operands of an op have incompatible types
-  BadSwizzle = 2,       // a swizzle component past the vector's width
-  BadArity = 3,         // an op or helper called with the wrong number of arguments
-  TraceOutsideTerm = 4, // a DSL value created with no trace in progress
-  TermSignature = 5,    // a term's metadata does not match its definition
+  TypeMismatch = 1,      // operands of an op have incompatible types
+  BadSwizzle = 2,        // a swizzle component past the vector's width
+  BadArity = 3,          // an op or helper called with the wrong number of arguments
+  TraceOutsideTerm = 4,  // a DSL value created with no trace in progress
+  TermSignature = 5,     // a term's metadata does not match its definition
 };
 
 class DslError : public std::runtime_error {

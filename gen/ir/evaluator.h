@@ -85,8 +85,10 @@ class Evaluator {
     switch (n.op) {
       case Op::Param: return args[n.aux];
       case Op::Const:
-        if (n.type.is_float()) r.c[0] = o.constant(n.value);
-        else r.b = o.bool_constant(n.value != 0);
+        if (n.type.is_float())
+          r.c[0] = o.constant(n.value);
+        else
+          r.b = o.bool_constant(n.value != 0);
         return r;
       case Op::Neg: map1([&](const T& a) { return o.neg(a); }); return r;
       case Op::Add: map2([&](const T& a, const T& b) { return o.add(a, b); }); return r;

@@ -1,9 +1,9 @@
 // gen/ir/graph.cpp — hash-consed node construction and the type rules of every op.
 #include "gen/ir/graph.h"
 
+#include <fmt/format.h>
 #include <bit>
 #include <cstring>
-#include <fmt/format.h>
 
 #include "gen/ir/diagnostics.h"
 
@@ -48,33 +48,47 @@ Type infer_type(Op op, std::span<const Type> a, uint32_t aux) {
   switch (op) {
     case Op::Param:
     case Op::Const:
-    case Op::Call:
-      internal_check(false) << "leaf and call types are given, not inferred";
-      return {};
-    case Op::Neg: case Op::Saturate: case Op::Abs: case Op::Sqrt: case Op::Rsqrt: case Op::Rcp:
-    case Op::Exp: case Op::Exp2: case Op::Log: case Op::Log2:
+    case Op::Call: internal_check(false) << "leaf and call types are given, not inferred"; return {};
+    case Op::Neg:
+    case Op::Saturate:
+    case Op::Abs:
+    case Op::Sqrt:
+    case Op::Rsqrt:
+    case Op::Rcp:
+    case Op::Exp:
+    case Op::Exp2:
+    case Op::Log:
+    case Op::Log2:
       if (!a[0].is_float()) mismatch(op, a);
       return a[0];
-    case Op::Add: case Op::Sub: case Op::Mul: case Op::Div: case Op::Min: case Op::Max:
+    case Op::Add:
+    case Op::Sub:
+    case Op::Mul:
+    case Op::Div:
+    case Op::Min:
+    case Op::Max:
       if (!broadcast(a[0], a[1], out)) mismatch(op, a);
       return out;
     case Op::Pow:
       if (!a[0].is_float() || a[0] != a[1]) mismatch(op, a);
       return a[0];
-    case Op::Lt: case Op::Le: case Op::Gt: case Op::Ge: case Op::Eq: case Op::Ne:
+    case Op::Lt:
+    case Op::Le:
+    case Op::Gt:
+    case Op::Ge:
+    case Op::Eq:
+    case Op::Ne:
       if (a[0] != Type::f32() || a[1] != Type::f32()) mismatch(op, a);
       return Type::boolean();
     case Op::Select:
       if (a[0] != Type::boolean() || a[1] != a[2]) mismatch(op, a);
       return a[1];
     case Op::Clamp:
-      if (!a[0].is_float() || !a[1].is_float() || !a[2].is_float() || a[1] != a[2] ||
-          (a[1].width != 1 && a[1] != a[0]))
+      if (!a[0].is_float() || !a[1].is_float() || !a[2].is_float() || a[1] != a[2] || (a[1].width != 1 && a[1] != a[0]))
         mismatch(op, a);
       return a[0];
     case Op::Lerp:
-      if (!a[0].is_float() || a[0] != a[1] || !a[2].is_float() || (a[2].width != 1 && a[2] != a[0]))
-        mismatch(op, a);
+      if (!a[0].is_float() || a[0] != a[1] || !a[2].is_float() || (a[2].width != 1 && a[2] != a[0])) mismatch(op, a);
       return a[0];
     case Op::Dot:
       if (!a[0].is_float() || a[0] != a[1] || a[0].width < 2) mismatch(op, a);
@@ -90,8 +104,8 @@ Type infer_type(Op op, std::span<const Type> a, uint32_t aux) {
       if (!a[0].is_float() || n < 1 || n > 4) mismatch(op, a);
       for (int k = 0; k < n; ++k)
         if (swizzle_component(aux, k) >= a[0].width)
-          throw DslError(Diag::BadSwizzle,
-                         fmt::format("swizzle component {} of a {}", "xyzw"[swizzle_component(aux, k)], to_string(a[0])));
+          throw DslError(Diag::BadSwizzle, fmt::format("swizzle component {} of a {}",
+                                                       "xyzw"[swizzle_component(aux, k)], to_string(a[0])));
       return Type::f32(static_cast<uint8_t>(n));
     }
     case Op::Construct:

@@ -22,8 +22,8 @@ struct Node {
   Type type;
   uint8_t nargs = 0;
   std::array<NodeId, kMaxArgs> args{};
-  uint32_t aux = 0;   // Param: index; Swizzle: packed components; Call: callee; Const: 1 = named symbol
-  float value = 0;    // Const: the literal (Bool: 0 or 1)
+  uint32_t aux = 0;  // Param: index; Swizzle: packed components; Call: callee; Const: 1 = named symbol
+  float value = 0;   // Const: the literal (Bool: 0 or 1)
 
   std::span<const NodeId> operands() const { return {args.data(), nargs}; }
 };

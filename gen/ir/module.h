@@ -19,7 +19,7 @@ struct Parameter {
 enum class Origin { Term, CommonHelper, LocalHelper };
 
 struct Function {
-  std::string name;                // the emitted name: "D_GGX", "Pow5"
+  std::string name;  // the emitted name: "D_GGX", "Pow5"
   std::vector<Parameter> params;
   Type result_type;
   Graph graph;

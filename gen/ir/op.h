@@ -20,7 +20,7 @@ struct OpInfo {
   std::string_view name;   // "Mul"
   std::string_view token;  // "*", or the default intrinsic spelling "min"
   Prec prec;
-  int arity;               // -1: variadic
+  int arity;  // -1: variadic
   unsigned flags;
 };
 

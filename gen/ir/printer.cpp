@@ -1,8 +1,8 @@
 // gen/ir/printer.cpp — textual IR dump (fully explicit; no precedence, no inlining).
 #include "gen/ir/printer.h"
 
-#include <cctype>
 #include <fmt/format.h>
+#include <cctype>
 
 namespace brdf::ir {
 

@@ -4,16 +4,31 @@
 #include <bit>
 #include <optional>
 
-#include "gen/ir/mutator.h"
 #include "emit/cpp_prelude.h"
+#include "gen/ir/mutator.h"
 
 namespace brdf::passes {
 namespace {
 using namespace brdf::ir;
 
 class Folder : public Mutator {
+ public:
+  Folder() : Mutator(/*only_live=*/false) {}  // dead leftovers are DCE's job
+  bool folded() const { return folded_; }
+
  protected:
   NodeId visit(Graph& out, const Node& old, std::span<const NodeId> a) override {
+    NodeId r = fold(out, old, a);
+    if (r == kNoFold) return Mutator::visit(out, old, a);
+    folded_ = true;
+    return r;
+  }
+
+ private:
+  static constexpr NodeId kNoFold = ~NodeId{0};
+  bool folded_ = false;
+
+  NodeId fold(Graph& out, const Node& old, std::span<const NodeId> a) {
     auto lit = [&](int k) -> std::optional<float> {
       const Node& n = out.node(a[k]);
       if (n.op == Op::Const && n.aux == 0 && n.type == Type::f32()) return n.value;
@@ -68,10 +83,28 @@ class Folder : public Mutator {
         if (v.op == Op::Construct && swizzle_count(old.aux) == 1) return v.args[swizzle_component(old.aux, 0)];
         break;
       }
-      default:
+      case Op::Lt:
+      case Op::Le:
+      case Op::Gt:
+      case Op::Ge:
+      case Op::Eq:
+      case Op::Ne:
+        if (lit(0) && lit(1)) return out.constant(compare(old.op, *lit(0), *lit(1)) ? 1.0f : 0.0f, Type::boolean());
         break;
+      default: break;
     }
-    return Mutator::visit(out, old, a);
+    return kNoFold;
+  }
+
+  static bool compare(Op op, float x, float y) {
+    switch (op) {
+      case Op::Lt: return x < y;
+      case Op::Le: return x <= y;
+      case Op::Gt: return x > y;
+      case Op::Ge: return x >= y;
+      case Op::Eq: return x == y;
+      default: return x != y;
+    }
   }
 };
 
@@ -79,7 +112,12 @@ class Folder : public Mutator {
 
 Status ConstFoldPass::run(ir::Module& m) {
   bool changed = false;
-  for (uint32_t i = 0; i < m.size(); ++i) changed |= Folder().mutate(m.at(i));
+  for (uint32_t i = 0; i < m.size(); ++i) {
+    Folder folder;
+    size_t before = m.at(i).graph.size();
+    folder.mutate(m.at(i));
+    changed |= folder.folded() || m.at(i).graph.size() != before;
+  }
   return changed ? Status::Changed : Status::Unchanged;
 }
 

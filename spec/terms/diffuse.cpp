@@ -35,8 +35,9 @@ Float3 diffuse_gotanda(Float3 DiffuseColor, Float Roughness, Float NoV, Float No
   Float VoL = let("VoL", 2 * VoH * VoH - 1);  // double angle identity
   Float Cosri = let("Cosri", VoL - NoV * NoL);
   Float a2_13 = let("a2_13", a2 + 1.36053f);
-  Float Fr = let("Fr", (1 - (0.542026f * a2 + 0.303573f * a) / a2_13) * (1 - pow(1 - NoV, 5 - 4 * a2) / a2_13) *
-                           ((-0.733996f * a2 * a + 1.50912f * a2 - 1.16402f * a) * pow(1 - NoV, 1 + rcp(39 * a2 * a2 + 1)) + 1));
+  Float Fr = let(
+      "Fr", (1 - (0.542026f * a2 + 0.303573f * a) / a2_13) * (1 - pow(1 - NoV, 5 - 4 * a2) / a2_13) *
+                ((-0.733996f * a2 * a + 1.50912f * a2 - 1.16402f * a) * pow(1 - NoV, 1 + rcp(39 * a2 * a2 + 1)) + 1));
   Float Lm = let("Lm", (max(1 - 2 * a, 0) * (1 - Pow5(1 - NoL)) + min(2 * a, 1)) * (1 - 0.5f * a * (NoL - 1)) * NoL);
   Float Vd = let("Vd", (a2 / ((a2 + 0.09f) * (1.31072f + 0.995584f * NoV))) *
                            (1 - pow(1 - NoL, (1 - 0.3726732f * NoV * NoV) / (0.188566f + 0.38841f * NoV))));
@@ -54,12 +55,21 @@ const ParamInfo kVoH = cosine("VoH", Semantic::VoH);
 void add_diffuse_terms(std::vector<Term>& terms) {
   const std::vector<Profile> both{Profile::Ue4, Profile::Ue5};
   auto lobe = [&](const char* name, const char* citation, const char* reference) {
-    return TermInfo{.name = name, .family = Family::Diffuse, .profiles = both, .citation = citation,
+    return TermInfo{.name = name,
+                    .family = Family::Diffuse,
+                    .profiles = both,
+                    .citation = citation,
                     .params = {colour("DiffuseColor"), roughness("Roughness"), kNoV, kNoL, kVoH},
-                    .result = {}, .reference = reference};
+                    .result = {},
+                    .reference = reference};
   };
-  terms.push_back(define_term({.name = "Diffuse_Lambert", .family = Family::Diffuse, .profiles = both,
-                               .citation = "", .params = {colour("DiffuseColor")}, .result = {}, .reference = ""},
+  terms.push_back(define_term({.name = "Diffuse_Lambert",
+                               .family = Family::Diffuse,
+                               .profiles = both,
+                               .citation = "",
+                               .params = {colour("DiffuseColor")},
+                               .result = {},
+                               .reference = ""},
                               &diffuse_lambert));
   terms.push_back(define_term(lobe("Diffuse_Burley", "[Burley 2012, \"Physically-Based Shading at Disney\"]", ""),
                               &diffuse_burley));
@@ -67,9 +77,9 @@ void add_diffuse_terms(std::vector<Term>& terms) {
       lobe("Diffuse_OrenNayar", "[Gotanda 2012, \"Beyond a Simple Physically Based Blinn-Phong Model in Real-Time\"]",
            "Oren-Nayar qualitative model"),
       &diffuse_oren_nayar));
-  terms.push_back(define_term(
-      lobe("Diffuse_Gotanda", "[Gotanda 2014, \"Designing Reflectance Models for New Consoles\"]", ""),
-      &diffuse_gotanda));
+  terms.push_back(
+      define_term(lobe("Diffuse_Gotanda", "[Gotanda 2014, \"Designing Reflectance Models for New Consoles\"]", ""),
+                  &diffuse_gotanda));
 }
 
 }  // namespace brdf::spec

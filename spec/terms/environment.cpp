@@ -34,13 +34,20 @@ void add_environment_terms(std::vector<Term>& terms) {
   const char* lazarov = "[Lazarov 2013, \"Getting More Physical in Call of Duty: Black Ops II\"]";
   const char* reference = "split-sum pre-integrated GGX Smith Schlick";
   const ParamInfo NoV = cosine("NoV", Semantic::NoV);
-  terms.push_back(define_term({.name = "EnvBRDFApprox", .family = Family::Environment, .profiles = both,
+  terms.push_back(define_term({.name = "EnvBRDFApprox",
+                               .family = Family::Environment,
+                               .profiles = both,
                                .citation = lazarov,
                                .params = {colour("SpecularColor"), roughness("Roughness"), NoV},
-                               .result = {}, .reference = reference},
+                               .result = {},
+                               .reference = reference},
                               &env_brdf_approx));
-  terms.push_back(define_term({.name = "EnvBRDFApproxNonmetal", .family = Family::Environment, .profiles = both,
-                               .citation = lazarov, .params = {roughness("Roughness"), NoV}, .result = {},
+  terms.push_back(define_term({.name = "EnvBRDFApproxNonmetal",
+                               .family = Family::Environment,
+                               .profiles = both,
+                               .citation = lazarov,
+                               .params = {roughness("Roughness"), NoV},
+                               .result = {},
                                .reference = reference},
                               &env_brdf_approx_nonmetal));
 }

@@ -90,8 +90,13 @@ const ParamInfo kNoH = cosine("NoH", Semantic::NoH);
 void add_ndf_terms(std::vector<Term>& terms) {
   auto ndf = [](const char* name, Profile p, std::vector<ParamInfo> params, const char* citation,
                 const char* reference = "") {
-    return TermInfo{.name = name, .family = Family::Ndf, .profiles = {p}, .citation = citation,
-                    .params = std::move(params), .result = {}, .reference = reference};
+    return TermInfo{.name = name,
+                    .family = Family::Ndf,
+                    .profiles = {p},
+                    .citation = citation,
+                    .params = std::move(params),
+                    .result = {},
+                    .reference = reference};
   };
   const char* walter = "[Walter et al. 2007, \"Microfacet models for refraction through rough surfaces\"]";
   const char* blinn = "[Blinn 1977, \"Models of light reflection for computer synthesized pictures\"]";
@@ -112,11 +117,11 @@ void add_ndf_terms(std::vector<Term>& terms) {
               burley),
           &d_ggx_aniso_ue4));
     } else {
-      terms.push_back(define_term(ndf("D_GGXaniso", p,
-                                      {alpha("ax"), alpha("ay"), kNoH, projection("XoH", Semantic::XoH),
-                                       projection("YoH", Semantic::YoH)},
-                                      burley),
-                                  &d_ggx_aniso_ue5));
+      terms.push_back(define_term(
+          ndf("D_GGXaniso", p,
+              {alpha("ax"), alpha("ay"), kNoH, projection("XoH", Semantic::XoH), projection("YoH", Semantic::YoH)},
+              burley),
+          &d_ggx_aniso_ue5));
     }
     terms.push_back(define_term(ndf("D_InvBlinn", p, {r, kNoH}, ""), ue4 ? &d_inv_blinn_ue4 : &d_inv_blinn));
     terms.push_back(define_term(ndf("D_InvBeckmann", p, {r, kNoH}, ""), ue4 ? &d_inv_beckmann_ue4 : &d_inv_beckmann));

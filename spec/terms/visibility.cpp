@@ -66,8 +66,8 @@ Float vis_cloth(Float NoV, Float NoL) { return rcp(4 * (NoL + NoV - NoL * NoV));
 
 // Λ's fit from [Estevez and Kulla 2017], Unreal's grouping: a·rcp((1 + b·pow(x, c)) + d·x + e).
 Float vis_charlie_l_body(Float x, Float r) {
-  r = saturate(r);
-  r = 1 - (1 - r) * (1 - r);
+  Float InvR = let("InvR", 1 - saturate(r));  // Unreal: r = saturate(r); r = 1 - (1 - r) * (1 - r)
+  r = let("rr", 1 - InvR * InvR);
   Float a = let("a", lerp(25.3245f, 21.5473f, r));
   Float b = let("b", lerp(3.32435f, 3.82987f, r));
   Float c = let("c", lerp(0.16801f, 0.19823f, r));
@@ -79,8 +79,9 @@ Float Vis_Charlie_L(Float x, Float r) {
   return call_helper(ir::Origin::LocalHelper, "Vis_Charlie_L", {"x", "r"}, &vis_charlie_l_body, x, r);
 }
 Float charlie_lambda(Float cos_theta, Float Roughness) {
+  Float L_half = let("TwoL_half", 2 * Vis_Charlie_L(0.5f, Roughness));
   return select(cos_theta < 0.5f, exp(Vis_Charlie_L(cos_theta, Roughness)),
-                exp(2 * Vis_Charlie_L(0.5f, Roughness) - Vis_Charlie_L(1 - cos_theta, Roughness)));
+                exp(L_half - Vis_Charlie_L(1 - cos_theta, Roughness)));
 }
 Float vis_charlie(Float Roughness, Float NoV, Float NoL) {
   Float VisV = let("VisV", charlie_lambda(NoV, Roughness));
@@ -97,8 +98,13 @@ void add_visibility_terms(std::vector<Term>& terms) {
   const std::vector<Profile> both{Profile::Ue4, Profile::Ue5};
   auto vis = [](const char* name, std::vector<Profile> p, std::vector<ParamInfo> params, const char* citation,
                 const char* reference = "Vis_SmithJoint") {
-    return TermInfo{.name = name, .family = Family::Visibility, .profiles = std::move(p), .citation = citation,
-                    .params = std::move(params), .result = {}, .reference = reference};
+    return TermInfo{.name = name,
+                    .family = Family::Visibility,
+                    .profiles = std::move(p),
+                    .citation = citation,
+                    .params = std::move(params),
+                    .result = {},
+                    .reference = reference};
   };
   const char* schlick = "[Schlick 1994, \"An Inexpensive BRDF Model for Physically-Based Rendering\"]";
   const char* smith = "[Smith 1967, \"Geometrical shadowing of a random rough surface\"]";
@@ -112,14 +118,15 @@ void add_visibility_terms(std::vector<Term>& terms) {
       vis("Vis_Kelemen", both, {cosine("VoH", Semantic::VoH)},
           "[Kelemen 2001, \"A microfacet based coupled specular-matte BRDF model with importance sampling\"]"),
       &vis_kelemen));
-  terms.push_back(define_term(vis("Vis_Schlick", {ue4}, {roughness("Roughness"), kNoV, kNoL}, schlick), &vis_schlick_ue4));
+  terms.push_back(
+      define_term(vis("Vis_Schlick", {ue4}, {roughness("Roughness"), kNoV, kNoL}, schlick), &vis_schlick_ue4));
   terms.push_back(define_term(vis("Vis_Schlick", {ue5}, {alpha2("a2"), kNoV, kNoL}, schlick), &vis_schlick_ue5));
   terms.push_back(define_term(vis("Vis_Smith", {ue4}, {roughness("Roughness"), kNoV, kNoL}, smith), &vis_smith_ue4));
   terms.push_back(define_term(vis("Vis_Smith", {ue5}, {alpha2("a2"), kNoV, kNoL}, smith), &vis_smith));
   terms.push_back(define_term(vis("Vis_SmithJointApprox", {ue4}, {roughness("Roughness"), kNoV, kNoL}, heitz),
                               &vis_smith_joint_approx_ue4));
-  terms.push_back(define_term(vis("Vis_SmithJointApprox", {ue5}, {alpha2("a2"), kNoV, kNoL}, heitz),
-                              &vis_smith_joint_approx_ue5));
+  terms.push_back(
+      define_term(vis("Vis_SmithJointApprox", {ue5}, {alpha2("a2"), kNoV, kNoL}, heitz), &vis_smith_joint_approx_ue5));
   terms.push_back(define_term(vis("Vis_SmithJoint", {ue5}, {alpha2("a2"), kNoV, kNoL}, heitz, ""), &vis_smith_joint));
   terms.push_back(define_term(
       vis("Vis_SmithJointAniso", {ue5},
@@ -131,8 +138,9 @@ void add_visibility_terms(std::vector<Term>& terms) {
   terms.push_back(define_term(vis("Vis_Charlie", {ue5}, {roughness("Roughness"), kNoV, kNoL},
                                   "[Estevez and Kulla 2017, \"Production Friendly Microfacet Sheen BRDF\"]", "V_Sheen"),
                               &vis_charlie));
-  terms.push_back(define_term(vis("Vis_Ashikhmin", {ue5}, {kNoV, kNoL}, "[Ashikhmin et al. 2000, \"A microfacet-based BRDF generator\"]", ""),
-                              &vis_cloth));
+  terms.push_back(define_term(
+      vis("Vis_Ashikhmin", {ue5}, {kNoV, kNoL}, "[Ashikhmin et al. 2000, \"A microfacet-based BRDF generator\"]", ""),
+      &vis_cloth));
 }
 
 }  // namespace brdf::spec

@@ -35,7 +35,8 @@ void compile_all(spec::Profile profile, Variant v) {
     bool glsl = v.target == emit::Target::Glsl;
     std::string src = glsl ? verify::glsl_kernel(library, f) : verify::hlsl_kernel(library, f);
     std::vector<uint32_t> spirv;
-    REQUIRE_NOTHROW(spirv = verify::compile_to_spirv(src, glsl ? verify::ShaderLanguage::Glsl : verify::ShaderLanguage::Hlsl, name));
+    REQUIRE_NOTHROW(spirv = verify::compile_to_spirv(
+                        src, glsl ? verify::ShaderLanguage::Glsl : verify::ShaderLanguage::Hlsl, name));
     CHECK(verify::validate_spirv(spirv) == std::nullopt);
     CHECK(verify::validate_spirv(verify::optimize_spirv(spirv)) == std::nullopt);
   }
@@ -49,7 +50,8 @@ TEST_CASE("shader_compile_test: every GLSL term compiles and validates") {
 }
 
 TEST_CASE("shader_compile_test: every HLSL term compiles in the unreal frame after Common.ush") {
-  for (auto p : {spec::Profile::Ue4, spec::Profile::Ue5}) compile_all(p, {emit::Target::Hlsl, emit::Frame::Unreal, false});
+  for (auto p : {spec::Profile::Ue4, spec::Profile::Ue5})
+    compile_all(p, {emit::Target::Hlsl, emit::Frame::Unreal, false});
 }
 
 TEST_CASE("shader_compile_test: every HLSL term compiles standalone, plain and precise") {
@@ -60,7 +62,8 @@ TEST_CASE("shader_compile_test: every HLSL term compiles standalone, plain and p
 TEST_CASE("shader_compile_test: the unreal frame defines nothing Common.ush defines") {
   std::string ush = emit::emit_terms(spec::terms_in_profile(spec::Profile::Ue5),
                                      {emit::Target::Hlsl, spec::Profile::Ue5, emit::Frame::Unreal, false});
-  for (const char* name : {"float Pow5(", "float Square(", "float3 Square(", "ClampedPow(float", "PhongShadingPow(float", "PI ="})
+  for (const char* name :
+       {"float Pow5(", "float Square(", "float3 Square(", "ClampedPow(float", "PhongShadingPow(float", "PI ="})
     CHECK_MESSAGE(ush.find(name) == std::string::npos, name);
   // ...but the BRDF file's own helper is there.
   CHECK(ush.find("float Vis_Charlie_L(float x, float r)") != std::string::npos);

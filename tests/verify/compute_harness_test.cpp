@@ -109,8 +109,8 @@ TEST_CASE("verify: GLSL and HLSL multiply-add kernels are bit-exact with C++ flo
   context().clear_validation_messages();
   const size_t n = 100000;
   const std::vector<std::vector<float>> in = {random_floats(n, 1), random_floats(n, 2)};
-  for (auto [source, lang] : {std::pair{kExampleGlslKernel, ShaderLanguage::Glsl},
-                              std::pair{kExampleHlslKernel, ShaderLanguage::Hlsl}}) {
+  for (auto [source, lang] :
+       {std::pair{kExampleGlslKernel, ShaderLanguage::Glsl}, std::pair{kExampleHlslKernel, ShaderLanguage::Hlsl}}) {
     CAPTURE(to_string(lang));
     for (bool optimized : {false, true}) {
       CAPTURE(optimized);
@@ -144,7 +144,10 @@ TEST_CASE("verify: without precise each result is the two-rounding or the fused 
     const float separate = multiply_add(in[0][i], in[1][i]);
     const float fma = std::fma(in[0][i], in[1][i], 1.0f);
     if (got == std::bit_cast<uint32_t>(separate)) continue;
-    if (got == std::bit_cast<uint32_t>(fma)) ++fused; else ++other;
+    if (got == std::bit_cast<uint32_t>(fma))
+      ++fused;
+    else
+      ++other;
   }
   CHECK(other == 0);
   MESSAGE("unpinned multiply-add on " << context().device_info().name << ": " << fused << " of " << n
@@ -156,7 +159,8 @@ TEST_CASE("verify: chunked runs are correct at chunk boundaries and the workgrou
   context().clear_validation_messages();
   const size_t n = 4567;  // 5 chunks of 1000 (the last 567), not a multiple of any workgroup size
   const std::vector<std::vector<float>> in = {random_floats(n, 5)};
-  for (auto [source, lang] : {std::pair{kIndexGlsl, ShaderLanguage::Glsl}, std::pair{kIndexHlsl, ShaderLanguage::Hlsl}}) {
+  for (auto [source, lang] :
+       {std::pair{kIndexGlsl, ShaderLanguage::Glsl}, std::pair{kIndexHlsl, ShaderLanguage::Hlsl}}) {
     CAPTURE(to_string(lang));
     const uint32_t workgroup = 32;  // differs from the HLSL [numthreads(64, 1, 1)]
     ComputeKernel kernel(context(), compile_to_spirv(source, lang, "index"), 1, 2, KernelOptions{workgroup, 1000});
@@ -168,7 +172,8 @@ TEST_CASE("verify: chunked runs are correct at chunk boundaries and the workgrou
       for (size_t j = 0; j < n; ++j) {
         if (out[0][j] != in[0][j] + static_cast<float>(j)) ++bad_index;
         const size_t local = j % 1000;  // element index within its chunk
-        const float group = static_cast<float>(local / workgroup * 1000 + (lang == ShaderLanguage::Glsl ? workgroup : 0));
+        const float group =
+            static_cast<float>(local / workgroup * 1000 + (lang == ShaderLanguage::Glsl ? workgroup : 0));
         if (out[1][j] != group) ++bad_group;
       }
       CHECK(bad_index == 0);

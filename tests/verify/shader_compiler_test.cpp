@@ -86,12 +86,12 @@ TEST_CASE("verify: hlsl_functionality1 and legalization are options of the HLSL 
   CHECK(validate_spirv(without_ext) == std::nullopt);
   plain.hlsl_legalize = false;
   const std::vector<uint32_t> unlegalized = compile_to_spirv(kHlsl, ShaderLanguage::Hlsl, "k", plain);
-  CHECK(count_instructions_detailed(unlegalized).in_functions >
-        count_instructions_detailed(without_ext).in_functions);
+  CHECK(count_instructions_detailed(unlegalized).in_functions > count_instructions_detailed(without_ext).in_functions);
 }
 
 TEST_CASE("verify: a syntax error gives one line naming the file and language and line") {
-  const std::string glsl = "#version 450\nlayout(local_size_x = 1) in;\nvoid main() {\n  float x = 1.0\n  x = 2.0;\n}\n";
+  const std::string glsl =
+      "#version 450\nlayout(local_size_x = 1) in;\nvoid main() {\n  float x = 1.0\n  x = 2.0;\n}\n";
   const std::string message = compile_error(glsl, ShaderLanguage::Glsl, "bad.glsl");
   CHECK(message.rfind("bad.glsl: GLSL compile error at line 5: ", 0) == 0);
   CHECK(message.find('\n') == std::string::npos);
@@ -150,11 +150,23 @@ TEST_CASE("verify: optimization keeps modules valid and lowers the count of a re
 TEST_CASE("verify: instruction counting walks the word stream exactly") {
   // header + OpCapability Shader + OpMemoryModel Logical GLSL450 + a 3-instruction function body
   // (OpFunction, OpLabel, OpReturn, OpFunctionEnd); types are not needed for counting.
-  const std::vector<uint32_t> words = {0x07230203u, 0x00010300u, 0, 10, 0,
-                                       (2u << 16) | 17u, 1u,
-                                       (3u << 16) | 14u, 0u, 1u,
-                                       (5u << 16) | 54u, 1u, 2u, 0u, 3u,
-                                       (2u << 16) | 248u, 4u,
+  const std::vector<uint32_t> words = {0x07230203u,
+                                       0x00010300u,
+                                       0,
+                                       10,
+                                       0,
+                                       (2u << 16) | 17u,
+                                       1u,
+                                       (3u << 16) | 14u,
+                                       0u,
+                                       1u,
+                                       (5u << 16) | 54u,
+                                       1u,
+                                       2u,
+                                       0u,
+                                       3u,
+                                       (2u << 16) | 248u,
+                                       4u,
                                        (1u << 16) | 253u,
                                        (1u << 16) | 56u};
   const InstructionCount count = count_instructions_detailed(words);

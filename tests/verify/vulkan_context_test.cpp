@@ -58,7 +58,8 @@ TEST_CASE("verify: the default context is lavapipe with validation capture") {
   auto bad = vk_struct<VkFenceCreateInfo>(VK_STRUCTURE_TYPE_FENCE_CREATE_INFO);
   bad.flags = 0x100;
   VkFence fence = VK_NULL_HANDLE;
-  if (vkCreateFence(context.device(), &bad, nullptr, &fence) == VK_SUCCESS) vkDestroyFence(context.device(), fence, nullptr);
+  if (vkCreateFence(context.device(), &bad, nullptr, &fence) == VK_SUCCESS)
+    vkDestroyFence(context.device(), fence, nullptr);
   const std::vector<std::string> messages = context.validation_messages();
   REQUIRE(messages.size() >= 1);
   CHECK(messages[0].rfind("error: ", 0) == 0);
