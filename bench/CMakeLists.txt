@@ -1,1 +1,66 @@
-# bench/CMakeLists.txt — the benchmarks behind README's figures.
+# bench/CMakeLists.txt — the benchmarks behind README's figures: emit wall time, SPIR-V size, C++ speed (see bench/README.md).
+set(BENCH_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# The terms compared against hand-written ports (bench/reference/): ue4 profile.
+set(BENCH_TERMS
+  D_GGX D_Blinn D_Beckmann D_GGXaniso
+  Diffuse_Lambert Diffuse_Burley Diffuse_OrenNayar
+  Vis_Schlick Vis_SmithJointApprox Vis_Kelemen
+  F_Schlick F_SchlickSG F_Fresnel EnvBRDFApprox)
+
+# ---- 1. emit wall time: `ninja bench-emit` --------------------------------------------------------
+add_executable(bench_emit_wall emit_wall_bench.cpp)
+add_custom_target(bench-emit
+  COMMAND bench_emit_wall $<TARGET_FILE:brdfgen> 21
+  DEPENDS bench_emit_wall brdfgen
+  COMMENT "brdfgen emit wall time (21 runs per profile)"
+  USES_TERMINAL VERBATIM)
+
+# ---- 2. SPIR-V size: `ninja bench-spirv` ----------------------------------------------------------
+set(BENCH_GLSL_OUTPUTS)
+foreach(term IN LISTS BENCH_TERMS)
+  set(out ${BENCH_GENERATED}/glsl/${term}.glsl)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${BENCH_GENERATED}/glsl
+    COMMAND brdfgen emit --target glsl --terms ${term} -o ${out}
+    DEPENDS brdfgen
+    COMMENT "brdfgen emit --target glsl --terms ${term}"
+    VERBATIM)
+  list(APPEND BENCH_GLSL_OUTPUTS ${out})
+endforeach()
+add_custom_target(bench_spirv_inputs DEPENDS ${BENCH_GLSL_OUTPUTS})
+
+add_executable(bench_spirv_size spirv_size_bench.cpp)
+target_link_libraries(bench_spirv_size PRIVATE brdfgen_verify)
+target_compile_definitions(bench_spirv_size PRIVATE
+  BRDFGEN_BENCH_GLSL_DIR="${BENCH_GENERATED}/glsl"
+  BRDFGEN_BENCH_REFERENCE_GLSL="${CMAKE_CURRENT_SOURCE_DIR}/reference/brdf_reference.glsl")
+add_dependencies(bench_spirv_size bench_spirv_inputs)
+add_custom_target(bench-spirv
+  COMMAND bench_spirv_size
+  DEPENDS bench_spirv_size bench_spirv_inputs ${CMAKE_CURRENT_SOURCE_DIR}/reference/brdf_reference.glsl
+  COMMENT "SPIR-V instruction counts, emitted vs hand-written GLSL"
+  USES_TERMINAL VERBATIM)
+
+# ---- 3. C++ speed: `ninja bench-cpp` (needs Google Benchmark) -------------------------------------
+if(benchmark_FOUND)
+  add_custom_command(OUTPUT ${BENCH_GENERATED}/brdf_ue4.h
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${BENCH_GENERATED}
+    COMMAND brdfgen emit --target cpp -o ${BENCH_GENERATED}/brdf_ue4.h
+    DEPENDS brdfgen
+    COMMENT "brdfgen emit --target cpp -> bench/generated/brdf_ue4.h"
+    VERBATIM)
+  add_executable(bench_cpp_speed cpp_speed_bench.cpp ${BENCH_GENERATED}/brdf_ue4.h)
+  target_include_directories(bench_cpp_speed PRIVATE ${BENCH_GENERATED} ${CMAKE_CURRENT_SOURCE_DIR}/reference)
+  # Emitted and reference code share this one translation unit, so these flags hold for both. -O2 comes
+  # after the build type's flags and wins; -ffp-contract=off is also set project-wide.
+  target_compile_options(bench_cpp_speed PRIVATE -O2 -ffp-contract=off)
+  target_link_libraries(bench_cpp_speed PRIVATE benchmark::benchmark)
+  add_custom_target(bench-cpp
+    COMMAND bench_cpp_speed --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+    DEPENDS bench_cpp_speed
+    COMMENT "C++ ns/eval, emitted vs hand-written"
+    USES_TERMINAL VERBATIM)
+else()
+  message(STATUS "Google Benchmark not found: bench_cpp_speed / bench-cpp are not built")
+endif()

@@ -38,11 +38,11 @@ TEST_CASE("const_fold_pass_test: folds exact literal arithmetic, never division 
   ir::Module m = module_of(&foldable);
   CHECK(passes::ConstFoldPass().run(m) == passes::Status::Changed);
   std::string ir = ir::print_module(m);
-  CHECK(contains(ir, "const 6 : float"));                  // 2 * 3
-  CHECK(contains(ir, "= add %"));                          // 6 + x stays
-  CHECK_FALSE(contains(ir, "const 1 : float\n  %4 = mul"));  // x * 1 is gone
-  CHECK(contains(ir, "= div %"));                          // 1 / 3 stays: GPUs do not round it alike
-  CHECK(contains(ir, "; PI"));                             // PI * 2 stays symbolic
+  CHECK(contains(ir, "const 6 : float"));                             // 2 * 3
+  CHECK(contains(ir, "= add %"));                                     // 6 + x stays
+  CHECK_FALSE(contains(ir, "const 1 : float\n  %4 = mul"));           // x * 1 is gone
+  CHECK(contains(ir, "= div %"));                                     // 1 / 3 stays: GPUs do not round it alike
+  CHECK(contains(ir, "; PI"));                                        // PI * 2 stays symbolic
   CHECK(contains(ir, fmt::format("const {} : float", 0.1f * 0.1f)));  // rounded once, as every target does
   CHECK(passes::ConstFoldPass().run(m) == passes::Status::Unchanged);
 }
@@ -94,5 +94,6 @@ TEST_CASE("dependency_closure_test: a term's helpers come before it, unused help
   size_t k = std::find(terms.begin(), terms.end(), blinn[0]) - terms.begin();
   std::vector<std::string> names;
   for (uint32_t f : passes::dependency_closure(tm.module, {tm.term_functions[k]})) names.push_back(name_of(f));
-  CHECK(names == std::vector<std::string>{"ClampedPow(float,float)", "PhongShadingPow(float,float)", "D_Blinn(float,float)"});
+  CHECK(names ==
+        std::vector<std::string>{"ClampedPow(float,float)", "PhongShadingPow(float,float)", "D_Blinn(float,float)"});
 }

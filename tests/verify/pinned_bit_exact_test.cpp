@@ -32,8 +32,7 @@ bool exact_ops_only(const ir::Module& m, uint32_t fn) {
         case ir::Op::Normalize:
         case ir::Op::Lerp:  // GLSL's mix is x*(1-a) + y*a, the C++ lerp a + (b-a)*t
         case ir::Op::Dot:
-        case ir::Op::Length:
-          return false;
+        case ir::Op::Length: return false;
         default: break;
       }
   }
