@@ -64,3 +64,12 @@ if(benchmark_FOUND)
 else()
   message(STATUS "Google Benchmark not found: bench_cpp_speed / bench-cpp are not built")
 endif()
+
+# ---- 4. full conformance run: `ninja bench-conformance` --------------------------------------------
+add_executable(bench_conformance conformance_bench.cpp)
+target_link_libraries(bench_conformance PRIVATE brdfgen_verify)
+add_custom_target(bench-conformance
+  COMMAND ${CMAKE_COMMAND} -E env MESA_SHADER_CACHE_DISABLE=true $<TARGET_FILE:bench_conformance>
+  DEPENDS bench_conformance
+  COMMENT "full conformance run, both profiles, 2^20 random inputs per term"
+  USES_TERMINAL VERBATIM)

@@ -61,6 +61,9 @@ struct TermInfo {
   ir::Type result;
   std::string reference;  // the model it approximates (TERMS.md's last table), or empty
   std::vector<Precision> precisions{Precision::Fp32};
+  // The most ULPs the as-shipped GPU result (no `precise`, default optimizations) may differ from the
+  // C++ result on inputs where the Vulkan rules define the result; CI enforces it (brdfgen verify).
+  uint32_t ulp_budget = 16;
 
   bool in_profile(Profile p) const;
   std::string key() const;        // "D_GGX(float,float)"

@@ -16,8 +16,7 @@ inline int64_t ordered_float(float x) {
 // ULPs between |a| and |b|: 0 for equal values (±0 are equal), for two NaNs, and for equal infinities;
 // the maximum for a NaN against a number.
 inline uint64_t ulp_distance(float a, float b) {
-  if (std::isnan(a) || std::isnan(b))
-    return std::isnan(a) && std::isnan(b) ? 0 : std::numeric_limits<uint64_t>::max();
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b) ? 0 : std::numeric_limits<uint64_t>::max();
   int64_t d = ordered_float(a) - ordered_float(b);
   return static_cast<uint64_t>(d < 0 ? -d : d);
 }

@@ -6,6 +6,7 @@
 #include "gen/cli/emit_command.h"
 #include "gen/cli/exit_status.h"
 #include "gen/cli/list_command.h"
+#include "gen/cli/verify_command.h"
 #include "gen/version.h"
 
 int main(int argc, char** argv) {
@@ -20,6 +21,8 @@ int main(int argc, char** argv) {
   ListArgs list_args;
   CLI::App* emit_cmd = add_emit_command(app, emit_args);
   CLI::App* list_cmd = add_list_command(app, list_args);
+  VerifyArgs verify_args;
+  CLI::App* verify_cmd = add_verify_command(app, verify_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -35,6 +38,7 @@ int main(int argc, char** argv) {
   try {
     if (*emit_cmd) return run_emit(emit_args);
     if (*list_cmd) return run_list(list_args);
+    if (*verify_cmd) return run_verify(verify_args);
   } catch (const CliError& e) {
     fmt::print(stderr, "brdfgen: error: {}\n", e.message);
     return e.status;

@@ -26,25 +26,26 @@ class DslError : public std::runtime_error {
 };
 
 // internal_check(cond) << "why": throws std::logic_error with the streamed text when |cond| is false.
+// Nothing is built when |cond| holds (glog's voidify shape), so checks are free on hot paths.
 class InternalCheck {
  public:
-  InternalCheck(bool ok, const char* file, int line) : ok_(ok) {
-    if (!ok_) msg_ << file << ":" << line << ": internal error: ";
-  }
+  InternalCheck(const char* file, int line) { msg_ << file << ":" << line << ": internal error: "; }
   template <class T>
   InternalCheck& operator<<(const T& v) {
-    if (!ok_) msg_ << v;
+    msg_ << v;
     return *this;
   }
-  ~InternalCheck() noexcept(false) {
-    if (!ok_) throw std::logic_error(msg_.str());
-  }
+  [[noreturn]] void raise() const { throw std::logic_error(msg_.str()); }
 
  private:
-  bool ok_;
   std::ostringstream msg_;
+};
+struct InternalCheckVoidify {
+  // & binds looser than <<, so the whole streamed message is built first.
+  [[noreturn]] void operator&(const InternalCheck& c) const { c.raise(); }
 };
 
 }  // namespace brdf
 
-#define internal_check(cond) ::brdf::InternalCheck((cond), __FILE__, __LINE__)
+#define internal_check(cond) \
+  (cond) ? (void)0 : ::brdf::InternalCheckVoidify() & ::brdf::InternalCheck(__FILE__, __LINE__)

@@ -64,7 +64,7 @@ class Evaluator {
   }
 
   V eval_node(const Graph& g, const Node& n, const std::vector<V>& vals, std::span<const V> args) {
-    const int w = n.type.width;
+    const int w = std::min<int>(n.type.width, 4);  // (the bound tells GCC's -Wstringop-overflow too)
     auto arg = [&](int k) -> const V& { return vals[n.args[k]]; };
     // Component i of operand k, broadcasting a scalar operand.
     auto comp = [&](int k, int i) -> const T& {
@@ -121,8 +121,15 @@ class Evaluator {
       case Op::Dot: r.c[0] = dot(arg(0), arg(1), g.node(n.args[0]).type.width); return r;
       case Op::Length: r.c[0] = o.sqrt(dot(arg(0), arg(0), g.node(n.args[0]).type.width)); return r;
       case Op::Normalize: {
-        T s = o.rsqrt(dot(arg(0), arg(0), w));
-        for (int i = 0; i < w; ++i) r.c[i] = o.mul(arg(0).c[i], s);
+        // Ops may say how a component is formed from the squared length (the Vulkan bound inherits from
+        // x / length(x)); by default it is x * rsqrt(dot), as the C++ target computes it.
+        T d = dot(arg(0), arg(0), w);
+        if constexpr (requires { o.normalize_component(d, d); }) {
+          for (int i = 0; i < w; ++i) r.c[i] = o.normalize_component(arg(0).c[i], d);
+        } else {
+          T s = o.rsqrt(d);
+          for (int i = 0; i < w; ++i) r.c[i] = o.mul(arg(0).c[i], s);
+        }
         return r;
       }
       case Op::Swizzle:

@@ -1,0 +1,46 @@
+// bench/conformance_bench.cpp — the full conformance run: every term of both profiles; GLSL and HLSL, each
+// pinned and as shipped, each as emitted and optimized; the compiled C++; N random inputs (default 2^20)
+// plus the extreme set per term. Prints the wall time, where it went, checked samples per second, and
+// the peak resident memory. Targets: <= 15 s wall, >= 50 M checked samples/s per term, <= 2 GiB.
+//   bench_conformance [samples]
+#include <fmt/format.h>
+#include <sys/resource.h>
+#include <cstdio>
+#include <cstdlib>
+
+#include "spec/registry.h"
+#include "verify/conformance_run.h"
+#include "verify/report.h"
+
+int main(int argc, char** argv) {
+  using namespace brdf;
+  size_t samples = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : size_t{1} << 20;
+  double total = 0, checked = 0;
+  verify::RunTimes sum;
+  bool pass = true;
+  for (auto profile : {spec::Profile::Ue4, spec::Profile::Ue5}) {
+    verify::VerifyOptions o;
+    o.profile = profile;
+    o.terms = spec::terms_in_profile(profile);
+    o.samples = samples;
+    o.shrink = false;
+    verify::RunResult r = verify::run_conformance(o);
+    pass = pass && r.pass;
+    fmt::print("{}: {} terms, {}", spec::to_string(profile), r.terms.size(), verify::format_times(r));
+    total += r.times.total;
+    for (const auto& t : r.terms) checked += static_cast<double>(t.samples);
+    sum.inputs += r.times.inputs, sum.compile += r.times.compile, sum.first_dispatch += r.times.first_dispatch;
+    sum.dispatch += r.times.dispatch, sum.cpp += r.times.cpp, sum.reference += r.times.reference;
+    sum.compare += r.times.compare;
+  }
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  fmt::print(
+      "both profiles: {:.2f} s wall (target 15 s): inputs {:.2f}, compile {:.2f}, first dispatch {:.2f}, dispatch "
+      "{:.2f}, C++ {:.2f}, reference {:.2f}, compare {:.2f}\n",
+      total, sum.inputs, sum.compile, sum.first_dispatch, sum.dispatch, sum.cpp, sum.reference, sum.compare);
+  fmt::print("checked samples: {:.0f} ({:.2f} M/s end to end, target 50 M/s); peak RSS {:.0f} MiB (target 2048)\n",
+             checked, checked / total / 1e6, static_cast<double>(ru.ru_maxrss) / 1024.0);
+  fmt::print("all terms {}\n", pass ? "pass" : "FAIL");
+  return pass ? 0 : 1;
+}

@@ -1,0 +1,75 @@
+// verify/conformance_run.h — the conformance run behind `brdfgen verify`: for every term, generate inputs,
+// run every GPU variant and the compiled C++, compute the exact value and the Vulkan acceptance interval,
+// compare, and collect statistics, failures (with shrunk reproducers) and where the time went.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "spec/term.h"
+#include "verify/gpu_backend.h"
+#include "verify/ulp_stats.h"
+#include "verify/vulkan_context.h"
+
+namespace brdf::verify {
+
+struct VerifyOptions {
+  spec::Profile profile = spec::Profile::Ue4;
+  std::vector<const spec::Term*> terms;  // in order; empty: none
+  size_t samples = size_t{1} << 16;      // random inputs per term (the extreme set comes on top)
+  uint64_t seed = 1;
+  DeviceSelector device;
+  bool validation = false;                    // Khronos validation layer; its messages fail the run
+  uint32_t shard_index = 0, shard_count = 1;  // this run checks the terms with (position % count) == index
+  size_t max_failures = 3;                    // reproducers kept per backend
+  bool shrink = true;
+  SourceMutator mutate_source;                       // fault injection (tests)
+  std::function<void(const std::string&)> progress;  // one short line per step, or null
+};
+
+// One backend of one term: a GPU variant ("glsl/pinned/emitted") or "cpp".
+struct BackendResult {
+  std::string backend;
+  std::string check;   // "interval" (pinned), "budget" (as shipped), "ieee" (C++)
+  size_t samples = 0;  // compared
+  size_t defined = 0;  // of which the Vulkan rules define the result (the interval is bounded)
+  size_t failures = 0;
+  UlpSummary to_cpp;          // over defined samples
+  UlpSummary to_exact;        // over defined samples
+  uint64_t bound_ulp = 0;     // the largest derived bound: how far from the C++ the Vulkan rules allow, in ULPs
+  uint32_t budget = 0;        // as shipped: the term's ULP budget on top of the derived bound
+  uint64_t beyond_bound = 0;  // as shipped: the most ULPs a result went past the derived bound
+  std::vector<std::string> reproducers;
+  std::string worst_to_exact;  // the defined sample farthest from the exact value, as a reproducer line
+  bool pass = true;
+};
+
+struct TermResult {
+  std::string key;     // "D_GGX(float,float)"
+  size_t samples = 0;  // random + extreme
+  size_t extremes = 0;
+  std::vector<BackendResult> backends;
+  uint64_t rewrite_glsl = 0;  // max ULPs between as shipped and pinned GLSL (emitted SPIR-V), same device
+  uint64_t rewrite_hlsl = 0;
+  bool pass = true;
+};
+
+struct RunTimes {
+  double inputs = 0, compile = 0, first_dispatch = 0, dispatch = 0, cpp = 0, reference = 0, compare = 0, total = 0;
+};
+
+struct RunResult {
+  std::string device;
+  spec::Profile profile = spec::Profile::Ue4;
+  uint64_t seed = 0;
+  size_t samples = 0;
+  std::vector<TermResult> terms;
+  std::vector<std::string> validation_messages;
+  RunTimes times;
+  bool pass = true;
+};
+
+// Throws VulkanUnavailable (no device), CompileError (a term does not compile) or CppBackendError.
+RunResult run_conformance(const VerifyOptions& options);
+
+}  // namespace brdf::verify

@@ -1,0 +1,40 @@
+// verify/gpu_backend.h — one term on the GPU in every variant the verifier compares: GLSL and HLSL, each
+// pinned (--precise) and as shipped, each as emitted and after the SPIR-V performance passes.
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "spec/term.h"
+#include "verify/compute_harness.h"
+#include "verify/shader_compiler.h"
+
+namespace brdf::verify {
+
+enum class Form { Pinned, Shipped };
+enum class SpirvVariant { Emitted, Optimized };
+
+struct GpuVariant {
+  ShaderLanguage language;
+  Form form;
+  SpirvVariant spirv;
+  std::string name() const;  // "glsl/pinned/emitted"
+};
+// The eight variants, in report order.
+const std::vector<GpuVariant>& gpu_variants();
+
+// Rewrites an emitted library before it is wrapped (fault injection in tests); identity by default.
+using SourceMutator = std::function<std::string(const spec::TermInfo&, ShaderLanguage, Form, std::string)>;
+
+struct GpuKernels {
+  std::vector<std::unique_ptr<ComputeKernel>> kernels;  // parallel to gpu_variants()
+  double compile_seconds = 0;                           // emit + glslang + validation + spirv-opt + pipelines
+};
+
+// Emits |term| (and its helpers) for each variant, compiles and validates it, and builds its kernels.
+// Throws CompileError naming the term, the backend and the line.
+GpuKernels build_gpu_kernels(VulkanContext& ctx, const spec::Term& term, spec::Profile profile,
+                             const SourceMutator& mutate, uint32_t workgroup_size);
+
+}  // namespace brdf::verify

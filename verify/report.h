@@ -1,0 +1,16 @@
+// verify/report.h — a conformance run as a human table, as JSON (for machines; deterministic for a seed:
+// no timings) and as JUnit XML (one testcase per term × backend, for CI servers).
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "verify/conformance_run.h"
+
+namespace brdf::verify {
+
+std::string format_table(const RunResult& r);
+std::string format_times(const RunResult& r);  // where the time went
+nlohmann::json to_json(const RunResult& r);
+std::string to_junit(const RunResult& r);
+
+}  // namespace brdf::verify
