@@ -28,7 +28,13 @@ int main(int argc, char** argv) {
     pass = pass && r.pass;
     fmt::print("{}: {} terms, {}", spec::to_string(profile), r.terms.size(), verify::format_times(r));
     total += r.times.total;
-    for (const auto& t : r.terms) checked += static_cast<double>(t.samples);
+    for (const auto& t : r.terms) {
+      checked += static_cast<double>(t.samples);
+      for (const auto& b : t.backends)
+        if (!b.pass)
+          fmt::print("FAIL {} {}: {} of {} samples\n  {}\n", t.key, b.backend, b.failures, b.samples,
+                     b.reproducers.empty() ? std::string("(no reproducer)") : b.reproducers[0].substr(0, 1500));
+    }
     sum.inputs += r.times.inputs, sum.compile += r.times.compile, sum.first_dispatch += r.times.first_dispatch;
     sum.dispatch += r.times.dispatch, sum.cpp += r.times.cpp, sum.reference += r.times.reference;
     sum.compare += r.times.compare;

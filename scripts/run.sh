@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # scripts/run.sh — README command 1: set up, build, and run the main job on the built-in default: emit
-# every term of the default profile (ue4) in all three languages into out/ and say what was written.
+# every term of the default profile (ue4) in all three languages into out/, say what was written, and
+# verify them on lavapipe (exit status 1 if a check fails).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset default >/dev/null
 cmake --build --preset default -j "$(nproc)" --target brdfgen
 build/gen/cli/brdfgen emit --target hlsl,glsl,cpp -o out/
+build/gen/cli/brdfgen verify

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <bit>
 #include <chrono>
+#include <span>
 #include <thread>
 
 #include "emit/emit.h"
@@ -12,6 +13,7 @@
 #include "verify/cpp_backend.h"
 #include "verify/exact_reference.h"
 #include "verify/input_generator.h"
+#include "verify/kernel_source.h"
 #include "verify/reproducer.h"
 #include "verify/ulp.h"
 #include "verify/vulkan_interval.h"
@@ -104,8 +106,8 @@ uint64_t derived_bound(const FloatInterval& iv, float cpp) {
 
 // Pinned: inside the interval. As shipped: no farther from the C++ than the derived bound plus the term's
 // budget (legal rewriting is not covered by the interval). C++: bit for bit with its own IEEE semantics.
-bool sample_fails(const BackendResult& b, const std::vector<float>& got, const std::vector<float>& cpp,
-                  const std::vector<FloatInterval>& allowed) {
+bool sample_fails(const BackendResult& b, std::span<const float> got, std::span<const float> cpp,
+                  std::span<const FloatInterval> allowed) {
   for (size_t c = 0; c < got.size(); ++c) {
     if (allowed[c].any) continue;
     if (b.check == "interval" && !allowed[c].contains(got[c])) return true;
@@ -113,6 +115,16 @@ bool sample_fails(const BackendResult& b, const std::vector<float>& got, const s
     if (b.check == "ieee" && std::bit_cast<uint32_t>(got[c]) != std::bit_cast<uint32_t>(cpp[c])) return true;
   }
   return false;
+}
+
+// The workgroup size for the whole run, measured once on the first term's pinned GLSL kernel.
+uint32_t choose_workgroup_size(VulkanContext& ctx, const spec::Term& term, spec::Profile profile) {
+  spec::TracedModule tm = spec::trace_terms({&term});
+  const ir::Function& f = tm.module.at(tm.term_functions[0]);
+  std::string library = emit::emit_terms({&term}, {emit::Target::Glsl, profile, emit::Frame::Standalone, true});
+  std::vector<uint32_t> spirv = compile_to_spirv(glsl_kernel(library, f), ShaderLanguage::Glsl, f.name);
+  KernelShape shape = kernel_shape(f);
+  return ComputeKernel::choose_workgroup_size(ctx, spirv, shape.inputs, shape.outputs);
 }
 
 }  // namespace
@@ -158,12 +170,18 @@ RunResult run_conformance(const VerifyOptions& o) {
     run.times.inputs += since(t);
 
     t = Clock::now();
-    GpuKernels kernels = build_gpu_kernels(ctx, term, o.profile, o.mutate_source, 64);
+    if (run.workgroup_size == 0) run.workgroup_size = choose_workgroup_size(ctx, term, o.profile);
+    GpuKernels kernels = build_gpu_kernels(ctx, term, o.profile, o.mutate_source, run.workgroup_size);
     run.times.compile += since(t);
+    // One element first: the driver compiles the pipeline at its first dispatch (lavapipe: LLVM), so this
+    // separates that cost from the steady-state dispatches that follow.
+    Streams first(in.size());
+    for (size_t s = 0; s < in.size(); ++s) first[s].assign(1, in[s][0]);
     for (auto& kernel : kernels.kernels) {
-      tc.gpu.push_back(kernel->run(in, n));
+      kernel->run(first, 1);
       run.times.first_dispatch += kernel->last_timing().first_dispatch_ms / 1000;
-      run.times.dispatch += (kernel->last_timing().dispatch_ms - kernel->last_timing().first_dispatch_ms) / 1000;
+      tc.gpu.push_back(kernel->run(in, n));
+      run.times.dispatch += kernel->last_timing().dispatch_ms / 1000;
     }
 
     t = Clock::now();
@@ -206,10 +224,11 @@ RunResult run_conformance(const VerifyOptions& o) {
             }
           }
         }
-        std::vector<FloatInterval> allowed(width);
-        std::vector<float> g(width), c(width);
+        std::array<FloatInterval, 4> allowed;
+        std::array<float, 4> g, c;
         for (int q = 0; q < width; ++q) allowed[q] = tc.allowed[q][i], g[q] = got[q][i], c[q] = tc.cpp[q][i];
-        if (sample_fails(b, g, c, allowed)) {
+        const size_t w = static_cast<size_t>(width);
+        if (sample_fails(b, std::span(g.data(), w), std::span(c.data(), w), std::span(allowed.data(), w))) {
           ++b.failures;
           if (failing.size() < o.max_failures) failing.push_back(i);
         }

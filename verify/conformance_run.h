@@ -60,6 +60,7 @@ struct RunTimes {
 
 struct RunResult {
   std::string device;
+  uint32_t workgroup_size = 0;  // measured at the start of the run (ComputeKernel::choose_workgroup_size)
   spec::Profile profile = spec::Profile::Ue4;
   uint64_t seed = 0;
   size_t samples = 0;

@@ -28,8 +28,9 @@ nlohmann::json summary_json(const UlpSummary& s) {
 }  // namespace
 
 std::string format_table(const RunResult& r) {
-  std::string s = fmt::format("brdfgen verify: profile {}, device {}, seed {}, {} random samples per term\n",
-                              spec::to_string(r.profile), r.device, r.seed, r.samples);
+  std::string s =
+      fmt::format("brdfgen verify: profile {}, device {}, seed {}, {} random samples per term, workgroup size {}\n",
+                  spec::to_string(r.profile), r.device, r.seed, r.samples, r.workgroup_size);
   s += fmt::format("{:<44} {:<24} {:>6} {:>9} {:>9} {:>9} {:>9} {:>8} {:>9}\n", "term", "backend", "result", "fails",
                    "max→C++", "p99.9", "max→exact", "bits", "bound");
   for (const TermResult& t : r.terms) {

@@ -1,8 +1,10 @@
 // verify/ulp_stats.h — a distribution of ULP distances: max, 99.9th percentile, mean, and bits of error.
+// Kept as a histogram (exact below 4096 ULPs, 1/64-octave buckets above), so millions of samples cost
+// a few kilobytes; a percentile above 4096 is the upper edge of its bucket (at most 1.6 % high).
 #pragma once
+#include <array>
 #include <cstddef>
 #include <cstdint>
-#include <vector>
 
 namespace brdf::verify {
 
@@ -16,11 +18,19 @@ struct UlpSummary {
 
 class UlpStats {
  public:
-  void add(uint64_t ulps) { values_.push_back(ulps); }
+  void add(uint64_t ulps);
   UlpSummary summary() const;
 
  private:
-  std::vector<uint64_t> values_;
+  static constexpr uint64_t kExact = 4096;
+  static constexpr int kSub = 64;  // buckets per octave above kExact
+  static size_t bucket(uint64_t u);
+  static uint64_t bucket_top(size_t b);
+
+  std::array<uint64_t, kExact + 64 * kSub> counts_{};
+  size_t count_ = 0;
+  uint64_t max_ = 0;
+  double sum_ = 0;
 };
 
 }  // namespace brdf::verify

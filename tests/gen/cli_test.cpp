@@ -120,3 +120,34 @@ TEST_CASE("cli_test: --help on every subcommand, --version, list") {
   auto none = brdfgen({});
   CHECK(none.status == 2);
 }
+
+TEST_CASE("cli_test: verify writes JSON and JUnit, and exits 0 when every check passes") {
+  TempDir dir;
+  std::string json = (dir.path / "r.json").string(), junit = (dir.path / "r.xml").string();
+  auto r = brdfgen({"verify", "--terms", "D_GGX", "--samples", "256", "--json", json, "--junit", junit});
+  CHECK(r.status == 0);
+  CHECK(r.output.find("1 terms: 1 passed, 0 failed") != std::string::npos);
+  std::string j = test::read_file(json);
+  CHECK(j.find("\"term\": \"D_GGX(float,float)\"") != std::string::npos);
+  std::string x = test::read_file(junit);
+  CHECK(x.find("tests=\"9\" failures=\"0\"") != std::string::npos);
+  CHECK(x.find("<testcase classname=\"D_GGX(float,float)\" name=\"glsl/pinned/emitted\"/>") != std::string::npos);
+}
+
+TEST_CASE("cli_test: verify's environment and usage errors are one line with their statuses") {
+  auto shard = brdfgen({"verify", "--shard", "3/2"});
+  CHECK(shard.status == 2);
+  CHECK(shard.output == "brdfgen: error: bad --shard '3/2' (expected I/N with 0 <= I < N)\n");
+  auto device = brdfgen({"verify", "--terms", "D_GGX", "--samples", "16", "--device", "No Such GPU"});
+  CHECK(device.status == 3);
+  CHECK(lines(device.output) == 1);
+  CHECK(device.output.find("No Such GPU") != std::string::npos);
+  auto none = verify::run_process({"env", "VK_ICD_FILENAMES=/nonexistent.json", "VK_DRIVER_FILES=/nonexistent.json",
+                                   BRDFGEN_CLI_PATH, "verify", "--terms", "D_GGX", "--samples", "16"});
+  CHECK(none.status == 3);
+  CHECK(lines(none.output) == 1);
+  CHECK(none.output.find("no Vulkan driver found") != std::string::npos);
+  auto list = brdfgen({"verify", "--list-devices"});
+  CHECK(list.status == 0);
+  CHECK(list.output.find("llvmpipe") != std::string::npos);
+}
