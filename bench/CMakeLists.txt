@@ -73,3 +73,21 @@ add_custom_target(bench-conformance
   DEPENDS bench_conformance
   COMMENT "full conformance run, both profiles, 2^20 random inputs per term"
   USES_TERMINAL VERBATIM)
+
+# ---- 5. the CPU side per term: `ninja bench-reference` ---------------------------------------------
+add_executable(bench_reference reference_bench.cpp)
+target_link_libraries(bench_reference PRIVATE brdfgen_verify)
+add_custom_target(bench-reference
+  COMMAND bench_reference
+  DEPENDS bench_reference
+  COMMENT "exact reference, Vulkan intervals and float evaluation: M samples/s per term, one thread"
+  USES_TERMINAL VERBATIM)
+
+# ---- 6. the device's exp2 against the Vulkan bound: `ninja bench-exp2-probe` ---------------------------
+add_executable(bench_exp2_probe exp2_probe.cpp)
+target_link_libraries(bench_exp2_probe PRIVATE brdfgen_verify)
+add_custom_target(bench-exp2-probe
+  COMMAND bench_exp2_probe
+  DEPENDS bench_exp2_probe
+  COMMENT "exp2 on the device vs 3 + 2|x| ULP, every float with 2^-8 <= |x| < 8"
+  USES_TERMINAL VERBATIM)

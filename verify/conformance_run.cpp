@@ -2,6 +2,7 @@
 #include "verify/conformance_run.h"
 
 #include <fmt/format.h>
+#include <atomic>
 #include <bit>
 #include <chrono>
 #include <span>
@@ -10,6 +11,7 @@
 #include "emit/emit.h"
 #include "gen/ir/float_evaluator.h"
 #include "spec/registry.h"
+#include "verify/backend_scan.h"
 #include "verify/cpp_backend.h"
 #include "verify/exact_reference.h"
 #include "verify/input_generator.h"
@@ -25,8 +27,6 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 using Streams = std::vector<std::vector<float>>;
-using IntervalEvaluator = ir::Evaluator<VulkanIntervalOps>;
-using IntervalValue = IntervalEvaluator::V;
 
 // Per-term input seed: independent of the term's position, so shards see the same inputs as a full run.
 uint64_t term_seed(uint64_t seed, const std::string& key) {
@@ -35,45 +35,71 @@ uint64_t term_seed(uint64_t seed, const std::string& key) {
   return h;
 }
 
-// The acceptance interval of every result component of every sample, over [begin, end).
-void intervals_range(const ir::Module& m, uint32_t fn, const Streams& in, size_t begin, size_t end,
-                     std::vector<std::vector<FloatInterval>>& out) {
-  IntervalEvaluator ev(m);
-  const ir::Function& f = m.at(fn);
-  std::vector<IntervalValue> args(f.params.size());
-  for (size_t i = begin; i < end; ++i) {
-    size_t s = 0;
-    for (size_t p = 0; p < f.params.size(); ++p)
-      for (int c = 0; c < f.params[p].type.width; ++c) args[p].c[c] = input_interval(in[s++][i], ev.ops());
-    IntervalValue r = ev.run(fn, args);
-    for (int c = 0; c < f.result_type.width; ++c) out[c][i] = r.c[c];
-  }
+// |work(begin, end)| over [0, n) split between two threads (this machine class has two cores).
+template <class F>
+void on_two_threads(size_t n, F work) {
+  const size_t half = n / 2;
+  std::thread t([&] { work(size_t{0}, half); });
+  work(half, n);
+  t.join();
 }
 
+// The acceptance interval of every result component of every sample.
 std::vector<std::vector<FloatInterval>> intervals(const ir::Module& m, uint32_t fn, const Streams& in, size_t n) {
   std::vector<std::vector<FloatInterval>> out(m.at(fn).result_type.width, std::vector<FloatInterval>(n));
-  size_t half = n / 2;
-  std::thread t([&] { intervals_range(m, fn, in, 0, half, out); });
-  intervals_range(m, fn, in, half, n, out);
-  t.join();
+  on_two_threads(n, [&](size_t b, size_t e) { evaluate_intervals(m, fn, VulkanIntervalOps{}, in, b, e, out); });
   return out;
 }
 
-Streams exact_values(const ir::Module& m, uint32_t fn, const Streams& in, size_t n) {
-  size_t half = n / 2;
-  auto slice = [&](size_t b, size_t e) {
-    Streams part(in.size());
-    for (size_t k = 0; k < in.size(); ++k)
-      part[k].assign(in[k].begin() + static_cast<long>(b), in[k].begin() + static_cast<long>(e));
-    return part;
-  };
-  Streams lo, hi;
-  std::thread t([&] { lo = ExactReference(m).evaluate_streams(fn, slice(0, half), half); });
-  hi = ExactReference(m).evaluate_streams(fn, slice(half, n), n - half);
-  t.join();
-  for (size_t c = 0; c < lo.size(); ++c) lo[c].insert(lo[c].end(), hi[c].begin(), hi[c].end());
-  return lo;
-}
+// The exact values and acceptance intervals of one term's samples, in chunks shared by a background
+// thread, started as soon as the inputs exist (so it overlaps the single-threaded shader compilation
+// and the driver's pipeline compile), and the caller, once it joins with finish().
+class ReferenceJob {
+ public:
+  ReferenceJob(const ir::Module& m, uint32_t fn, const Streams& in, size_t n)
+      : m_(m),
+        fn_(fn),
+        in_(in),
+        n_(n),
+        exact_(m.at(fn).result_type.width, std::vector<float>(n)),
+        allowed_(m.at(fn).result_type.width, std::vector<FloatInterval>(n)),
+        background_([this] { busy_[0] = participate(); }) {}
+  ~ReferenceJob() {  // unfinished (a compile error was thrown): stop at the next chunk
+    if (!background_.joinable()) return;
+    next_ = n_;
+    background_.join();
+  }
+  // Works on the remaining chunks, waits for the background thread; returns the thread-seconds spent.
+  double finish() {
+    busy_[1] = participate();
+    background_.join();
+    return busy_[0] + busy_[1];
+  }
+  Streams& exact() { return exact_; }
+  std::vector<std::vector<FloatInterval>>& allowed() { return allowed_; }
+
+ private:
+  static constexpr size_t kChunk = 4096;
+  double participate() {
+    const auto t0 = Clock::now();
+    ExactReference ref(m_);
+    for (size_t b; (b = next_.fetch_add(kChunk)) < n_;) {
+      const size_t e = std::min(n_, b + kChunk);
+      ref.evaluate_range(fn_, in_, b, e, exact_, nullptr);
+      evaluate_intervals(m_, fn_, VulkanIntervalOps{}, in_, b, e, allowed_);
+    }
+    return since(t0);
+  }
+  const ir::Module& m_;
+  uint32_t fn_;
+  const Streams& in_;
+  size_t n_;
+  Streams exact_;
+  std::vector<std::vector<FloatInterval>> allowed_;
+  std::atomic<size_t> next_{0};
+  double busy_[2] = {0, 0};
+  std::thread background_;  // last: starts once everything above is constructed
+};
 
 Streams one_sample_streams(const std::vector<std::vector<float>>& samples) {
   Streams s(samples.empty() ? 0 : samples[0].size());
@@ -98,24 +124,6 @@ struct TermContext {
   std::vector<Streams> gpu;  // per variant
   std::vector<std::vector<FloatInterval>> allowed;
 };
-
-// How far from the C++ value the Vulkan rules let a result lie: the farther end of the interval, in ULPs.
-uint64_t derived_bound(const FloatInterval& iv, float cpp) {
-  return iv.any ? 0 : std::max(ulp_distance(cpp, iv.lo), ulp_distance(cpp, iv.hi));
-}
-
-// Pinned: inside the interval. As shipped: no farther from the C++ than the derived bound plus the term's
-// budget (legal rewriting is not covered by the interval). C++: bit for bit with its own IEEE semantics.
-bool sample_fails(const BackendResult& b, std::span<const float> got, std::span<const float> cpp,
-                  std::span<const FloatInterval> allowed) {
-  for (size_t c = 0; c < got.size(); ++c) {
-    if (allowed[c].any) continue;
-    if (b.check == "interval" && !allowed[c].contains(got[c])) return true;
-    if (b.check == "budget" && ulp_distance(got[c], cpp[c]) > b.budget + derived_bound(allowed[c], cpp[c])) return true;
-    if (b.check == "ieee" && std::bit_cast<uint32_t>(got[c]) != std::bit_cast<uint32_t>(cpp[c])) return true;
-  }
-  return false;
-}
 
 // The workgroup size for the whole run, measured once on the first term's pinned GLSL kernel.
 uint32_t choose_workgroup_size(VulkanContext& ctx, const spec::Term& term, spec::Profile profile) {
@@ -168,6 +176,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     const size_t n = tc.inputs.n;
     const Streams& in = tc.inputs.streams;
     run.times.inputs += since(t);
+    ReferenceJob reference(tm.module, tc.fn, in, n);
 
     t = Clock::now();
     if (run.workgroup_size == 0) run.workgroup_size = choose_workgroup_size(ctx, term, o.profile);
@@ -190,8 +199,9 @@ RunResult run_conformance(const VerifyOptions& o) {
     run.times.cpp += since(t);
 
     t = Clock::now();
-    tc.exact = exact_values(tm.module, tc.fn, in, n);
-    tc.allowed = intervals(tm.module, tc.fn, in, n);
+    run.times.reference_busy += reference.finish();
+    tc.exact = std::move(reference.exact());
+    tc.allowed = std::move(reference.allowed());
     run.times.reference += since(t);
 
     t = Clock::now();
@@ -200,42 +210,43 @@ RunResult run_conformance(const VerifyOptions& o) {
     tr.samples = n;
     tr.extremes = n - tc.inputs.random_count;
     const int width = f.result_type.width;
-    auto judge = [&](BackendResult& b, const Streams& got, const BatchPredicate* shrink_pred) {
-      UlpStats to_cpp, to_exact;
-      b.samples = n;
-      std::vector<size_t> failing;
-      uint64_t worst = 0;
-      size_t worst_index = n;
-      for (size_t i = 0; i < n; ++i) {
-        bool defined = true;
-        for (int c = 0; c < width; ++c) defined = defined && !tc.allowed[c][i].any;
-        if (defined) {
-          ++b.defined;
-          for (int c = 0; c < width; ++c) {
-            to_cpp.add(ulp_distance(got[c][i], tc.cpp[c][i]));
-            uint64_t e = ulp_distance(got[c][i], tc.exact[c][i]);
-            to_exact.add(e);
-            if (e > worst || worst_index == n) worst = e, worst_index = i;
-            b.bound_ulp = std::max(b.bound_ulp, derived_bound(tc.allowed[c][i], tc.cpp[c][i]));
-            if (b.check == "budget") {
-              uint64_t over = ulp_distance(got[c][i], tc.cpp[c][i]);
-              uint64_t bound = derived_bound(tc.allowed[c][i], tc.cpp[c][i]);
-              b.beyond_bound = std::max(b.beyond_bound, over > bound ? over - bound : 0);
-            }
+    std::vector<std::vector<uint64_t>> bound;
+    std::vector<char> defined;
+    derive_bounds(tc.allowed, tc.cpp, n, bound, defined);
+    ScanReference ref{n, &tc.cpp, &tc.exact, &tc.allowed, &bound, &defined};
+    ScanReference own_ref = ref;  // the C++ is held to the IEEE semantics of its own operations
+    own_ref.cpp = &own;
+    const auto& variants = gpu_variants();
+    // Every backend's batch scanned on two threads; reproducers (which run kernels) come after, in order.
+    std::vector<ScanResult> scans(variants.size() + 1);
+    {
+      std::atomic<size_t> next{0};
+      auto worker = [&] {
+        for (size_t v; (v = next++) < scans.size();) {
+          if (v == variants.size()) {
+            scans[v] = scan_backend(Check::Ieee, 0, tc.cpp, own_ref, o.max_failures);
+          } else {
+            const Check check = variants[v].form == Form::Pinned ? Check::Interval : Check::Budget;
+            scans[v] = scan_backend(check, term.info.ulp_budget, tc.gpu[v], ref, o.max_failures);
           }
         }
-        std::array<FloatInterval, 4> allowed;
-        std::array<float, 4> g, c;
-        for (int q = 0; q < width; ++q) allowed[q] = tc.allowed[q][i], g[q] = got[q][i], c[q] = tc.cpp[q][i];
-        const size_t w = static_cast<size_t>(width);
-        if (sample_fails(b, std::span(g.data(), w), std::span(c.data(), w), std::span(allowed.data(), w))) {
-          ++b.failures;
-          if (failing.size() < o.max_failures) failing.push_back(i);
-        }
-      }
-      b.to_cpp = to_cpp.summary();
-      b.to_exact = to_exact.summary();
+      };
+      std::thread helper(worker);
+      worker();
+      helper.join();
+    }
+    auto judge = [&](BackendResult& b, const ScanResult& scan, const BatchPredicate* shrink_pred) {
+      b.samples = n;
+      b.defined = scan.defined;
+      b.failures = scan.failures;
+      b.to_cpp = scan.to_cpp;
+      b.to_exact = scan.to_exact;
+      b.bound_ulp = scan.bound_ulp;
+      b.beyond_bound = scan.beyond_bound;
       b.pass = b.failures == 0;
+      const std::vector<size_t>& failing = scan.failing;
+      const uint64_t worst = scan.worst_to_exact;
+      const size_t worst_index = scan.worst_index;
       // One line: the command, the sample's inputs, and for each result component every backend's output,
       // the exact value and the allowed interval.
       auto line_for = [&](const std::string& label, const std::vector<float>& inputs, const std::vector<float>& gpu_out,
@@ -288,12 +299,12 @@ RunResult run_conformance(const VerifyOptions& o) {
       }
     };
 
-    const auto& variants = gpu_variants();
     for (size_t v = 0; v < variants.size(); ++v) {
       BackendResult b;
       b.backend = variants[v].name();
       bool pinned = variants[v].form == Form::Pinned;
-      b.check = pinned ? "interval" : "budget";
+      const Check check = pinned ? Check::Interval : Check::Budget;
+      b.check = std::string(to_string(check));
       b.budget = term.info.ulp_budget;
       ComputeKernel& kernel = *kernels.kernels[v];
       BatchPredicate pred = [&](const std::vector<std::vector<float>>& candidates) {
@@ -305,24 +316,20 @@ RunResult run_conformance(const VerifyOptions& o) {
           std::vector<FloatInterval> allowed(width);
           std::vector<float> gv(width), cv(width);
           for (int q = 0; q < width; ++q) allowed[q] = iv[q][i], gv[q] = g[q][i], cv[q] = c[q][i];
-          if (sample_fails(b, gv, cv, allowed)) return static_cast<int>(i);
+          if (sample_fails(check, b.budget, gv, cv, allowed)) return static_cast<int>(i);
         }
         return -1;
       };
-      judge(b, tc.gpu[v], &pred);
+      judge(b, scans[v], &pred);
       tr.pass = tr.pass && b.pass;
       tr.backends.push_back(std::move(b));
     }
     BackendResult cb;
     cb.backend = "cpp";
-    cb.check = "ieee";
-    {
-      // The C++ is held to IEEE semantics of its own operations: the IR's float evaluator, bit for bit.
-      Streams saved = tc.cpp;
-      tc.cpp = own;
-      judge(cb, saved, nullptr);
-      tc.cpp = saved;
-    }
+    cb.check = std::string(to_string(Check::Ieee));
+    std::swap(tc.cpp, own);  // its reproducers show the IEEE value it is held to in the cpp column
+    judge(cb, scans.back(), nullptr);
+    std::swap(tc.cpp, own);
     tr.pass = tr.pass && cb.pass;
     tr.backends.push_back(std::move(cb));
     // How far legal rewriting moved the result: as shipped against pinned, same language, emitted SPIR-V.

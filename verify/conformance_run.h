@@ -54,8 +54,12 @@ struct TermResult {
   bool pass = true;
 };
 
+// Wall seconds per phase. The exact values and intervals start on a background thread as soon as a
+// term's inputs exist: |reference| is only the wait for them after the GPU and C++ phases, and
+// |reference_busy| the thread-seconds they took in all (overlapping compile and dispatch).
 struct RunTimes {
   double inputs = 0, compile = 0, first_dispatch = 0, dispatch = 0, cpp = 0, reference = 0, compare = 0, total = 0;
+  double reference_busy = 0;
 };
 
 struct RunResult {

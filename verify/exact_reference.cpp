@@ -308,6 +308,14 @@ size_t arg_floats(const ir::Function& f) {
 }
 }  // namespace
 
+bool ExactReference::decide_result(int width, const std::array<Interval, 4>& r, ExactResult& out) {
+  out.width = width;
+  for (int c = 0; c < width; ++c)
+    if (!decide(r[c], out.value[c], out.value_double[c])) return false;
+  out.fast = true;
+  return true;
+}
+
 bool ExactReference::try_fast(uint32_t fn, std::span<const float> args, ExactResult& out) {
   const ir::Function& f = module_.at(fn);
   fast_args_.resize(f.params.size());
@@ -317,11 +325,40 @@ bool ExactReference::try_fast(uint32_t fn, std::span<const float> args, ExactRes
   fast_.ops().undecided = false;
   const ir::Value<Interval, Tri> r = fast_.run(fn, fast_args_);
   if (fast_.ops().undecided) return false;
-  out.width = f.result_type.width;
-  for (int c = 0; c < out.width; ++c)
-    if (!decide(r.c[c], out.value[c], out.value_double[c])) return false;
-  out.fast = true;
-  return true;
+  return decide_result(f.result_type.width, r.c, out);
+}
+
+void ExactReference::evaluate_range(uint32_t fn, const std::vector<std::vector<float>>& inputs, size_t begin,
+                                    size_t end, std::vector<std::vector<float>>& out,
+                                    std::vector<std::vector<double>>* out_double) {
+  check_args(fn, inputs.size());
+  const int w = module_.at(fn).result_type.width;
+  for (const auto& s : inputs)
+    if (s.size() < end) internal_check(false) << "exact reference: an input stream is shorter than " << end;
+  for (int c = 0; c < w; ++c)
+    if (out.size() != static_cast<size_t>(w) || out[c].size() < end || (out_double && (*out_double)[c].size() < end))
+      internal_check(false) << "exact reference: an output stream is shorter than " << end;
+  std::vector<float> args(inputs.size());
+  auto lift = [](DoubleIntervalOps& o, float x) {
+    o.undecided = false;
+    return Interval{x, x};
+  };
+  auto store = [&](size_t i, size_t lane, const auto& r) {
+    ExactResult e;
+    std::array<Interval, 4> comps{};
+    for (int c = 0; c < w; ++c) comps[c] = r.c[c][lane];
+    if (!fast_lanes_.ops().lane[lane].undecided && decide_result(w, comps, e)) {
+      ++fast_count_;
+    } else {
+      for (size_t s = 0; s < inputs.size(); ++s) args[s] = inputs[s][i];
+      ++mpfr_count_;
+      e = run_mpfr(fn, args);
+    }
+    for (int c = 0; c < w; ++c) out[c][i] = e.value[c];
+    if (out_double)
+      for (int c = 0; c < w; ++c) (*out_double)[c][i] = e.value_double[c];
+  };
+  ir::run_streams(fast_lanes_, fn, inputs, begin, end, lift, store);
 }
 
 ExactResult ExactReference::run_mpfr(uint32_t fn, std::span<const float> args) {
@@ -346,7 +383,10 @@ ExactResult ExactReference::run_mpfr(uint32_t fn, std::span<const float> args) {
     bool same = p != precision_;
     for (int c = 0; c < out.width; ++c) {
       const float v = mpfr_nan_p(r.c[c].get()) ? std::numeric_limits<float>::quiet_NaN() : round_to_float(r.c[c]);
-      same = same && std::bit_cast<uint32_t>(v) == std::bit_cast<uint32_t>(out.value[c]);
+      // Two zeros of either sign agree: a value that rounds to zero at both precisions is exactly zero or
+      // below half the smallest subnormal, where its sign may take ever more bits to settle.
+      same = same &&
+             (std::bit_cast<uint32_t>(v) == std::bit_cast<uint32_t>(out.value[c]) || (v == 0 && out.value[c] == 0));
       out.value[c] = v;
     }
     if (!o.inexact || same || p >= precision_ * kMaxPrecisionFactor) break;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "gen/ir/evaluator.h"
+#include "gen/ir/lanes.h"
 
 namespace brdf::verify {
 
@@ -233,8 +234,10 @@ struct ExactResult {
 // state thread-local in a thread-safe build (Debian's is; thread_safe() says).
 class ExactReference {
  public:
-  explicit ExactReference(const ir::Module& m, mpfr_prec_t precision = 256)
-      : module_(m), precision_(precision), fast_(m), exact_(m, MpfrOps{precision, false}) {
+  // |precision|: where MPFR starts. Every inexact MPFR result is confirmed at twice the precision (Ziv),
+  // so this sets only the cost: 128 bits decides most samples in two cheap runs (128, 256).
+  explicit ExactReference(const ir::Module& m, mpfr_prec_t precision = 128)
+      : module_(m), precision_(precision), fast_(m), fast_lanes_(m), exact_(m, MpfrOps{precision, false}) {
     if (precision < 24) internal_check(false) << "exact reference: precision " << precision << " is below float's";
   }
 
@@ -267,21 +270,16 @@ class ExactReference {
   // Both at once.
   void evaluate_streams(uint32_t fn, const std::vector<std::vector<float>>& inputs, size_t n,
                         std::vector<std::vector<float>>& out, std::vector<std::vector<double>>* out_double) {
-    check_args(fn, inputs.size());
-    for (const auto& s : inputs)
-      if (s.size() < n) internal_check(false) << "exact reference: an input stream is shorter than " << n;
     const int w = module_.at(fn).result_type.width;
     out.assign(w, std::vector<float>(n));
     if (out_double) out_double->assign(w, std::vector<double>(n));
-    std::vector<float> args(inputs.size());
-    for (size_t i = 0; i < n; ++i) {
-      for (size_t s = 0; s < inputs.size(); ++s) args[s] = inputs[s][i];
-      const ExactResult r = evaluate_unchecked(fn, args);
-      for (int c = 0; c < w; ++c) out[c][i] = r.value[c];
-      if (out_double)
-        for (int c = 0; c < w; ++c) (*out_double)[c][i] = r.value_double[c];
-    }
+    evaluate_range(fn, inputs, 0, n, out, out_double);
   }
+  // Elements [begin, end) only, into |out| (and |out_double|), which already hold one stream per result
+  // component of at least |end| elements: separate instances may fill disjoint ranges concurrently. The
+  // fast path runs over kLanes samples per interpretation of the graph (gen/ir/lanes.h).
+  void evaluate_range(uint32_t fn, const std::vector<std::vector<float>>& inputs, size_t begin, size_t end,
+                      std::vector<std::vector<float>>& out, std::vector<std::vector<double>>* out_double);
 
   // The two paths alone (fast_path()/mpfr_path() untouched): the interval result when it decides, and
   // MPFR always.
@@ -305,7 +303,8 @@ class ExactReference {
   static bool thread_safe() { return mpfr_buildopt_tls_p() != 0; }
 
  private:
-  static constexpr mpfr_prec_t kMaxPrecisionFactor = 32;  // 256 → at most 8192 bits
+  static constexpr mpfr_prec_t kMaxPrecisionFactor = 64;  // 128 → at most 8192 bits
+  static constexpr size_t kLanes = 32;
   void check_args(uint32_t fn, size_t floats) const;
   ExactResult evaluate_unchecked(uint32_t fn, std::span<const float> args) {
     ExactResult out;
@@ -317,11 +316,14 @@ class ExactReference {
     return run_mpfr(fn, args);
   }
   bool try_fast(uint32_t fn, std::span<const float> args, ExactResult& out);
+  // The fast path's verdict on one result of the interval evaluator: out.value and value_double filled.
+  bool decide_result(int width, const std::array<Interval, 4>& r, ExactResult& out);
   ExactResult run_mpfr(uint32_t fn, std::span<const float> args);
 
   const ir::Module& module_;
   mpfr_prec_t precision_;
   ir::Evaluator<DoubleIntervalOps> fast_;
+  ir::Evaluator<ir::Lanes<DoubleIntervalOps, kLanes>> fast_lanes_;
   ir::Evaluator<MpfrOps> exact_;
   std::vector<ir::Value<Interval, Tri>> fast_args_;
   std::vector<ir::Value<Mpfr, bool>> exact_args_;

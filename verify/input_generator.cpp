@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <optional>
+#include <thread>
 #include <unordered_set>
 
 namespace brdf::verify {
@@ -366,14 +367,25 @@ InputSet generate_inputs(const spec::TermInfo& term, const InputOptions& options
 
   const bool geometric = std::any_of(term.params.begin(), term.params.end(), is_geometric);
   const SampleKind* slots = geometric ? kWithGeometry : kWithoutGeometry;
-  std::vector<float> row(width);
-  for (size_t i = 0; i < options.random; ++i) {
-    Rng g(options.seed, i);
-    const SampleKind kind = set.kinds[i] = slots[i % 20];
-    std::optional<Geometry> q;
-    if (kind == SampleKind::Geometric) q = random_geometry(g);
-    for (size_t p = 0; p < np; ++p) fill_param(term.params[p], kind, q ? &*q : nullptr, g, &row[offset[p]]);
-    for (size_t s = 0; s < width; ++s) set.streams[s][i] = row[s];
+  // Sample i depends only on (seed, i): two threads fill the halves of a large set.
+  auto fill = [&](size_t begin, size_t end) {
+    std::vector<float> row(width);
+    for (size_t i = begin; i < end; ++i) {
+      Rng g(options.seed, i);
+      const SampleKind kind = set.kinds[i] = slots[i % 20];
+      std::optional<Geometry> q;
+      if (kind == SampleKind::Geometric) q = random_geometry(g);
+      for (size_t p = 0; p < np; ++p) fill_param(term.params[p], kind, q ? &*q : nullptr, g, &row[offset[p]]);
+      for (size_t s = 0; s < width; ++s) set.streams[s][i] = row[s];
+    }
+  };
+  const size_t half = options.random / 2;
+  if (half < 4096) {
+    fill(0, options.random);
+  } else {
+    std::thread helper(fill, size_t{0}, half);
+    fill(half, options.random);
+    helper.join();
   }
   for (size_t i = 0; i < extremes.size(); ++i)
     for (size_t s = 0; s < width; ++s) set.streams[s][options.random + i] = extremes[i][s];

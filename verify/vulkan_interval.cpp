@@ -4,8 +4,13 @@
 #include "verify/vulkan_interval.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+
+#include "gen/ir/diagnostics.h"
+#include "gen/ir/lanes.h"
 
 namespace brdf::verify {
 namespace {
@@ -27,9 +32,40 @@ constexpr Format kF16{10, -14, 65504.0, 0x1p-14, 0x1p-14, 0x1p14, 1.0, 0x1p-7};
 
 const Format& format_of(const VulkanIntervalOps& o) { return o.fp16 ? kF16 : kF32; }
 
-// Largest value of the format <= x (-inf below -max); exact for every finite double.
+// The exponent of |x| (ilogb), read off the bits for normal doubles.
+inline int exponent_of(double x) {
+  const int e = static_cast<int>((std::bit_cast<uint64_t>(x) >> 52) & 0x7ff);
+  return e != 0 && e != 0x7ff ? e - 1023 : std::ilogb(x);
+}
+// 2^e (bits for a normal double exponent, ldexp beyond).
+inline double power_of_two(int e) {
+  if (e < -1022 || e > 1023) return std::ldexp(1.0, e);
+  return std::bit_cast<double>(static_cast<uint64_t>(e + 1023) << 52);
+}
+
+// One double (float) step up or down; infinities in the direction of the step stay, NaN stays.
+inline double double_up(double x) {
+  if (x == 0) return std::numeric_limits<double>::denorm_min();
+  if (x == kInf || x != x) return x;
+  const uint64_t b = std::bit_cast<uint64_t>(x);
+  return std::bit_cast<double>(x > 0 ? b + 1 : b - 1);
+}
+inline double double_down(double x) { return -double_up(-x); }
+inline float float_down(float x) {
+  if (x == 0) return -std::numeric_limits<float>::denorm_min();
+  if (x == -std::numeric_limits<float>::infinity() || x != x) return x;
+  const uint32_t b = std::bit_cast<uint32_t>(x);
+  return std::bit_cast<float>(x > 0 ? b - 1 : b + 1);
+}
+
+// Largest value of the format <= x (-inf below -max); exact for every finite double. fp32 converts and
+// steps back when the nearest float was above; fp16 works on its grid.
 double round_down(double x, const Format& f) {
   if (!std::isfinite(x)) return x;
+  if (f.p == 23) {
+    const float r = static_cast<float>(x);  // to nearest; beyond the range: ±FLT_MAX or ±inf
+    return static_cast<double>(r) > x ? float_down(r) : r;
+  }
   const int e = std::max(std::ilogb(x), f.emin);  // ilogb(0) is FP_ILOGB0, far below emin
   const double q = std::ldexp(1.0, e - f.p);      // the grid spacing at x
   const double r = std::floor(x / q) * q;
@@ -42,11 +78,11 @@ double round_up(double x, const Format& f) { return -round_down(-x, f); }
 
 // Pushes a double k ULPs (of double) outward; infinities stay.
 double slop_down(double x, int k) {
-  for (int i = 0; i < k && std::isfinite(x); ++i) x = std::nextafter(x, -kInf);
+  for (int i = 0; i < k && std::isfinite(x); ++i) x = double_down(x);
   return x;
 }
 double slop_up(double x, int k) {
-  for (int i = 0; i < k && std::isfinite(x); ++i) x = std::nextafter(x, kInf);
+  for (int i = 0; i < k && std::isfinite(x); ++i) x = double_up(x);
   return x;
 }
 
@@ -58,7 +94,7 @@ Range hull(Range a, Range b) { return {std::min(a.lo, b.lo), std::max(a.hi, b.hi
 
 // ulp(x): the spacing of the format's floats in the binade of |x| (at a power of two the upper spacing,
 // the larger reading); below the smallest normal the subnormal spacing.
-double ulp(double x, const Format& f) { return std::ldexp(1.0, std::max(std::ilogb(std::fabs(x)), f.emin) - f.p); }
+double ulp(double x, const Format& f) { return power_of_two(std::max(exponent_of(x), f.emin) - f.p); }
 
 // min over x in [lo, hi] of x - n*ulp(x). For x <= 0 the minimum is at lo (|x| and its ulp grow toward
 // lo). Over the positive part [s, hi], x - n*ulp(x) increases inside each binade and drops at powers of
@@ -71,12 +107,12 @@ double lowest_within_ulps(double lo, double hi, double n, const Format& f) {
   if (hi > 0) {
     const double s = std::max(lo, 0.0);
     best = std::min(best, g(s));
-    const double first = s == 0 ? std::ldexp(1.0, f.emin + 1) : std::ldexp(1.0, std::ilogb(s) + 1);
+    const double first = s == 0 ? power_of_two(f.emin + 1) : std::ldexp(1.0, exponent_of(s) + 1);
     if (first <= hi) best = std::min(best, g(first));
     if (std::isinf(hi)) {
       if (n * std::ldexp(1.0, -f.p) >= 1) return -kInf;  // g(2^k) falls without bound
     } else {
-      const double last = std::ldexp(1.0, std::ilogb(hi));
+      const double last = std::ldexp(1.0, exponent_of(hi));
       if (last >= s) best = std::min(best, g(last));
       best = std::min(best, g(hi));
     }
@@ -109,10 +145,10 @@ double sum_rounded(double x, double y, bool up, const Format& f) {
   }
   if (up) {
     const double r = round_up(s, f);
-    return (err > 0 && r == s) ? round_up(std::nextafter(s, kInf), f) : r;
+    return (err > 0 && r == s) ? round_up(double_up(s), f) : r;
   }
   const double r = round_down(s, f);
-  return (err < 0 && r == s) ? round_down(std::nextafter(s, -kInf), f) : r;
+  return (err < 0 && r == s) ? round_down(double_down(s), f) : r;
 }
 
 bool contains_zero(const FloatInterval& a) { return a.lo <= 0 && a.hi >= 0; }
@@ -341,6 +377,23 @@ FloatInterval VulkanIntervalOps::lerp(const T& a, const T& b, const T& t) const 
         lo = std::min(lo, v - err), hi = std::max(hi, v + err);
       }
   return inherit(formula, {lo, hi}, *this);
+}
+
+void evaluate_intervals(const ir::Module& m, uint32_t fn, const VulkanIntervalOps& ops,
+                        const std::vector<std::vector<float>>& inputs, size_t begin, size_t end,
+                        std::vector<std::vector<FloatInterval>>& out) {
+  const int w = m.at(fn).result_type.width;
+  for (int c = 0; c < w; ++c)
+    if (out.size() != static_cast<size_t>(w) || out[c].size() < end)
+      internal_check(false) << "evaluate_intervals: an output stream is shorter than " << end;
+  for (const auto& s : inputs)
+    if (s.size() < end) internal_check(false) << "evaluate_intervals: an input stream is shorter than " << end;
+  ir::Evaluator<ir::Lanes<VulkanIntervalOps, 32>> ev(m, ir::Lanes<VulkanIntervalOps, 32>(ops));
+  ir::run_streams(
+      ev, fn, inputs, begin, end, [](const VulkanIntervalOps& o, float x) { return input_interval(x, o); },
+      [&](size_t i, size_t lane, const auto& r) {
+        for (int c = 0; c < w; ++c) out[c][i] = r.c[c][lane];
+      });
 }
 
 }  // namespace brdf::verify

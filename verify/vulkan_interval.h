@@ -23,6 +23,10 @@
 // - Signed zero: an interval end of 0 accepts +0 and -0 (IEEE comparison), since the sign of zero
 //   from min/max/clamp is left open (lavapipe's max(-0, +0) is +0 where C++ gives -0).
 #pragma once
+#include <cstdint>
+#include <vector>
+
+#include "gen/ir/module.h"
 
 namespace brdf::verify {
 
@@ -96,5 +100,13 @@ struct VulkanIntervalOps {
 // A kernel input as the GPU sees it: converted to the format (fp16: either neighbour), flushed to
 // include 0 when subnormal and flushing is allowed; a NaN input gives any.
 FloatInterval input_interval(float x, const VulkanIntervalOps& ops);
+
+// The acceptance interval of every result component of function |fn| for elements [begin, end) of
+// structure-of-arrays float inputs (one stream per parameter component), written into |out|, which
+// already holds one stream per result component of at least |end| elements (disjoint ranges may be
+// filled concurrently). The graph is interpreted once per 32 samples (gen/ir/lanes.h).
+void evaluate_intervals(const ir::Module& m, uint32_t fn, const VulkanIntervalOps& ops,
+                        const std::vector<std::vector<float>>& inputs, size_t begin, size_t end,
+                        std::vector<std::vector<FloatInterval>>& out);
 
 }  // namespace brdf::verify

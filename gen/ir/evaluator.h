@@ -39,7 +39,7 @@ class Evaluator {
     std::vector<V>& vals = scratch_[depth_];
     if (vals.size() < f.graph.size()) vals.resize(f.graph.size());
     ++depth_;
-    for (NodeId id : order) vals[id] = eval_node(f.graph, f.graph.node(id), vals, args);
+    for (NodeId id : order) eval_node(f.graph, f.graph.node(id), vals, args, vals[id]);
     --depth_;
     return scratch_[depth_][f.result];
   }
@@ -63,7 +63,9 @@ class Evaluator {
     return p;
   }
 
-  V eval_node(const Graph& g, const Node& n, const std::vector<V>& vals, std::span<const V> args) {
+  // Writes node |n|'s value into |r| (its slot in |vals|, distinct from every operand's): in place, since a
+  // value over many lanes (gen/ir/lanes.h) is large to copy. Components past the node's width are stale.
+  void eval_node(const Graph& g, const Node& n, const std::vector<V>& vals, std::span<const V> args, V& r) {
     const int w = std::min<int>(n.type.width, 4);  // (the bound tells GCC's -Wstringop-overflow too)
     auto arg = [&](int k) -> const V& { return vals[n.args[k]]; };
     // Component i of operand k, broadcasting a scalar operand.
@@ -71,7 +73,6 @@ class Evaluator {
       const Node& a = g.node(n.args[k]);
       return arg(k).c[a.type.width == 1 ? 0 : i];
     };
-    V r{};
     auto map1 = [&](auto f) {
       for (int i = 0; i < w; ++i) r.c[i] = f(comp(0, i));
     };
@@ -83,43 +84,43 @@ class Evaluator {
     };
     Ops& o = ops_;
     switch (n.op) {
-      case Op::Param: return args[n.aux];
+      case Op::Param: r = args[n.aux]; return;
       case Op::Const:
         if (n.type.is_float())
           r.c[0] = o.constant(n.value);
         else
           r.b = o.bool_constant(n.value != 0);
-        return r;
-      case Op::Neg: map1([&](const T& a) { return o.neg(a); }); return r;
-      case Op::Add: map2([&](const T& a, const T& b) { return o.add(a, b); }); return r;
-      case Op::Sub: map2([&](const T& a, const T& b) { return o.sub(a, b); }); return r;
-      case Op::Mul: map2([&](const T& a, const T& b) { return o.mul(a, b); }); return r;
-      case Op::Div: map2([&](const T& a, const T& b) { return o.div(a, b); }); return r;
-      case Op::Lt: r.b = o.lt(arg(0).c[0], arg(1).c[0]); return r;
-      case Op::Le: r.b = o.le(arg(0).c[0], arg(1).c[0]); return r;
-      case Op::Gt: r.b = o.lt(arg(1).c[0], arg(0).c[0]); return r;
-      case Op::Ge: r.b = o.le(arg(1).c[0], arg(0).c[0]); return r;
-      case Op::Eq: r.b = o.eq(arg(0).c[0], arg(1).c[0]); return r;
-      case Op::Ne: r.b = o.ne(arg(0).c[0], arg(1).c[0]); return r;
+        return;
+      case Op::Neg: map1([&](const T& a) { return o.neg(a); }); return;
+      case Op::Add: map2([&](const T& a, const T& b) { return o.add(a, b); }); return;
+      case Op::Sub: map2([&](const T& a, const T& b) { return o.sub(a, b); }); return;
+      case Op::Mul: map2([&](const T& a, const T& b) { return o.mul(a, b); }); return;
+      case Op::Div: map2([&](const T& a, const T& b) { return o.div(a, b); }); return;
+      case Op::Lt: r.b = o.lt(arg(0).c[0], arg(1).c[0]); return;
+      case Op::Le: r.b = o.le(arg(0).c[0], arg(1).c[0]); return;
+      case Op::Gt: r.b = o.lt(arg(1).c[0], arg(0).c[0]); return;
+      case Op::Ge: r.b = o.le(arg(1).c[0], arg(0).c[0]); return;
+      case Op::Eq: r.b = o.eq(arg(0).c[0], arg(1).c[0]); return;
+      case Op::Ne: r.b = o.ne(arg(0).c[0], arg(1).c[0]); return;
       case Op::Select:
         for (int i = 0; i < w; ++i) r.c[i] = o.select(arg(0).b, arg(1).c[i], arg(2).c[i]);
-        return r;
-      case Op::Min: map2([&](const T& a, const T& b) { return o.min(a, b); }); return r;
-      case Op::Max: map2([&](const T& a, const T& b) { return o.max(a, b); }); return r;
-      case Op::Clamp: map3([&](const T& x, const T& lo, const T& hi) { return o.clamp(x, lo, hi); }); return r;
-      case Op::Saturate: map1([&](const T& a) { return o.saturate(a); }); return r;
-      case Op::Abs: map1([&](const T& a) { return o.abs(a); }); return r;
-      case Op::Sqrt: map1([&](const T& a) { return o.sqrt(a); }); return r;
-      case Op::Rsqrt: map1([&](const T& a) { return o.rsqrt(a); }); return r;
-      case Op::Rcp: map1([&](const T& a) { return o.rcp(a); }); return r;
-      case Op::Pow: map2([&](const T& a, const T& b) { return o.pow(a, b); }); return r;
-      case Op::Exp: map1([&](const T& a) { return o.exp(a); }); return r;
-      case Op::Exp2: map1([&](const T& a) { return o.exp2(a); }); return r;
-      case Op::Log: map1([&](const T& a) { return o.log(a); }); return r;
-      case Op::Log2: map1([&](const T& a) { return o.log2(a); }); return r;
-      case Op::Lerp: map3([&](const T& a, const T& b, const T& t) { return o.lerp(a, b, t); }); return r;
-      case Op::Dot: r.c[0] = dot(arg(0), arg(1), g.node(n.args[0]).type.width); return r;
-      case Op::Length: r.c[0] = o.sqrt(dot(arg(0), arg(0), g.node(n.args[0]).type.width)); return r;
+        return;
+      case Op::Min: map2([&](const T& a, const T& b) { return o.min(a, b); }); return;
+      case Op::Max: map2([&](const T& a, const T& b) { return o.max(a, b); }); return;
+      case Op::Clamp: map3([&](const T& x, const T& lo, const T& hi) { return o.clamp(x, lo, hi); }); return;
+      case Op::Saturate: map1([&](const T& a) { return o.saturate(a); }); return;
+      case Op::Abs: map1([&](const T& a) { return o.abs(a); }); return;
+      case Op::Sqrt: map1([&](const T& a) { return o.sqrt(a); }); return;
+      case Op::Rsqrt: map1([&](const T& a) { return o.rsqrt(a); }); return;
+      case Op::Rcp: map1([&](const T& a) { return o.rcp(a); }); return;
+      case Op::Pow: map2([&](const T& a, const T& b) { return o.pow(a, b); }); return;
+      case Op::Exp: map1([&](const T& a) { return o.exp(a); }); return;
+      case Op::Exp2: map1([&](const T& a) { return o.exp2(a); }); return;
+      case Op::Log: map1([&](const T& a) { return o.log(a); }); return;
+      case Op::Log2: map1([&](const T& a) { return o.log2(a); }); return;
+      case Op::Lerp: map3([&](const T& a, const T& b, const T& t) { return o.lerp(a, b, t); }); return;
+      case Op::Dot: r.c[0] = dot(arg(0), arg(1), g.node(n.args[0]).type.width); return;
+      case Op::Length: r.c[0] = o.sqrt(dot(arg(0), arg(0), g.node(n.args[0]).type.width)); return;
       case Op::Normalize: {
         // Ops may say how a component is formed from the squared length (the Vulkan bound inherits from
         // x / length(x)); by default it is x * rsqrt(dot), as the C++ target computes it.
@@ -130,23 +131,23 @@ class Evaluator {
           T s = o.rsqrt(d);
           for (int i = 0; i < w; ++i) r.c[i] = o.mul(arg(0).c[i], s);
         }
-        return r;
+        return;
       }
       case Op::Swizzle:
         for (int i = 0; i < w; ++i) r.c[i] = arg(0).c[swizzle_component(n.aux, i)];
-        return r;
+        return;
       case Op::Construct:
         for (int i = 0; i < w; ++i) r.c[i] = arg(i).c[0];
-        return r;
+        return;
       case Op::Call: {
         std::array<V, kMaxArgs> call_args;
         const int nargs = std::min<int>(n.nargs, kMaxArgs);
         for (int k = 0; k < nargs; ++k) call_args[k] = arg(k);
-        return run(n.aux, std::span<const V>(call_args.data(), static_cast<size_t>(nargs)));
+        r = run(n.aux, std::span<const V>(call_args.data(), static_cast<size_t>(nargs)));
+        return;
       }
     }
     internal_check(false) << "unknown op";
-    return r;
   }
 
   T dot(const V& a, const V& b, int w) {

@@ -2,6 +2,7 @@
 #include "gen/ir/float_evaluator.h"
 
 #include "emit/cpp_prelude.h"
+#include "gen/ir/lanes.h"
 
 namespace brdf::ir {
 
@@ -37,14 +38,12 @@ std::vector<std::vector<float>> evaluate_float_streams(FloatEvaluator& e, uint32
                                                        const std::vector<std::vector<float>>& inputs, size_t n) {
   const Function& f = e.module().at(fn);
   std::vector<std::vector<float>> out(f.result_type.width, std::vector<float>(n));
-  std::vector<FloatValue> vals(f.params.size());
-  for (size_t i = 0; i < n; ++i) {
-    size_t stream = 0;
-    for (size_t p = 0; p < f.params.size(); ++p)
-      for (int c = 0; c < f.params[p].type.width; ++c) vals[p].c[c] = inputs[stream++][i];
-    FloatValue r = e.run(fn, vals);
-    for (int c = 0; c < f.result_type.width; ++c) out[c][i] = r.c[c];
-  }
+  Evaluator<Lanes<FloatOps, 64>> lanes(e.module());
+  run_streams(
+      lanes, fn, inputs, 0, n, [](FloatOps&, float x) { return x; },
+      [&](size_t i, size_t l, const auto& r) {
+        for (int c = 0; c < f.result_type.width; ++c) out[c][i] = r.c[c][l];
+      });
   return out;
 }
 

@@ -45,5 +45,8 @@ inline std::vector<std::vector<float>> random_streams(const spec::TermInfo& t, s
 }
 
 inline bool same_bits(float a, float b) { return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b); }
+// Bit for bit, except that any two NaNs agree: neither C++ nor IEEE 754 fixes which operand's NaN (or
+// which sign of the default NaN) a result carries, and a compiler may commute or vectorize an operation.
+inline bool same_value_bits(float a, float b) { return same_bits(a, b) || (a != a && b != b); }
 
 }  // namespace brdf::test

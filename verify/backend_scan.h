@@ -1,0 +1,57 @@
+// verify/backend_scan.h — one backend's outputs for one term held against the C++, the exact values and
+// the acceptance intervals: the pass/fail rule of each check, and the statistics of a whole batch.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "verify/ulp_stats.h"
+#include "verify/vulkan_interval.h"
+
+namespace brdf::verify {
+
+// interval (pinned GPU): inside the Vulkan interval. budget (as shipped GPU): no farther from the C++
+// than the derived bound plus the term's budget (legal rewriting is not covered by the interval). ieee
+// (the C++): bit for bit with the IEEE semantics of its own operations.
+enum class Check : uint8_t { Interval, Budget, Ieee };
+std::string_view to_string(Check c);
+
+// How far from the C++ value the Vulkan rules let a result lie: the farther end of the interval, in ULPs
+// (0 when any result is allowed).
+uint64_t derived_bound(const FloatInterval& iv, float cpp);
+
+// Whether one sample fails: |got|, |cpp| and |allowed| hold one entry per result component; a component
+// where any result is allowed never fails.
+bool sample_fails(Check check, uint32_t budget, std::span<const float> got, std::span<const float> cpp,
+                  std::span<const FloatInterval> allowed);
+
+// Everything a batch is checked against, one stream per result component.
+struct ScanReference {
+  size_t n = 0;
+  const std::vector<std::vector<float>>* cpp = nullptr;    // the reference of the check (C++ or IEEE own)
+  const std::vector<std::vector<float>>* exact = nullptr;  // correctly rounded exact values
+  const std::vector<std::vector<FloatInterval>>* allowed = nullptr;
+  const std::vector<std::vector<uint64_t>>* bound = nullptr;  // derived_bound per sample, from the C++
+  const std::vector<char>* defined = nullptr;                 // per sample: no component is "any"
+};
+
+struct ScanResult {
+  size_t defined = 0, failures = 0;
+  UlpSummary to_cpp, to_exact;      // over defined samples
+  std::vector<size_t> failing;      // the first max_failures failing samples
+  uint64_t worst_to_exact = 0;      // the defined sample farthest from the exact value
+  size_t worst_index = SIZE_MAX;    //   (SIZE_MAX: no defined sample)
+  uint64_t bound_ulp = 0;           // the largest derived bound over defined samples
+  uint64_t beyond_bound = 0;        // budget: the most ULPs a result went past the derived bound
+};
+
+// The per-sample derived bounds and definedness of a batch, for ScanReference.
+void derive_bounds(const std::vector<std::vector<FloatInterval>>& allowed, const std::vector<std::vector<float>>& cpp,
+                   size_t n, std::vector<std::vector<uint64_t>>& bound, std::vector<char>& defined);
+
+ScanResult scan_backend(Check check, uint32_t budget, const std::vector<std::vector<float>>& got,
+                        const ScanReference& ref, size_t max_failures);
+
+}  // namespace brdf::verify
