@@ -5,6 +5,8 @@
 //   bench_conformance [samples]
 #include <fmt/format.h>
 #include <sys/resource.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -18,6 +20,12 @@ int main(int argc, char** argv) {
   double total = 0, checked = 0;
   verify::RunTimes sum;
   bool pass = true;
+  struct Steady {
+    double samples_per_s;
+    std::string term;
+    size_t backends;
+  };
+  std::vector<Steady> steady;  // per term: samples / (term wall - its compile and first dispatches)
   for (auto profile : {spec::Profile::Ue4, spec::Profile::Ue5}) {
     verify::VerifyOptions o;
     o.profile = profile;
@@ -30,6 +38,8 @@ int main(int argc, char** argv) {
     total += r.times.total;
     for (const auto& t : r.terms) {
       checked += static_cast<double>(t.samples);
+      steady.push_back({static_cast<double>(t.samples) / std::max(1e-9, t.seconds - t.setup_seconds),
+                        fmt::format("{} {}", spec::to_string(profile), t.key), t.backends.size()});
       for (const auto& b : t.backends)
         if (!b.pass)
           fmt::print("FAIL {} {}: {} of {} samples\n  {}\n", t.key, b.backend, b.failures, b.samples,
@@ -47,6 +57,17 @@ int main(int argc, char** argv) {
       total, sum.inputs, sum.compile, sum.first_dispatch, sum.dispatch, sum.cpp, sum.reference, sum.compare);
   fmt::print("checked samples: {:.0f} ({:.2f} M/s end to end, target 50 M/s); peak RSS {:.0f} MiB (target 2048)\n",
              checked, checked / total / 1e6, static_cast<double>(ru.ru_maxrss) / 1024.0);
+  std::sort(steady.begin(), steady.end(), [](const Steady& a, const Steady& b) { return a.samples_per_s < b.samples_per_s; });
+  if (!steady.empty()) {
+    const Steady& med = steady[steady.size() / 2];
+    fmt::print(
+        "steady state per term (wall without its compile and first dispatches; one sample = one input checked on "
+        "{} backends): median {:.2f} M samples/s ({:.1f} M backend results/s), slowest {:.2f} ({}), fastest {:.2f} "
+        "({}); target 50 M/s\n",
+        med.backends, med.samples_per_s / 1e6, med.samples_per_s * static_cast<double>(med.backends) / 1e6,
+        steady.front().samples_per_s / 1e6, steady.front().term, steady.back().samples_per_s / 1e6,
+        steady.back().term);
+  }
   fmt::print("all terms {}\n", pass ? "pass" : "FAIL");
   return pass ? 0 : 1;
 }

@@ -167,6 +167,8 @@ RunResult run_conformance(const VerifyOptions& o) {
     const ir::Function& f = tm.module.at(tm.term_functions[k]);
     say(fmt::format("[{}/{}] {}", k + 1, terms.size(), term.info.key()));
     TermContext tc{&term, &tm.module, tm.term_functions[k], k, {}, {}, {}, {}, {}};
+    const auto t_term = Clock::now();
+    double setup = 0;  // this term's shader compilation and first dispatches
 
     t = Clock::now();
     InputOptions io;
@@ -181,6 +183,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     t = Clock::now();
     if (run.workgroup_size == 0) run.workgroup_size = choose_workgroup_size(ctx, term, o.profile);
     GpuKernels kernels = build_gpu_kernels(ctx, term, o.profile, o.mutate_source, run.workgroup_size);
+    setup += since(t);
     run.times.compile += since(t);
     // One element first: the driver compiles the pipeline at its first dispatch (lavapipe: LLVM), so this
     // separates that cost from the steady-state dispatches that follow.
@@ -189,6 +192,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     for (auto& kernel : kernels.kernels) {
       kernel->run(first, 1);
       run.times.first_dispatch += kernel->last_timing().first_dispatch_ms / 1000;
+      setup += kernel->last_timing().first_dispatch_ms / 1000;
       tc.gpu.push_back(kernel->run(in, n));
       run.times.dispatch += kernel->last_timing().dispatch_ms / 1000;
     }
@@ -344,6 +348,8 @@ RunResult run_conformance(const VerifyOptions& o) {
     }
     run.times.compare += since(t);
     run.pass = run.pass && tr.pass;
+    tr.seconds = since(t_term);
+    tr.setup_seconds = setup;
     run.terms.push_back(std::move(tr));
   }
   run.validation_messages = ctx.validation_messages();

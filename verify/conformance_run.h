@@ -52,6 +52,8 @@ struct TermResult {
   uint64_t rewrite_glsl = 0;  // max ULPs between as shipped and pinned GLSL (emitted SPIR-V), same device
   uint64_t rewrite_hlsl = 0;
   bool pass = true;
+  double seconds = 0;        // wall time of this term, input generation to the last comparison
+  double setup_seconds = 0;  // of which shader compilation and the driver's compile at first dispatch
 };
 
 // Wall seconds per phase. The exact values and intervals start on a background thread as soon as a
