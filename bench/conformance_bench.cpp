@@ -57,7 +57,8 @@ int main(int argc, char** argv) {
       total, sum.inputs, sum.compile, sum.first_dispatch, sum.dispatch, sum.cpp, sum.reference, sum.compare);
   fmt::print("checked samples: {:.0f} ({:.2f} M/s end to end, target 50 M/s); peak RSS {:.0f} MiB (target 2048)\n",
              checked, checked / total / 1e6, static_cast<double>(ru.ru_maxrss) / 1024.0);
-  std::sort(steady.begin(), steady.end(), [](const Steady& a, const Steady& b) { return a.samples_per_s < b.samples_per_s; });
+  std::sort(steady.begin(), steady.end(),
+            [](const Steady& a, const Steady& b) { return a.samples_per_s < b.samples_per_s; });
   if (!steady.empty()) {
     const Steady& med = steady[steady.size() / 2];
     fmt::print(
@@ -65,8 +66,7 @@ int main(int argc, char** argv) {
         "{} backends): median {:.2f} M samples/s ({:.1f} M backend results/s), slowest {:.2f} ({}), fastest {:.2f} "
         "({}); target 50 M/s\n",
         med.backends, med.samples_per_s / 1e6, med.samples_per_s * static_cast<double>(med.backends) / 1e6,
-        steady.front().samples_per_s / 1e6, steady.front().term, steady.back().samples_per_s / 1e6,
-        steady.back().term);
+        steady.front().samples_per_s / 1e6, steady.front().term, steady.back().samples_per_s / 1e6, steady.back().term);
   }
   fmt::print("all terms {}\n", pass ? "pass" : "FAIL");
   return pass ? 0 : 1;

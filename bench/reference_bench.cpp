@@ -23,8 +23,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> only(argv + std::min(argc, 2), argv + argc);
   auto seconds = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
   double t_inputs = 0, t_exact = 0, t_interval = 0, t_float = 0, total = 0;
-  fmt::print("{:<34} {:>9} {:>9} {:>9} {:>9} {:>8}\n", "term (M samples/s, one thread)", "inputs", "exact",
-             "interval", "float", "mpfr %");
+  fmt::print("{:<34} {:>9} {:>9} {:>9} {:>9} {:>8}\n", "term (M samples/s, one thread)", "inputs", "exact", "interval",
+             "float", "mpfr %");
   for (auto profile : {spec::Profile::Ue4, spec::Profile::Ue5})
     for (const spec::Term* term : spec::terms_in_profile(profile)) {
       if (!only.empty() && std::find(only.begin(), only.end(), term->info.name) == only.end()) continue;
@@ -55,8 +55,8 @@ int main(int argc, char** argv) {
                  m / df, 100.0 * static_cast<double>(ref.mpfr_path()) / static_cast<double>(in.n));
       t_inputs += di, t_exact += de, t_interval += dv, t_float += df, total += m;
     }
-  fmt::print("{:<34} {:>9.2f} {:>9.2f} {:>9.2f} {:>9.2f}\n", "all (M samples/s)", total / t_inputs,
-             total / t_exact, total / t_interval, total / t_float);
+  fmt::print("{:<34} {:>9.2f} {:>9.2f} {:>9.2f} {:>9.2f}\n", "all (M samples/s)", total / t_inputs, total / t_exact,
+             total / t_interval, total / t_float);
   fmt::print("seconds for {:.1f} M samples: inputs {:.2f}, exact {:.2f}, interval {:.2f}, float {:.2f}\n", total,
              t_inputs, t_exact, t_interval, t_float);
   return 0;

@@ -39,12 +39,12 @@ struct ScanReference {
 
 struct ScanResult {
   size_t defined = 0, failures = 0;
-  UlpSummary to_cpp, to_exact;      // over defined samples
-  std::vector<size_t> failing;      // the first max_failures failing samples
-  uint64_t worst_to_exact = 0;      // the defined sample farthest from the exact value
-  size_t worst_index = SIZE_MAX;    //   (SIZE_MAX: no defined sample)
-  uint64_t bound_ulp = 0;           // the largest derived bound over defined samples
-  uint64_t beyond_bound = 0;        // budget: the most ULPs a result went past the derived bound
+  UlpSummary to_cpp, to_exact;    // over defined samples
+  std::vector<size_t> failing;    // the first max_failures failing samples
+  uint64_t worst_to_exact = 0;    // the defined sample farthest from the exact value
+  size_t worst_index = SIZE_MAX;  //   (SIZE_MAX: no defined sample)
+  uint64_t bound_ulp = 0;         // the largest derived bound over defined samples
+  uint64_t beyond_bound = 0;      // budget: the most ULPs a result went past the derived bound
 };
 
 // The per-sample derived bounds and definedness of a batch, for ScanReference.

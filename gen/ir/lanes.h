@@ -35,23 +35,23 @@ struct Lanes {
     return r;
   }
 
-#define BRDF_LANES_OP1(R, name)                                   \
-  R name(const T& a) {                                            \
-    R r;                                                          \
-    for (size_t i = 0; i < N; ++i) r[i] = lane[i].name(a[i]);     \
-    return r;                                                     \
+#define BRDF_LANES_OP1(R, name)                               \
+  R name(const T& a) {                                        \
+    R r;                                                      \
+    for (size_t i = 0; i < N; ++i) r[i] = lane[i].name(a[i]); \
+    return r;                                                 \
   }
-#define BRDF_LANES_OP2(R, name)                                       \
-  R name(const T& a, const T& b) {                                    \
-    R r;                                                              \
-    for (size_t i = 0; i < N; ++i) r[i] = lane[i].name(a[i], b[i]);   \
-    return r;                                                         \
+#define BRDF_LANES_OP2(R, name)                                     \
+  R name(const T& a, const T& b) {                                  \
+    R r;                                                            \
+    for (size_t i = 0; i < N; ++i) r[i] = lane[i].name(a[i], b[i]); \
+    return r;                                                       \
   }
-#define BRDF_LANES_OP3(R, name)                                             \
-  R name(const T& a, const T& b, const T& c) {                              \
-    R r;                                                                    \
-    for (size_t i = 0; i < N; ++i) r[i] = lane[i].name(a[i], b[i], c[i]);   \
-    return r;                                                               \
+#define BRDF_LANES_OP3(R, name)                                           \
+  R name(const T& a, const T& b, const T& c) {                            \
+    R r;                                                                  \
+    for (size_t i = 0; i < N; ++i) r[i] = lane[i].name(a[i], b[i], c[i]); \
+    return r;                                                             \
   }
   BRDF_LANES_OP1(T, neg)
   BRDF_LANES_OP2(T, add)
@@ -87,8 +87,9 @@ struct Lanes {
   }
 
   // Present exactly when S has it (the Evaluator asks with a requires-expression).
-  T normalize_component(const T& x, const T& dot)
-    requires requires(S s, typename S::T v) { s.normalize_component(v, v); }
+  T normalize_component(const T& x, const T& dot) requires requires(S s, typename S::T v) {
+    s.normalize_component(v, v);
+  }
   {
     T r;
     for (size_t i = 0; i < N; ++i) r[i] = lane[i].normalize_component(x[i], dot[i]);
@@ -101,8 +102,8 @@ struct Lanes {
 // lane value of S; |store(i, lane, result)| receives element i's result, found in lane |lane| of
 // |result| (a Value over lanes). A last partial group repeats element |begin| in its unused lanes.
 template <class S, size_t N, class Lift, class Store>
-void run_streams(Evaluator<Lanes<S, N>>& ev, uint32_t fn, const std::vector<std::vector<float>>& inputs,
-                 size_t begin, size_t end, Lift lift, Store store) {
+void run_streams(Evaluator<Lanes<S, N>>& ev, uint32_t fn, const std::vector<std::vector<float>>& inputs, size_t begin,
+                 size_t end, Lift lift, Store store) {
   using V = typename Evaluator<Lanes<S, N>>::V;
   const Function& f = ev.module().at(fn);
   std::vector<V> args(f.params.size());

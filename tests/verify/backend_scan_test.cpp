@@ -17,7 +17,8 @@ struct Batch {
   std::vector<std::vector<float>> exact{{1.0f, 2.0f, 3.0f, 4.0f}};
   std::vector<std::vector<FloatInterval>> allowed{
       {{0.5f, 1.5f, false}, FloatInterval::point(2.0f), FloatInterval::anything(), {3.5f, 4.5f, false}}};
-  std::vector<std::vector<float>> got{{1.25f, std::nextafter(2.0f, 3.0f), std::numeric_limits<float>::quiet_NaN(), 4.0f}};
+  std::vector<std::vector<float>> got{
+      {1.25f, std::nextafter(2.0f, 3.0f), std::numeric_limits<float>::quiet_NaN(), 4.0f}};
   std::vector<std::vector<uint64_t>> bound;
   std::vector<char> defined;
   ScanReference ref() {
@@ -61,7 +62,7 @@ TEST_CASE("backend_scan_test: the budget check allows the derived bound plus the
 TEST_CASE("backend_scan_test: the ieee check fails every result that is not bit for bit the reference") {
   Batch b;
   ScanResult r = scan_backend(Check::Ieee, 0, b.got, b.ref(), 1);
-  CHECK(r.failures == 2);  // samples 0 and 1; sample 2 allows anything
+  CHECK(r.failures == 2);                      // samples 0 and 1; sample 2 allows anything
   CHECK(r.failing == std::vector<size_t>{0});  // kept: max_failures = 1
   CHECK(sample_fails(Check::Ieee, 0, std::vector<float>{-0.0f}, std::vector<float>{0.0f},
                      std::vector<FloatInterval>{FloatInterval::point(0.0f)}));  // the sign of zero counts
