@@ -63,7 +63,10 @@ class ReferenceJob {
         n_(n),
         exact_(m.at(fn).result_type.width, std::vector<float>(n)),
         allowed_(m.at(fn).result_type.width, std::vector<FloatInterval>(n)),
-        background_([this] { busy_[0] = participate(); }) {}
+        background_([this] {
+          busy_[0] = participate();
+          mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);  // this thread's MPFR caches (constants), freed as it ends
+        }) {}
   ~ReferenceJob() {  // unfinished (a compile error was thrown): stop at the next chunk
     if (!background_.joinable()) return;
     next_ = n_;

@@ -284,7 +284,7 @@ class ExtremeRows {
     for (size_t i = 0; i < count && rows_.size() + taken.size() < budget_; ++i) {
       std::vector<float> row = row_of(order[i]);
       std::string key(row.size() * sizeof(float), '\0');
-      std::memcpy(key.data(), row.data(), key.size());
+      if (!row.empty()) std::memcpy(key.data(), row.data(), key.size());  // (a term may take no parameters)
       if (seen_.insert(std::move(key)).second) taken.emplace_back(order[i], std::move(row));
     }
     std::sort(taken.begin(), taken.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
