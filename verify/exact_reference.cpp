@@ -278,9 +278,9 @@ inline double float_ulp(float f) {
   const int e = std::max<int>(static_cast<int>((std::bit_cast<uint32_t>(f) >> 23) & 0xff), 1);
   return std::bit_cast<double>(static_cast<uint64_t>(e + 1023 - 150) << 52);
 }
-// The correctly rounded float of the exact value in |v|, if |v| decides it (and a double within 2^-17
-// float ulp of the exact value).
-inline bool decide(Interval v, float& f, double& d) {
+// The correctly rounded float of the exact value in |v|, if |v| decides it; with |need_double|, also a
+// double within 2^-17 float ulp of the exact value (else |d| is only inside the interval).
+inline bool decide(Interval v, float& f, double& d, bool need_double) {
   if (is_nan(v)) {
     f = std::numeric_limits<float>::quiet_NaN();
     d = kNaN;
@@ -296,7 +296,7 @@ inline bool decide(Interval v, float& f, double& d) {
     d = std::isfinite(v.lo) && std::isfinite(v.hi) ? 0.5 * v.lo + 0.5 * v.hi : f;
     return true;
   }
-  if (!(v.hi - v.lo <= float_ulp(f) * 0x1p-16)) return false;
+  if (need_double && !(v.hi - v.lo <= float_ulp(f) * 0x1p-16)) return false;
   d = is_point(v) ? v.lo : 0.5 * v.lo + 0.5 * v.hi;
   return true;
 }
@@ -308,10 +308,10 @@ size_t arg_floats(const ir::Function& f) {
 }
 }  // namespace
 
-bool ExactReference::decide_result(int width, const std::array<Interval, 4>& r, ExactResult& out) {
+bool ExactReference::decide_result(int width, const std::array<Interval, 4>& r, ExactResult& out, bool need_double) {
   out.width = width;
   for (int c = 0; c < width; ++c)
-    if (!decide(r[c], out.value[c], out.value_double[c])) return false;
+    if (!decide(r[c], out.value[c], out.value_double[c], need_double)) return false;
   out.fast = true;
   return true;
 }
@@ -325,7 +325,7 @@ bool ExactReference::try_fast(uint32_t fn, std::span<const float> args, ExactRes
   fast_.ops().undecided = false;
   const ir::Value<Interval, Tri> r = fast_.run(fn, fast_args_);
   if (fast_.ops().undecided) return false;
-  return decide_result(f.result_type.width, r.c, out);
+  return decide_result(f.result_type.width, r.c, out, true);
 }
 
 void ExactReference::evaluate_range(uint32_t fn, const std::vector<std::vector<float>>& inputs, size_t begin,
@@ -347,7 +347,7 @@ void ExactReference::evaluate_range(uint32_t fn, const std::vector<std::vector<f
     ExactResult e;
     std::array<Interval, 4> comps{};
     for (int c = 0; c < w; ++c) comps[c] = r.c[c][lane];
-    if (!fast_lanes_.ops().lane[lane].undecided && decide_result(w, comps, e)) {
+    if (!fast_lanes_.ops().lane[lane].undecided && decide_result(w, comps, e, out_double != nullptr)) {
       ++fast_count_;
     } else {
       for (size_t s = 0; s < inputs.size(); ++s) args[s] = inputs[s][i];

@@ -277,7 +277,9 @@ class ExactReference {
   }
   // Elements [begin, end) only, into |out| (and |out_double|), which already hold one stream per result
   // component of at least |end| elements: separate instances may fill disjoint ranges concurrently. The
-  // fast path runs over kLanes samples per interpretation of the graph (gen/ir/lanes.h).
+  // fast path runs over kLanes samples per interpretation of the graph (gen/ir/lanes.h). Without
+  // |out_double| it needs no narrow interval, only both ends rounding to the same float, so MPFR runs
+  // only where the rounding itself is in doubt.
   void evaluate_range(uint32_t fn, const std::vector<std::vector<float>>& inputs, size_t begin, size_t end,
                       std::vector<std::vector<float>>& out, std::vector<std::vector<double>>* out_double);
 
@@ -316,8 +318,9 @@ class ExactReference {
     return run_mpfr(fn, args);
   }
   bool try_fast(uint32_t fn, std::span<const float> args, ExactResult& out);
-  // The fast path's verdict on one result of the interval evaluator: out.value and value_double filled.
-  bool decide_result(int width, const std::array<Interval, 4>& r, ExactResult& out);
+  // The fast path's verdict on one result of the interval evaluator: out.value filled, and value_double
+  // within 2^-17 float ulp of the exact value where |need_double| (a narrower interval is needed then).
+  bool decide_result(int width, const std::array<Interval, 4>& r, ExactResult& out, bool need_double);
   ExactResult run_mpfr(uint32_t fn, std::span<const float> args);
 
   const ir::Module& module_;

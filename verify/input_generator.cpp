@@ -3,6 +3,7 @@
 #include "verify/input_generator.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -47,10 +48,18 @@ class Rng {
   uint64_t s_[4];
 };
 
-// 2^-t for t >= 0 with exact operations only: ldexp(2^-frac(t)), 2^-frac by a Taylor series (error < 1e-20).
+// 2^-t for t >= 0 with IEEE operations only (no libm, so the same inputs on every platform):
+// ldexp(2^-frac(t)), 2^-frac by its Taylor series to 14 terms (relative error < 1e-13; the result is
+// rounded to float), multiplying by reciprocals fixed at compile time rather than dividing.
 double exp2_neg(double t) {
+  static constexpr int kTerms = 14;
+  static constexpr auto kInverse = [] {
+    std::array<double, kTerms + 1> r{};
+    for (int k = 1; k <= kTerms; ++k) r[k] = 1.0 / k;
+    return r;
+  }();
   double e = std::floor(t), y = -(t - e) * 0.6931471805599453, r = 1;
-  for (int k = 20; k >= 1; --k) r = 1 + y * r / k;
+  for (int k = kTerms; k >= 1; --k) r = 1 + y * r * kInverse[k];
   return std::ldexp(r, -static_cast<int>(e));
 }
 

@@ -1,0 +1,106 @@
+// verify/reference_pipeline.cpp — the background thread one term ahead, and the chunks it shares with the
+// caller.
+#include "verify/reference_pipeline.h"
+
+#include <mpfr.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "verify/exact_reference.h"
+
+namespace brdf::verify {
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+}  // namespace
+
+ReferencePipeline::ReferencePipeline(const ir::Module& module, std::vector<PipelineTerm> terms)
+    : module_(module), terms_(std::move(terms)), thread_([this] { background(); }) {}
+
+ReferencePipeline::~ReferencePipeline() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+    for (auto& s : slots_)
+      if (s) s->next = SIZE_MAX / 2;  // no further chunk is claimed
+  }
+  changed_.notify_all();
+  thread_.join();
+}
+
+void ReferencePipeline::add_seconds(std::atomic<double>& total, double s) {
+  double t = total.load();
+  while (!total.compare_exchange_weak(t, t + s)) {
+  }
+}
+
+void ReferencePipeline::background() {
+  for (size_t k = 0; k < terms_.size(); ++k) {
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [&] { return stop_ || k < released_ + 2; });
+      if (stop_) break;
+    }
+    const auto t = Clock::now();
+    auto slot = std::make_unique<Slot>();
+    slot->inputs = generate_inputs(*terms_[k].info, terms_[k].inputs);
+    slot->exact.assign(module_.at(terms_[k].fn).result_type.width, std::vector<float>(slot->inputs.n));
+    add_seconds(inputs_seconds_, since(t));
+    {
+      std::lock_guard lock(mutex_);
+      if (stop_) break;
+      slots_.push_back(std::move(slot));
+    }
+    changed_.notify_all();
+    work_on(k);
+  }
+  mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);  // this thread's MPFR caches (constants), freed as it ends
+}
+
+void ReferencePipeline::work_on(size_t k) {
+  Slot* slot;
+  {
+    std::lock_guard lock(mutex_);
+    slot = slots_[k].get();
+  }
+  const auto t = Clock::now();
+  const size_t n = slot->inputs.n;
+  ExactReference ref(module_);
+  for (size_t b; (b = slot->next.fetch_add(kChunk)) < n;) {
+    const size_t e = std::min(n, b + kChunk);
+    ref.evaluate_range(terms_[k].fn, slot->inputs.streams, b, e, slot->exact, nullptr);
+    {
+      std::lock_guard lock(mutex_);
+      slot->done += e - b;
+    }
+    changed_.notify_all();
+  }
+  add_seconds(exact_seconds_, since(t));
+}
+
+const InputSet& ReferencePipeline::inputs(size_t k) {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return k < slots_.size(); });
+  return slots_[k]->inputs;
+}
+
+std::vector<std::vector<float>> ReferencePipeline::exact(size_t k) {
+  inputs(k);
+  work_on(k);
+  std::unique_lock lock(mutex_);
+  Slot& slot = *slots_[k];
+  changed_.wait(lock, [&] { return slot.done == slot.inputs.n; });
+  return std::move(slot.exact);
+}
+
+void ReferencePipeline::release(size_t k) {
+  {
+    std::lock_guard lock(mutex_);
+    slots_[k].reset();
+    released_ = k + 1;
+  }
+  changed_.notify_all();
+}
+
+}  // namespace brdf::verify

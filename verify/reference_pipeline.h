@@ -1,0 +1,70 @@
+// verify/reference_pipeline.h — the CPU work of a conformance run that does not depend on any backend:
+// each term's inputs and exact values, prepared on a background thread one term ahead of the caller. While
+// the caller compiles and dispatches term k's shaders (single-threaded glslang, then the driver's LLVM at
+// the first dispatch), the background thread finishes term k's exact values and goes on to term k+1's
+// inputs and exact values, so neither core waits.
+#pragma once
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "gen/ir/module.h"
+#include "verify/input_generator.h"
+
+namespace brdf::verify {
+
+struct PipelineTerm {
+  const spec::TermInfo* info;
+  uint32_t fn;  // its function in the module
+  InputOptions inputs;
+};
+
+class ReferencePipeline {
+ public:
+  // Starts the background thread on the first term. |module| and |terms| must outlive the pipeline.
+  ReferencePipeline(const ir::Module& module, std::vector<PipelineTerm> terms);
+  // Stops the background thread at its next chunk (a run that threw part way) and joins it.
+  ~ReferencePipeline();
+  ReferencePipeline(const ReferencePipeline&) = delete;
+  ReferencePipeline& operator=(const ReferencePipeline&) = delete;
+
+  // Term k's inputs, once they exist (waits); valid until release(k). Call with k = 0, 1, 2, ... in order.
+  const InputSet& inputs(size_t k);
+  // Works on term k's remaining chunks of exact values, waits for the background thread's, and hands
+  // them over (one stream per result component).
+  std::vector<std::vector<float>> exact(size_t k);
+  // Frees term k's inputs and lets the background thread start term k + 2.
+  void release(size_t k);
+
+  // Thread-seconds spent on exact values, and on inputs, so far.
+  double exact_seconds() const { return exact_seconds_.load(); }
+  double inputs_seconds() const { return inputs_seconds_.load(); }
+
+ private:
+  static constexpr size_t kChunk = 4096;
+  struct Slot {
+    InputSet inputs;
+    std::vector<std::vector<float>> exact;
+    std::atomic<size_t> next{0};  // the next unclaimed chunk's first sample
+    size_t done = 0;              // samples finished (under mutex_)
+  };
+  void background();
+  // Claims and evaluates chunks of |k| until none is left.
+  void work_on(size_t k);
+  void add_seconds(std::atomic<double>& total, double s);
+
+  const ir::Module& module_;
+  std::vector<PipelineTerm> terms_;
+  std::vector<std::unique_ptr<Slot>> slots_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  size_t released_ = 0;  // terms released so far (under mutex_)
+  bool stop_ = false;    // (under mutex_)
+  std::atomic<double> exact_seconds_{0}, inputs_seconds_{0};
+  std::thread thread_;  // last: starts once everything above is constructed
+};
+
+}  // namespace brdf::verify
