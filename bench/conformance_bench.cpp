@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   using namespace brdf;
   size_t samples = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : size_t{1} << 20;
   double total = 0, checked = 0;
+  size_t intervals = 0;
   verify::RunTimes sum;
   bool pass = true;
   struct Steady {
@@ -47,14 +48,16 @@ int main(int argc, char** argv) {
     }
     sum.inputs += r.times.inputs, sum.compile += r.times.compile, sum.first_dispatch += r.times.first_dispatch;
     sum.dispatch += r.times.dispatch, sum.cpp += r.times.cpp, sum.reference += r.times.reference;
-    sum.compare += r.times.compare;
+    sum.compare += r.times.compare, sum.intervals += r.times.intervals;
+    intervals += r.intervals_computed;
   }
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   fmt::print(
       "both profiles: {:.2f} s wall (target 15 s): inputs {:.2f}, compile {:.2f}, first dispatch {:.2f}, dispatch "
-      "{:.2f}, C++ {:.2f}, reference {:.2f}, compare {:.2f}\n",
-      total, sum.inputs, sum.compile, sum.first_dispatch, sum.dispatch, sum.cpp, sum.reference, sum.compare);
+      "{:.2f}, C++ {:.2f}, reference {:.2f}, intervals {:.2f} ({} samples), compare {:.2f}\n",
+      total, sum.inputs, sum.compile, sum.first_dispatch, sum.dispatch, sum.cpp, sum.reference, sum.intervals,
+      intervals, sum.compare);
   fmt::print("checked samples: {:.0f} ({:.2f} M/s end to end, target 50 M/s); peak RSS {:.0f} MiB (target 2048)\n",
              checked, checked / total / 1e6, static_cast<double>(ru.ru_maxrss) / 1024.0);
   std::sort(steady.begin(), steady.end(),

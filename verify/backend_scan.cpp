@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 
 #include "verify/ulp.h"
 
@@ -41,11 +42,16 @@ bool sample_fails(Check check, uint32_t budget, std::span<const float> got, std:
 }
 
 void derive_bounds(const std::vector<std::vector<FloatInterval>>& allowed, const std::vector<std::vector<float>>& cpp,
-                   size_t n, std::vector<std::vector<uint64_t>>& bound, std::vector<char>& defined) {
-  bound.assign(allowed.size(), std::vector<uint64_t>(n));
+                   size_t n, std::vector<std::vector<uint64_t>>& bound, std::vector<char>& defined,
+                   const std::vector<char>* computed, const std::vector<std::vector<float>>* exact) {
+  bound.assign(cpp.size(), std::vector<uint64_t>(n));
   defined.assign(n, 1);
-  for (size_t c = 0; c < allowed.size(); ++c)
+  for (size_t c = 0; c < cpp.size(); ++c)
     for (size_t i = 0; i < n; ++i) {
+      if (computed && !(*computed)[i]) {
+        if (std::isnan(cpp[c][i]) || std::isnan((*exact)[c][i])) defined[i] = 0;
+        continue;
+      }
       bound[c][i] = derived_bound(allowed[c][i], cpp[c][i]);
       if (allowed[c][i].any) defined[i] = 0;
     }
@@ -63,17 +69,19 @@ ScanResult scan_backend(Check check, uint32_t budget, const std::vector<std::vec
   for (size_t i = 0; i < ref.n; ++i) {
     bool fails = false;
     const bool defined = (*ref.defined)[i] != 0;
+    const bool computed = !ref.computed || (*ref.computed)[i];
     if (defined) ++r.defined;
     for (size_t c = 0; c < width; ++c) {
       const float g = got[c][i];
-      fails = fails || component_fails(check, budget, g, cpp[c][i], allowed[c][i], bound[c][i]);
+      fails = fails || (computed && component_fails(check, budget, g, cpp[c][i], allowed[c][i], bound[c][i]));
       if (!defined) continue;
       const uint64_t d_cpp = ulp_distance(g, cpp[c][i]), d_exact = ulp_distance(g, exact[c][i]);
       to_cpp.add(d_cpp);
       to_exact.add(d_exact);
       if (d_exact > r.worst_to_exact || r.worst_index == SIZE_MAX) r.worst_to_exact = d_exact, r.worst_index = i;
       r.bound_ulp = std::max(r.bound_ulp, bound[c][i]);
-      if (check == Check::Budget && d_cpp > bound[c][i]) r.beyond_bound = std::max(r.beyond_bound, d_cpp - bound[c][i]);
+      if (check == Check::Budget && computed && d_cpp > bound[c][i])
+        r.beyond_bound = std::max(r.beyond_bound, d_cpp - bound[c][i]);
     }
     if (fails) {
       ++r.failures;

@@ -2,6 +2,7 @@
 #include "verify/conformance_run.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <atomic>
 #include <bit>
 #include <chrono>
@@ -16,6 +17,7 @@
 #include "verify/exact_reference.h"
 #include "verify/input_generator.h"
 #include "verify/kernel_source.h"
+#include "verify/reference_pipeline.h"
 #include "verify/reproducer.h"
 #include "verify/ulp.h"
 #include "verify/vulkan_interval.h"
@@ -51,58 +53,49 @@ std::vector<std::vector<FloatInterval>> intervals(const ir::Module& m, uint32_t 
   return out;
 }
 
-// The exact values and acceptance intervals of one term's samples, in chunks shared by a background
-// thread, started as soon as the inputs exist (so it overlaps the single-threaded shader compilation
-// and the driver's pipeline compile), and the caller, once it joins with finish().
-class ReferenceJob {
- public:
-  ReferenceJob(const ir::Module& m, uint32_t fn, const Streams& in, size_t n)
-      : m_(m),
-        fn_(fn),
-        in_(in),
-        n_(n),
-        exact_(m.at(fn).result_type.width, std::vector<float>(n)),
-        allowed_(m.at(fn).result_type.width, std::vector<FloatInterval>(n)),
-        background_([this] {
-          busy_[0] = participate();
-          mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);  // this thread's MPFR caches (constants), freed as it ends
-        }) {}
-  ~ReferenceJob() {  // unfinished (a compile error was thrown): stop at the next chunk
-    if (!background_.joinable()) return;
-    next_ = n_;
-    background_.join();
-  }
-  // Works on the remaining chunks, waits for the background thread; returns the thread-seconds spent.
-  double finish() {
-    busy_[1] = participate();
-    background_.join();
-    return busy_[0] + busy_[1];
-  }
-  Streams& exact() { return exact_; }
-  std::vector<std::vector<FloatInterval>>& allowed() { return allowed_; }
+// Every this many samples gets its interval whatever the backends gave, so the derived-bound column
+// describes the whole input set and not only the samples where some backend disagreed with the C++.
+constexpr size_t kIntervalStride = 64;
 
- private:
-  static constexpr size_t kChunk = 4096;
-  double participate() {
-    const auto t0 = Clock::now();
-    ExactReference ref(m_);
-    for (size_t b; (b = next_.fetch_add(kChunk)) < n_;) {
-      const size_t e = std::min(n_, b + kChunk);
-      ref.evaluate_range(fn_, in_, b, e, exact_, nullptr);
-      evaluate_intervals(m_, fn_, VulkanIntervalOps{}, in_, b, e, allowed_);
-    }
-    return since(t0);
-  }
-  const ir::Module& m_;
-  uint32_t fn_;
-  const Streams& in_;
-  size_t n_;
-  Streams exact_;
-  std::vector<std::vector<FloatInterval>> allowed_;
-  std::atomic<size_t> next_{0};
-  double busy_[2] = {0, 0};
-  std::thread background_;  // last: starts once everything above is constructed
-};
+// Which samples need their acceptance interval. Elsewhere every pinned GPU result equals the C++ value
+// bit for bit, every as-shipped result is within the term's budget of it, and the C++ value equals the
+// IEEE evaluation of the term's operations (each correctly rounded, or within 1 ULP for libm's exp2, log2
+// and pow: inside every Vulkan per-operation bound), so that value is one the Vulkan rules allow: the
+// interval check and the budget check both pass without the interval.
+std::vector<char> samples_needing_intervals(const std::vector<Streams>& gpu, const Streams& cpp, const Streams& own,
+                                            size_t n, uint32_t budget) {
+  std::vector<char> need(n, 0);
+  auto differs = [&](const Streams& a, const Streams& b, uint32_t allowed_ulps) {
+    for (size_t c = 0; c < a.size(); ++c)
+      for (size_t i = 0; i < n; ++i) {
+        const uint32_t x = std::bit_cast<uint32_t>(a[c][i]), y = std::bit_cast<uint32_t>(b[c][i]);
+        if (x != y && (allowed_ulps == 0 || ulp_distance(a[c][i], b[c][i]) > allowed_ulps)) need[i] = 1;
+      }
+  };
+  for (size_t i = 0; i < n; i += kIntervalStride) need[i] = 1;
+  differs(cpp, own, 0);
+  const auto& variants = gpu_variants();
+  for (size_t v = 0; v < gpu.size(); ++v) differs(gpu[v], cpp, variants[v].form == Form::Pinned ? 0 : budget);
+  return need;
+}
+
+// The acceptance intervals of the samples |need| marks, on two threads; the others keep a default
+// (unused) interval.
+std::vector<std::vector<FloatInterval>> intervals_where(const ir::Module& m, uint32_t fn, const Streams& in,
+                                                        const std::vector<char>& need) {
+  const size_t n = need.size();
+  std::vector<size_t> index;
+  for (size_t i = 0; i < n; ++i)
+    if (need[i]) index.push_back(i);
+  Streams packed(in.size(), std::vector<float>(index.size()));
+  for (size_t s = 0; s < in.size(); ++s)
+    for (size_t j = 0; j < index.size(); ++j) packed[s][j] = in[s][index[j]];
+  const auto packed_out = intervals(m, fn, packed, index.size());
+  std::vector<std::vector<FloatInterval>> out(packed_out.size(), std::vector<FloatInterval>(n));
+  for (size_t c = 0; c < out.size(); ++c)
+    for (size_t j = 0; j < index.size(); ++j) out[c][index[j]] = packed_out[c][j];
+  return out;
+}
 
 Streams one_sample_streams(const std::vector<std::vector<float>>& samples) {
   Streams s(samples.empty() ? 0 : samples[0].size());
@@ -122,7 +115,6 @@ struct TermContext {
   const ir::Module* module;
   uint32_t fn;
   size_t cpp_index;
-  InputSet inputs;
   Streams cpp, exact;
   std::vector<Streams> gpu;  // per variant
   std::vector<std::vector<FloatInterval>> allowed;
@@ -165,23 +157,29 @@ RunResult run_conformance(const VerifyOptions& o) {
   run.times.compile += since(t);
   ir::FloatEvaluator ieee(tm.module);
 
+  // Inputs and exact values come from a background thread, one term ahead of this loop.
+  std::vector<PipelineTerm> prepared;
+  for (size_t k = 0; k < terms.size(); ++k) {
+    InputOptions io;
+    io.random = o.samples;
+    io.seed = term_seed(o.seed, terms[k]->info.key());
+    prepared.push_back({&terms[k]->info, tm.term_functions[k], io});
+  }
+  ReferencePipeline pipeline(tm.module, std::move(prepared));
+
   for (size_t k = 0; k < terms.size(); ++k) {
     const spec::Term& term = *terms[k];
     const ir::Function& f = tm.module.at(tm.term_functions[k]);
     say(fmt::format("[{}/{}] {}", k + 1, terms.size(), term.info.key()));
-    TermContext tc{&term, &tm.module, tm.term_functions[k], k, {}, {}, {}, {}, {}};
+    TermContext tc{&term, &tm.module, tm.term_functions[k], k, {}, {}, {}, {}};
     const auto t_term = Clock::now();
     double setup = 0;  // this term's shader compilation and first dispatches
 
     t = Clock::now();
-    InputOptions io;
-    io.random = o.samples;
-    io.seed = term_seed(o.seed, term.info.key());
-    tc.inputs = generate_inputs(term.info, io);
-    const size_t n = tc.inputs.n;
-    const Streams& in = tc.inputs.streams;
+    const InputSet& term_inputs = pipeline.inputs(k);
+    const size_t n = term_inputs.n;
+    const Streams& in = term_inputs.streams;
     run.times.inputs += since(t);
-    ReferenceJob reference(tm.module, tc.fn, in, n);
 
     t = Clock::now();
     if (run.workgroup_size == 0) run.workgroup_size = choose_workgroup_size(ctx, term, o.profile);
@@ -206,21 +204,25 @@ RunResult run_conformance(const VerifyOptions& o) {
     run.times.cpp += since(t);
 
     t = Clock::now();
-    run.times.reference_busy += reference.finish();
-    tc.exact = std::move(reference.exact());
-    tc.allowed = std::move(reference.allowed());
+    tc.exact = pipeline.exact(k);
     run.times.reference += since(t);
+
+    t = Clock::now();
+    const std::vector<char> computed = samples_needing_intervals(tc.gpu, tc.cpp, own, n, term.info.ulp_budget);
+    tc.allowed = intervals_where(tm.module, tc.fn, in, computed);
+    run.times.intervals += since(t);
+    run.intervals_computed += static_cast<size_t>(std::count(computed.begin(), computed.end(), 1));
 
     t = Clock::now();
     TermResult tr;
     tr.key = term.info.key();
     tr.samples = n;
-    tr.extremes = n - tc.inputs.random_count;
+    tr.extremes = n - term_inputs.random_count;
     const int width = f.result_type.width;
     std::vector<std::vector<uint64_t>> bound;
     std::vector<char> defined;
-    derive_bounds(tc.allowed, tc.cpp, n, bound, defined);
-    ScanReference ref{n, &tc.cpp, &tc.exact, &tc.allowed, &bound, &defined};
+    derive_bounds(tc.allowed, tc.cpp, n, bound, defined, &computed, &tc.exact);
+    ScanReference ref{n, &tc.cpp, &tc.exact, &tc.allowed, &bound, &defined, &computed};
     ScanReference own_ref = ref;  // the C++ is held to the IEEE semantics of its own operations
     own_ref.cpp = &own;
     const auto& variants = gpu_variants();
@@ -263,7 +265,7 @@ RunResult run_conformance(const VerifyOptions& o) {
             fmt::format("brdfgen verify --api {} --terms {} --seed {}: {} {} {}:", spec::to_string(o.profile),
                         term.info.name, o.seed, tr.key, b.backend, label);
         for (size_t q = 0; q < inputs.size(); ++q)
-          line += fmt::format(" {}={}", tc.inputs.stream_names[q], hex_and_decimal(inputs[q]));
+          line += fmt::format(" {}={}", term_inputs.stream_names[q], hex_and_decimal(inputs[q]));
         for (int c = 0; c < width; ++c) {
           line += width > 1 ? fmt::format(" | [{}]", "xyzw"[c]) : std::string(" |");
           for (size_t v = 0; v < gpu_variants().size(); ++v)
@@ -281,8 +283,13 @@ RunResult run_conformance(const VerifyOptions& o) {
         std::vector<FloatInterval> allowed;
         for (size_t v = 0; v < gpu_variants().size(); ++v)
           for (int c = 0; c < width; ++c) gpu_out[0].push_back(tc.gpu[v][c][i]);
-        for (int c = 0; c < width; ++c)
-          cpp_out.push_back(tc.cpp[c][i]), exact_out.push_back(tc.exact[c][i]), allowed.push_back(tc.allowed[c][i]);
+        for (int c = 0; c < width; ++c) cpp_out.push_back(tc.cpp[c][i]), exact_out.push_back(tc.exact[c][i]);
+        if (computed[i]) {
+          for (int c = 0; c < width; ++c) allowed.push_back(tc.allowed[c][i]);
+        } else {  // (the worst sample, say, where every backend agreed with the C++)
+          for (auto& stream : intervals(tm.module, tc.fn, one_sample_streams({row(in, i)}), 1))
+            allowed.push_back(stream[0]);
+        }
         return line_for(fmt::format("sample {}", i), row(in, i), gpu_out[0], cpp_out, exact_out, allowed);
       };
       if (worst_index < n && worst > 0) b.worst_to_exact = fmt::format("{} ulp: {}", worst, describe(worst_index));
@@ -346,7 +353,7 @@ RunResult run_conformance(const VerifyOptions& o) {
       uint64_t worst = 0;
       for (size_t i = 0; i < n; ++i)
         for (int c = 0; c < width; ++c)
-          if (!tc.allowed[c][i].any) worst = std::max(worst, ulp_distance(tc.gpu[v][c][i], tc.gpu[pinned][c][i]));
+          if (defined[i]) worst = std::max(worst, ulp_distance(tc.gpu[v][c][i], tc.gpu[pinned][c][i]));
       (variants[v].language == ShaderLanguage::Glsl ? tr.rewrite_glsl : tr.rewrite_hlsl) = worst;
     }
     run.times.compare += since(t);
@@ -354,7 +361,10 @@ RunResult run_conformance(const VerifyOptions& o) {
     tr.seconds = since(t_term);
     tr.setup_seconds = setup;
     run.terms.push_back(std::move(tr));
+    pipeline.release(k);
   }
+  run.times.reference_busy = pipeline.exact_seconds();
+  run.times.inputs_busy = pipeline.inputs_seconds();
   run.validation_messages = ctx.validation_messages();
   if (!run.validation_messages.empty()) run.pass = false;
   run.times.total = since(t_total);

@@ -32,13 +32,16 @@ struct BackendResult {
   std::string backend;
   std::string check;   // "interval" (pinned), "budget" (as shipped), "ieee" (C++)
   size_t samples = 0;  // compared
-  size_t defined = 0;  // of which the Vulkan rules define the result (the interval is bounded)
+  size_t defined = 0;  // of which the result is defined: a bounded interval, or where no interval was
+                       // needed (RunResult::intervals_computed), an exact and a C++ value that are not NaN
   size_t failures = 0;
   UlpSummary to_cpp;          // over defined samples
   UlpSummary to_exact;        // over defined samples
   uint64_t bound_ulp = 0;     // the largest derived bound: how far from the C++ the Vulkan rules allow, in ULPs
+                              // (over the samples whose interval was evaluated)
   uint32_t budget = 0;        // as shipped: the term's ULP budget on top of the derived bound
-  uint64_t beyond_bound = 0;  // as shipped: the most ULPs a result went past the derived bound
+  uint64_t beyond_bound = 0;  // as shipped: the most ULPs a result went past the derived bound (over the
+                              // samples with an interval; the others were within the budget)
   std::vector<std::string> reproducers;
   std::string worst_to_exact;  // the defined sample farthest from the exact value, as a reproducer line
   bool pass = true;
@@ -56,12 +59,15 @@ struct TermResult {
   double setup_seconds = 0;  // of which shader compilation and the driver's compile at first dispatch
 };
 
-// Wall seconds per phase. The exact values and intervals start on a background thread as soon as a
-// term's inputs exist: |reference| is only the wait for them after the GPU and C++ phases, and
+// Wall seconds per phase. Inputs and exact values come from a background thread one term ahead
+// (verify/reference_pipeline.h): |inputs| and |reference| are only the waits for them, |inputs_busy| and
 // |reference_busy| the thread-seconds they took in all (overlapping compile and dispatch).
+// |intervals| is the Vulkan acceptance intervals, evaluated after the backends ran and only where they
+// can matter (RunResult::intervals_computed).
 struct RunTimes {
-  double inputs = 0, compile = 0, first_dispatch = 0, dispatch = 0, cpp = 0, reference = 0, compare = 0, total = 0;
-  double reference_busy = 0;
+  double inputs = 0, compile = 0, first_dispatch = 0, dispatch = 0, cpp = 0, reference = 0, intervals = 0, compare = 0,
+         total = 0;
+  double reference_busy = 0, inputs_busy = 0;
 };
 
 struct RunResult {
@@ -73,6 +79,10 @@ struct RunResult {
   std::vector<TermResult> terms;
   std::vector<std::string> validation_messages;
   RunTimes times;
+  // Samples whose acceptance interval was evaluated: every 64th, and every one where a pinned GPU result
+  // is not bit for bit the C++ value, an as-shipped one is farther than the budget from it, or the C++ is
+  // not its operations' IEEE value. Elsewhere the checks pass without it (see backend_scan.h).
+  size_t intervals_computed = 0;
   bool pass = true;
 };
 

@@ -28,8 +28,7 @@ TEST_CASE("interval_premise_test: the IEEE evaluation of every term lies in its 
       io.seed = 11;
       const verify::InputSet in = verify::generate_inputs(terms[k]->info, io);
       const auto own = ir::evaluate_float_streams(ieee, fn, in.streams, in.n);
-      std::vector<std::vector<verify::FloatInterval>> allowed(own.size(),
-                                                              std::vector<verify::FloatInterval>(in.n));
+      std::vector<std::vector<verify::FloatInterval>> allowed(own.size(), std::vector<verify::FloatInterval>(in.n));
       verify::evaluate_intervals(tm.module, fn, verify::VulkanIntervalOps{}, in.streams, 0, in.n, allowed);
       size_t outside = 0, bounded = 0, caught = 0;
       for (size_t c = 0; c < own.size(); ++c)
@@ -38,8 +37,8 @@ TEST_CASE("interval_premise_test: the IEEE evaluation of every term lies in its 
           if (!iv.contains(own[c][i])) {
             ++outside;
             MESSAGE(terms[k]->info.key() << " sample " << i << " component " << c << ": "
-                                         << std::bit_cast<uint32_t>(own[c][i]) << " outside [" << iv.lo << ", "
-                                         << iv.hi << "]");
+                                         << std::bit_cast<uint32_t>(own[c][i]) << " outside [" << iv.lo << ", " << iv.hi
+                                         << "]");
           }
           if (iv.any || !std::isfinite(iv.hi)) continue;
           ++bounded;
