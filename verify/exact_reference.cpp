@@ -8,6 +8,8 @@
 #include <cmath>
 #include <limits>
 
+#include "verify/ulp.h"
+
 namespace brdf::verify {
 
 // ---- Directed double rounding ----
@@ -54,22 +56,15 @@ inline Interval hull(double lo, double hi, bool nz) {
   return make(lo, hi, [&] { return nz; });
 }
 
-inline double next_up(double x) {
-  if (x == 0) return kDenorm;
-  if (x == kInf) return x;
-  const uint64_t b = std::bit_cast<uint64_t>(x);
-  return std::bit_cast<double>(x > 0 ? b + 1 : b - 1);  // NaN stays NaN
-}
-inline double next_down(double x) { return -next_up(-x); }
-inline double down2(double x) { return next_down(next_down(x)); }  // around libm results: 2 ulps
-inline double up2(double x) { return next_up(next_up(x)); }
+inline double down2(double x) { return next_double_down(next_double_down(x)); }  // around libm results: 2 ulps
+inline double up2(double x) { return next_double_up(next_double_up(x)); }
 
 // The roundings down and up of an exact value whose nearest double is |r|.
 struct Dir {
   double dn, up;
 };
 // |e| has the sign of (exact − r).
-inline Dir directed(double r, double e) { return {e < 0 ? next_down(r) : r, e > 0 ? next_up(r) : r}; }
+inline Dir directed(double r, double e) { return {e < 0 ? next_double_down(r) : r, e > 0 ? next_double_up(r) : r}; }
 // Outside the safe range: |r| itself when the operation is known exact (zeros, infinite operands); an
 // overflow of finite operands lies beyond ±DBL_MAX; an underflow to ±0 keeps its sign; otherwise one ulp
 // outward bounds a rounding to nearest.
@@ -78,7 +73,7 @@ inline Dir widen(double r, bool exact) {
   if (r == kInf) return {DBL_MAX, kInf};
   if (r == -kInf) return {-kInf, -DBL_MAX};
   if (r == 0) return std::signbit(r) ? Dir{-kDenorm, -0.0} : Dir{0.0, kDenorm};
-  return {next_down(r), next_up(r)};
+  return {next_double_down(r), next_double_up(r)};
 }
 
 inline Dir add_dir(double a, double b) {

@@ -7,6 +7,17 @@
 
 namespace brdf::verify {
 
+// The next double above |x|: the smallest subnormal above either zero; +inf and NaN stay. (Outward
+// rounding in the exact reference and the Vulkan intervals.)
+inline double next_double_up(double x) {
+  if (x == 0) return std::numeric_limits<double>::denorm_min();
+  if (x == std::numeric_limits<double>::infinity() || x != x) return x;
+  const uint64_t b = std::bit_cast<uint64_t>(x);
+  return std::bit_cast<double>(x > 0 ? b + 1 : b - 1);
+}
+// The next double below |x|: the negative smallest subnormal below either zero; -inf and NaN stay.
+inline double next_double_down(double x) { return -next_double_up(-x); }
+
 // Maps a float onto a line where adjacent floats differ by one; +0 and -0 both map to 0.
 inline int64_t ordered_float(float x) {
   int32_t i = std::bit_cast<int32_t>(x);

@@ -23,13 +23,6 @@ uint64_t UlpStats::bucket_top(size_t b) {
   return ((uint64_t{kSub} + sub + 1) << (octave - 6)) - 1;
 }
 
-void UlpStats::add(uint64_t ulps) {
-  ++counts_[bucket(ulps)];
-  ++count_;
-  max_ = std::max(max_, ulps);
-  sum_ += static_cast<double>(std::min<uint64_t>(ulps, uint64_t{1} << 32));
-}
-
 UlpSummary UlpStats::summary() const {
   UlpSummary s;
   s.count = count_;

@@ -18,7 +18,13 @@ struct UlpSummary {
 
 class UlpStats {
  public:
-  void add(uint64_t ulps);
+  // Inline: a conformance run adds two distances per result of every backend.
+  void add(uint64_t ulps) {
+    ++counts_[ulps < kExact ? static_cast<size_t>(ulps) : bucket(ulps)];
+    ++count_;
+    max_ = ulps > max_ ? ulps : max_;
+    sum_ += static_cast<double>(ulps < (uint64_t{1} << 32) ? ulps : uint64_t{1} << 32);
+  }
   UlpSummary summary() const;
 
  private:

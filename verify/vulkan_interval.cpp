@@ -11,6 +11,7 @@
 
 #include "gen/ir/diagnostics.h"
 #include "gen/ir/lanes.h"
+#include "verify/ulp.h"
 
 namespace brdf::verify {
 namespace {
@@ -43,14 +44,7 @@ inline double power_of_two(int e) {
   return std::bit_cast<double>(static_cast<uint64_t>(e + 1023) << 52);
 }
 
-// One double (float) step up or down; infinities in the direction of the step stay, NaN stays.
-inline double double_up(double x) {
-  if (x == 0) return std::numeric_limits<double>::denorm_min();
-  if (x == kInf || x != x) return x;
-  const uint64_t b = std::bit_cast<uint64_t>(x);
-  return std::bit_cast<double>(x > 0 ? b + 1 : b - 1);
-}
-inline double double_down(double x) { return -double_up(-x); }
+// One float step down; -inf and NaN stay (double steps: next_double_up / next_double_down, verify/ulp.h).
 inline float float_down(float x) {
   if (x == 0) return -std::numeric_limits<float>::denorm_min();
   if (x == -std::numeric_limits<float>::infinity() || x != x) return x;
@@ -78,11 +72,11 @@ double round_up(double x, const Format& f) { return -round_down(-x, f); }
 
 // Pushes a double k ULPs (of double) outward; infinities stay.
 double slop_down(double x, int k) {
-  for (int i = 0; i < k && std::isfinite(x); ++i) x = double_down(x);
+  for (int i = 0; i < k && std::isfinite(x); ++i) x = next_double_down(x);
   return x;
 }
 double slop_up(double x, int k) {
-  for (int i = 0; i < k && std::isfinite(x); ++i) x = double_up(x);
+  for (int i = 0; i < k && std::isfinite(x); ++i) x = next_double_up(x);
   return x;
 }
 
@@ -145,10 +139,10 @@ double sum_rounded(double x, double y, bool up, const Format& f) {
   }
   if (up) {
     const double r = round_up(s, f);
-    return (err > 0 && r == s) ? round_up(double_up(s), f) : r;
+    return (err > 0 && r == s) ? round_up(next_double_up(s), f) : r;
   }
   const double r = round_down(s, f);
-  return (err < 0 && r == s) ? round_down(double_down(s), f) : r;
+  return (err < 0 && r == s) ? round_down(next_double_down(s), f) : r;
 }
 
 bool contains_zero(const FloatInterval& a) { return a.lo <= 0 && a.hi >= 0; }
