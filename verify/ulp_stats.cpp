@@ -37,7 +37,7 @@ UlpSummary UlpStats::summary() const {
     }
   }
   s.max = max_;
-  s.mean = sum_ / static_cast<double>(count_);
+  s.mean = static_cast<double>(sum_) / static_cast<double>(count_);
   s.max_bits = bits_of_error(s.max);
   return s;
 }

@@ -23,7 +23,7 @@ class UlpStats {
     ++counts_[ulps < kExact ? static_cast<size_t>(ulps) : bucket(ulps)];
     ++count_;
     max_ = ulps > max_ ? ulps : max_;
-    sum_ += static_cast<double>(ulps < (uint64_t{1} << 32) ? ulps : uint64_t{1} << 32);
+    sum_ += ulps < (uint64_t{1} << 32) ? ulps : uint64_t{1} << 32;
   }
   UlpSummary summary() const;
 
@@ -36,7 +36,8 @@ class UlpStats {
   std::array<uint64_t, kExact + 64 * kSub> counts_{};
   size_t count_ = 0;
   uint64_t max_ = 0;
-  double sum_ = 0;
+  uint64_t sum_ = 0;  // of capped distances: exact below 2^32 additions (an integer, not a float, so the
+                      // additions form no floating-point dependency chain)
 };
 
 }  // namespace brdf::verify
