@@ -63,6 +63,7 @@ void ReferencePipeline::work_on(size_t k) {
   {
     std::lock_guard lock(mutex_);
     slot = slots_[k].get();
+    ++slot->workers;  // release() frees the slot only once no thread is left in here
   }
   const auto t = Clock::now();
   const size_t n = slot->inputs.n;
@@ -77,6 +78,11 @@ void ReferencePipeline::work_on(size_t k) {
     changed_.notify_all();
   }
   add_seconds(exact_seconds_, since(t));
+  {
+    std::lock_guard lock(mutex_);
+    --slot->workers;
+  }
+  changed_.notify_all();
 }
 
 const InputSet& ReferencePipeline::inputs(size_t k) {
@@ -96,7 +102,8 @@ std::vector<std::vector<float>> ReferencePipeline::exact(size_t k) {
 
 void ReferencePipeline::release(size_t k) {
   {
-    std::lock_guard lock(mutex_);
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return slots_[k]->workers == 0; });  // a worker past its last chunk
     slots_[k].reset();
     released_ = k + 1;
   }

@@ -50,6 +50,7 @@ class ReferencePipeline {
     std::vector<std::vector<float>> exact;
     std::atomic<size_t> next{0};  // the next unclaimed chunk's first sample
     size_t done = 0;              // samples finished (under mutex_)
+    int workers = 0;              // threads inside work_on for this slot (under mutex_)
   };
   void background();
   // Claims and evaluates chunks of |k| until none is left.
