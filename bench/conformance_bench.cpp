@@ -1,7 +1,8 @@
 // bench/conformance_bench.cpp — the full conformance run: every term of both profiles; GLSL and HLSL, each
 // pinned and as shipped, each as emitted and optimized; the compiled C++; N random inputs (default 2^20)
-// plus the extreme set per term. Prints the wall time, where it went, checked samples per second, and
-// the peak resident memory. Targets: <= 15 s wall, >= 50 M checked samples/s per term, <= 2 GiB.
+// plus the extreme set per term, in one process as `brdfgen verify --api ue4,ue5` runs it (a term the same
+// in both profiles is verified once). Prints the wall time, where it went, checked samples per second,
+// and the peak resident memory. Targets: <= 15 s wall, >= 50 M checked samples/s per term, <= 2 GiB.
 //   bench_conformance [samples]
 #include <fmt/format.h>
 #include <sys/resource.h>
@@ -13,6 +14,7 @@
 #include "spec/registry.h"
 #include "verify/conformance_run.h"
 #include "verify/report.h"
+#include "verify/run_cache.h"
 
 int main(int argc, char** argv) {
   using namespace brdf;
@@ -27,8 +29,11 @@ int main(int argc, char** argv) {
     size_t backends;
   };
   std::vector<Steady> steady;  // per term: samples / (term wall - its compile and first dispatches)
+  verify::RunCache cache;      // as `brdfgen verify --api ue4,ue5`: a term the same in both profiles runs once
+  size_t reused = 0;
   for (auto profile : {spec::Profile::Ue4, spec::Profile::Ue5}) {
     verify::VerifyOptions o;
+    o.cache = &cache;
     o.profile = profile;
     o.terms = spec::terms_in_profile(profile);
     o.samples = samples;
@@ -39,6 +44,10 @@ int main(int argc, char** argv) {
     total += r.times.total;
     for (const auto& t : r.terms) {
       checked += static_cast<double>(t.samples);
+      if (!t.reused_from.empty()) {
+        ++reused;
+        continue;
+      }
       steady.push_back({static_cast<double>(t.samples) / std::max(1e-9, t.seconds - t.setup_seconds),
                         fmt::format("{} {}", spec::to_string(profile), t.key), t.backends.size()});
       for (const auto& b : t.backends)
@@ -58,8 +67,10 @@ int main(int argc, char** argv) {
       "{:.2f}, C++ {:.2f}, reference {:.2f}, intervals {:.2f} ({} samples), compare {:.2f}\n",
       total, sum.inputs, sum.compile, sum.first_dispatch, sum.dispatch, sum.cpp, sum.reference, sum.intervals,
       intervals, sum.compare);
-  fmt::print("checked samples: {:.0f} ({:.2f} M/s end to end, target 50 M/s); peak RSS {:.0f} MiB (target 2048)\n",
-             checked, checked / total / 1e6, static_cast<double>(ru.ru_maxrss) / 1024.0);
+  fmt::print(
+      "checked samples: {:.0f} ({:.2f} M/s end to end, target 50 M/s; {} term results reused from the ue4 run); peak "
+      "RSS {:.0f} MiB (target 2048)\n",
+      checked, checked / total / 1e6, reused, static_cast<double>(ru.ru_maxrss) / 1024.0);
   std::sort(steady.begin(), steady.end(),
             [](const Steady& a, const Steady& b) { return a.samples_per_s < b.samples_per_s; });
   if (!steady.empty()) {

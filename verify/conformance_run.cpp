@@ -6,6 +6,7 @@
 #include <atomic>
 #include <bit>
 #include <chrono>
+#include <optional>
 #include <span>
 #include <thread>
 
@@ -19,6 +20,7 @@
 #include "verify/kernel_source.h"
 #include "verify/reference_pipeline.h"
 #include "verify/reproducer.h"
+#include "verify/run_cache.h"
 #include "verify/ulp.h"
 #include "verify/vulkan_interval.h"
 
@@ -120,6 +122,41 @@ struct TermContext {
   std::vector<std::vector<FloatInterval>> allowed;
 };
 
+// Everything a term's result depends on: its key, the seed, the sample count, the options that shape the
+// result, the device, and the code emitted for it in every language and form. The banner line naming the
+// profile is left out: a term defined alike in two profiles emits the same code otherwise.
+std::string cache_key(const spec::Term& term, const VerifyOptions& o, const std::string& device) {
+  std::string key = fmt::format("{}\nseed {} samples {} max_failures {} shrink {} validation {} device {}\n",
+                                term.info.key(), o.seed, o.samples, o.max_failures, o.shrink, o.validation, device);
+  const std::string banner = fmt::format("api profile {}", spec::to_string(o.profile));
+  auto add = [&](emit::Target target, bool precise) {
+    std::string code = emit::emit_terms({&term}, {target, o.profile, emit::Frame::Standalone, precise});
+    if (const size_t at = code.find(banner); at != std::string::npos) code.erase(at, banner.size());
+    key += code;
+  };
+  for (emit::Target target : {emit::Target::Glsl, emit::Target::Hlsl})
+    for (bool precise : {false, true}) add(target, precise);
+  add(emit::Target::Cpp, false);
+  return key;
+}
+
+// A result computed by the run of profile |from|, as this run reports it: its reproducer commands name
+// this run's profile (the term is the same in both).
+TermResult retarget(TermResult tr, spec::Profile from, spec::Profile to) {
+  const std::string a = fmt::format("brdfgen verify --api {} ", spec::to_string(from)),
+                    b = fmt::format("brdfgen verify --api {} ", spec::to_string(to));
+  auto fix = [&](std::string& line) {
+    for (size_t at; (at = line.find(a)) != std::string::npos;) line.replace(at, a.size(), b);
+  };
+  for (BackendResult& backend : tr.backends) {
+    for (std::string& line : backend.reproducers) fix(line);
+    fix(backend.worst_to_exact);
+  }
+  tr.reused_from = std::string(spec::to_string(from));
+  tr.seconds = tr.setup_seconds = 0;
+  return tr;
+}
+
 // The workgroup size for the whole run, measured once on the first term's pinned GLSL kernel.
 uint32_t choose_workgroup_size(VulkanContext& ctx, const spec::Term& term, spec::Profile profile) {
   spec::TracedModule tm = spec::trace_terms({&term});
@@ -151,32 +188,54 @@ RunResult run_conformance(const VerifyOptions& o) {
 
   auto t = Clock::now();
   spec::TracedModule tm = spec::trace_terms(terms);
-  std::string header = emit::emit_terms(terms, {emit::Target::Cpp, o.profile, emit::Frame::Standalone, false});
-  say("compiling the emitted C++");
-  CppBackend cpp(header, tm.module, tm.term_functions);
-  run.times.compile += since(t);
-  ir::FloatEvaluator ieee(tm.module);
-
-  // Inputs and exact values come from a background thread, one term ahead of this loop.
+  // Terms an earlier run of this process verified with the same code and options are not run again;
+  // the others ("fresh") get a slot in the pipeline and in the compiled C++.
+  const bool caching = o.cache && !o.mutate_source;
+  std::vector<std::string> keys(terms.size());
+  std::vector<size_t> slot(terms.size(), SIZE_MAX);
+  std::vector<const spec::Term*> fresh;
+  std::vector<uint32_t> fresh_functions;
   std::vector<PipelineTerm> prepared;
   for (size_t k = 0; k < terms.size(); ++k) {
+    if (caching) keys[k] = cache_key(*terms[k], o, run.device);
+    if (caching && o.cache->find(keys[k])) continue;
+    slot[k] = fresh.size();
+    fresh.push_back(terms[k]);
+    fresh_functions.push_back(tm.term_functions[k]);
     InputOptions io;
     io.random = o.samples;
     io.seed = term_seed(o.seed, terms[k]->info.key());
     prepared.push_back({&terms[k]->info, tm.term_functions[k], io});
   }
+  // Inputs and exact values come from a background thread, one term ahead of the loop below; it starts
+  // now, so it also overlaps the C++ compilation.
   ReferencePipeline pipeline(tm.module, std::move(prepared));
+  std::optional<CppBackend> cpp;
+  if (!fresh.empty()) {
+    say("compiling the emitted C++");
+    std::string header = emit::emit_terms(fresh, {emit::Target::Cpp, o.profile, emit::Frame::Standalone, false});
+    cpp.emplace(header, tm.module, fresh_functions);
+  }
+  run.times.compile += since(t);
+  ir::FloatEvaluator ieee(tm.module);
 
   for (size_t k = 0; k < terms.size(); ++k) {
     const spec::Term& term = *terms[k];
     const ir::Function& f = tm.module.at(tm.term_functions[k]);
     say(fmt::format("[{}/{}] {}", k + 1, terms.size(), term.info.key()));
-    TermContext tc{&term, &tm.module, tm.term_functions[k], k, {}, {}, {}, {}};
+    if (slot[k] == SIZE_MAX) {  // reused
+      TermResult tr = retarget(*o.cache->find(keys[k]), o.cache->profile_of(keys[k]), o.profile);
+      run.pass = run.pass && tr.pass;
+      run.terms.push_back(std::move(tr));
+      continue;
+    }
+    const size_t ck = slot[k];  // in the pipeline and the compiled C++
+    TermContext tc{&term, &tm.module, tm.term_functions[k], ck, {}, {}, {}, {}};
     const auto t_term = Clock::now();
     double setup = 0;  // this term's shader compilation and first dispatches
 
     t = Clock::now();
-    const InputSet& term_inputs = pipeline.inputs(k);
+    const InputSet& term_inputs = pipeline.inputs(ck);
     const size_t n = term_inputs.n;
     const Streams& in = term_inputs.streams;
     run.times.inputs += since(t);
@@ -199,12 +258,12 @@ RunResult run_conformance(const VerifyOptions& o) {
     }
 
     t = Clock::now();
-    tc.cpp = cpp.run(k, in, n);
+    tc.cpp = cpp->run(ck, in, n);
     Streams own = ir::evaluate_float_streams(ieee, tc.fn, in, n);
     run.times.cpp += since(t);
 
     t = Clock::now();
-    tc.exact = pipeline.exact(k);
+    tc.exact = pipeline.exact(ck);
     run.times.reference += since(t);
 
     t = Clock::now();
@@ -306,7 +365,7 @@ RunResult run_conformance(const VerifyOptions& o) {
         std::vector<FloatInterval> allowed;
         for (auto& kernel : kernels.kernels)
           for (auto& stream : kernel->run(one, 1)) gpu_out.push_back(stream[0]);
-        for (auto& stream : cpp.run(k, one, 1)) cpp_out.push_back(stream[0]);
+        for (auto& stream : cpp->run(ck, one, 1)) cpp_out.push_back(stream[0]);
         for (auto& stream : ExactReference(tm.module).evaluate_streams(tc.fn, one, 1)) exact_out.push_back(stream[0]);
         for (auto& stream : intervals(tm.module, tc.fn, one, 1)) allowed.push_back(stream[0]);
         b.reproducers.push_back("  shrunk: " + line_for("shrunk", simplest, gpu_out, cpp_out, exact_out, allowed));
@@ -324,7 +383,7 @@ RunResult run_conformance(const VerifyOptions& o) {
       BatchPredicate pred = [&](const std::vector<std::vector<float>>& candidates) {
         Streams cs = one_sample_streams(candidates);
         Streams g = kernel.run(cs, candidates.size());
-        Streams c = cpp.run(k, cs, candidates.size());
+        Streams c = cpp->run(ck, cs, candidates.size());
         auto iv = intervals(tm.module, tc.fn, cs, candidates.size());
         for (size_t i = 0; i < candidates.size(); ++i) {
           std::vector<FloatInterval> allowed(width);
@@ -360,8 +419,9 @@ RunResult run_conformance(const VerifyOptions& o) {
     run.pass = run.pass && tr.pass;
     tr.seconds = since(t_term);
     tr.setup_seconds = setup;
+    if (caching) o.cache->store(keys[k], o.profile, tr);
     run.terms.push_back(std::move(tr));
-    pipeline.release(k);
+    pipeline.release(ck);
   }
   run.times.reference_busy = pipeline.exact_seconds();
   run.times.inputs_busy = pipeline.inputs_seconds();

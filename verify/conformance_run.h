@@ -13,6 +13,8 @@
 
 namespace brdf::verify {
 
+class RunCache;
+
 struct VerifyOptions {
   spec::Profile profile = spec::Profile::Ue4;
   std::vector<const spec::Term*> terms;  // in order; empty: none
@@ -23,7 +25,10 @@ struct VerifyOptions {
   uint32_t shard_index = 0, shard_count = 1;  // this run checks the terms with (position % count) == index
   size_t max_failures = 3;                    // reproducers kept per backend
   bool shrink = true;
-  SourceMutator mutate_source;                       // fault injection (tests)
+  SourceMutator mutate_source;  // fault injection (tests); never cached
+  // Shared by the runs of one process (one per profile): a term whose emitted code, inputs, options and
+  // device equal an earlier run's takes that run's result instead of running again (verify/run_cache.h).
+  RunCache* cache = nullptr;
   std::function<void(const std::string&)> progress;  // one short line per step, or null
 };
 
@@ -57,6 +62,7 @@ struct TermResult {
   bool pass = true;
   double seconds = 0;        // wall time of this term, input generation to the last comparison
   double setup_seconds = 0;  // of which shader compilation and the driver's compile at first dispatch
+  std::string reused_from;   // the profile of the earlier run this result was taken from (VerifyOptions::cache)
 };
 
 // Wall seconds per phase. Inputs and exact values come from a background thread one term ahead

@@ -43,8 +43,11 @@ std::string format_table(const RunResult& r) {
                        ulps(b.to_exact.max), b.to_exact.max_bits, bound);
     }
     s += fmt::format(
-        "{:<44} rewriting moved as-shipped from pinned by ≤ {} ULP (GLSL), ≤ {} ULP (HLSL); {} samples ({} extreme)\n",
-        t.key, ulps(t.rewrite_glsl), ulps(t.rewrite_hlsl), t.samples, t.extremes);
+        "{:<44} rewriting moved as-shipped from pinned by ≤ {} ULP (GLSL), ≤ {} ULP (HLSL); {} samples ({} "
+        "extreme){}\n",
+        t.key, ulps(t.rewrite_glsl), ulps(t.rewrite_hlsl), t.samples, t.extremes,
+        t.reused_from.empty() ? std::string()
+                              : fmt::format("; the {} run's result (the same code, not run again)", t.reused_from));
   }
   for (const TermResult& t : r.terms)
     for (const BackendResult& b : t.backends)
@@ -89,6 +92,7 @@ nlohmann::json to_json(const RunResult& r) {
                       {"extremes", t.extremes},
                       {"pass", t.pass},
                       {"rewrite_ulp", {{"glsl", t.rewrite_glsl}, {"hlsl", t.rewrite_hlsl}}}};
+    if (!t.reused_from.empty()) jt["reused_from"] = t.reused_from;
     jt["backends"] = nlohmann::json::array();
     for (const BackendResult& b : t.backends)
       jt["backends"].push_back({{"backend", b.backend},
@@ -109,26 +113,46 @@ nlohmann::json to_json(const RunResult& r) {
   return j;
 }
 
-std::string to_junit(const RunResult& r) {
+namespace {
+// One <testsuite> element, indented by |indent|.
+std::string junit_suite(const RunResult& r, const std::string& indent) {
   size_t tests = 0, failures = 0;
   for (const TermResult& t : r.terms)
     for (const BackendResult& b : t.backends) ++tests, failures += b.pass ? 0 : 1;
-  std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  s += fmt::format("<testsuite name=\"brdfgen verify {}\" tests=\"{}\" failures=\"{}\">\n", spec::to_string(r.profile),
-                   tests, failures);
+  std::string s = fmt::format("{}<testsuite name=\"brdfgen verify {}\" tests=\"{}\" failures=\"{}\">\n", indent,
+                              spec::to_string(r.profile), tests, failures);
   for (const TermResult& t : r.terms)
     for (const BackendResult& b : t.backends) {
-      s += fmt::format("  <testcase classname=\"{}\" name=\"{}\"", xml_escape(t.key), xml_escape(b.backend));
+      s += fmt::format("{}  <testcase classname=\"{}\" name=\"{}\"", indent, xml_escape(t.key), xml_escape(b.backend));
       if (b.pass) {
         s += "/>\n";
         continue;
       }
       std::string body;
       for (const std::string& line : b.reproducers) body += line + "\n";
-      s += fmt::format(">\n    <failure message=\"{} of {} samples failed ({})\">{}</failure>\n  </testcase>\n",
-                       b.failures, b.samples, b.check, xml_escape(body));
+      s += fmt::format(">\n{}    <failure message=\"{} of {} samples failed ({})\">{}</failure>\n{}  </testcase>\n",
+                       indent, b.failures, b.samples, b.check, xml_escape(body), indent);
     }
-  return s + "</testsuite>\n";
+  return s + indent + "</testsuite>\n";
+}
+constexpr const char* kXmlDeclaration = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+}  // namespace
+
+std::string to_junit(const RunResult& r) { return kXmlDeclaration + junit_suite(r, ""); }
+
+nlohmann::json to_json(const std::vector<RunResult>& runs) {
+  if (runs.size() == 1) return to_json(runs[0]);
+  nlohmann::json j;
+  j["runs"] = nlohmann::json::array();
+  for (const RunResult& r : runs) j["runs"].push_back(to_json(r));
+  return j;
+}
+
+std::string to_junit(const std::vector<RunResult>& runs) {
+  if (runs.size() == 1) return to_junit(runs[0]);
+  std::string s = std::string(kXmlDeclaration) + "<testsuites>\n";
+  for (const RunResult& r : runs) s += junit_suite(r, "  ");
+  return s + "</testsuites>\n";
 }
 
 }  // namespace brdf::verify

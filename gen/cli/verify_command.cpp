@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 #include <unistd.h>
+#include <algorithm>
 #include <cstdio>
 
 #include "emit/emit_options.h"
@@ -12,6 +13,7 @@
 #include "verify/conformance_run.h"
 #include "verify/cpp_backend.h"
 #include "verify/report.h"
+#include "verify/run_cache.h"
 #include "verify/shader_compiler.h"
 
 namespace brdf::cli {
@@ -21,7 +23,10 @@ CLI::App* add_verify_command(CLI::App& app, VerifyArgs& a) {
       "verify",
       "Run the emitted GLSL and HLSL on a Vulkan device and compare with the compiled C++ and the exact value");
   cmd->add_option("--terms", a.terms, "comma list of term names (default: every term of the profile)")->delimiter(',');
-  cmd->add_option("--api", a.api, "API profile: ue4 or ue5")->capture_default_str();
+  cmd->add_option("--api", a.api,
+                  "API profile: ue4 or ue5, or a comma list (ue4,ue5): one run each in one process; a term the "
+                  "same in both is verified once")
+      ->capture_default_str();
   cmd->add_option("--samples", a.samples, "random inputs per term (the extreme set comes on top)")
       ->capture_default_str();
   cmd->add_option("--seed", a.seed, "seed of the input generator; a run is reproducible from it")
@@ -55,35 +60,52 @@ int run_verify(const VerifyArgs& a) {
     }
     return kOk;
   }
-  auto profile = emit::parse_profile(a.api);
-  if (!profile) throw CliError{kBadInput, fmt::format("unknown --api '{}' (expected ue4 or ue5)", a.api)};
+  std::vector<spec::Profile> profiles;
+  for (size_t at = 0;;) {
+    const size_t comma = a.api.find(',', at);
+    const std::string name = a.api.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+    auto profile = emit::parse_profile(name);
+    if (!profile) throw CliError{kBadInput, fmt::format("unknown --api '{}' (expected ue4 or ue5)", name)};
+    if (std::find(profiles.begin(), profiles.end(), *profile) != profiles.end())
+      throw CliError{kBadInput, fmt::format("--api names '{}' twice", name)};
+    profiles.push_back(*profile);
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
   if (a.samples == 0) throw CliError{kBadInput, "--samples must be at least 1"};
   verify::VerifyOptions o;
-  o.profile = *profile;
-  o.terms = select_terms(*profile, a.terms);
   o.samples = a.samples;
   o.seed = a.seed;
   o.device = verify::DeviceSelector::parse(a.device);
   o.validation = a.validation;
   if (!a.shard.empty()) std::tie(o.shard_index, o.shard_count) = parse_shard(a.shard);
   if (isatty(2)) o.progress = [](const std::string& s) { fmt::print(stderr, "\r\033[K{}", s); };
-  verify::RunResult r;
-  try {
-    r = verify::run_conformance(o);
-  } catch (const verify::VulkanUnavailable& e) {
-    throw CliError{kEnvironment, e.what()};
-  } catch (const verify::CompileError& e) {
-    throw CliError{kEnvironment, e.what()};
-  } catch (const verify::CppBackendError& e) {
-    throw CliError{kEnvironment, e.what()};
+  std::vector<std::vector<const spec::Term*>> selected;  // every profile's terms first: a bad name fails early
+  for (spec::Profile p : profiles) selected.push_back(select_terms(p, a.terms));
+  verify::RunCache cache;
+  o.cache = &cache;
+  std::vector<verify::RunResult> runs;
+  for (size_t i = 0; i < profiles.size(); ++i) {
+    o.profile = profiles[i];
+    o.terms = selected[i];
+    try {
+      runs.push_back(verify::run_conformance(o));
+    } catch (const verify::VulkanUnavailable& e) {
+      throw CliError{kEnvironment, e.what()};
+    } catch (const verify::CompileError& e) {
+      throw CliError{kEnvironment, e.what()};
+    } catch (const verify::CppBackendError& e) {
+      throw CliError{kEnvironment, e.what()};
+    }
+    if (o.progress) fmt::print(stderr, "\r\033[K");
+    fmt::print("{}{}", verify::format_table(runs.back()), verify::format_times(runs.back()));
   }
-  if (o.progress) fmt::print(stderr, "\r\033[K");
-  fmt::print("{}{}", verify::format_table(r), verify::format_times(r));
   std::vector<OutputFile> files;
-  if (!a.json.empty()) files.push_back({a.json, verify::to_json(r).dump(2) + "\n"});
-  if (!a.junit.empty()) files.push_back({a.junit, verify::to_junit(r)});
+  if (!a.json.empty()) files.push_back({a.json, verify::to_json(runs).dump(2) + "\n"});
+  if (!a.junit.empty()) files.push_back({a.junit, verify::to_junit(runs)});
   write_files_atomically(files);
-  return r.pass ? kOk : kCheckFailed;
+  const bool pass = std::all_of(runs.begin(), runs.end(), [](const verify::RunResult& r) { return r.pass; });
+  return pass ? kOk : kCheckFailed;
 }
 
 }  // namespace brdf::cli

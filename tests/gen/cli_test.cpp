@@ -134,6 +134,31 @@ TEST_CASE("cli_test: verify writes JSON and JUnit, and exits 0 when every check 
   CHECK(x.find("<testcase classname=\"D_GGX(float,float)\" name=\"glsl/pinned/emitted\"/>") != std::string::npos);
 }
 
+TEST_CASE("cli_test: verify --api ue4,ue5 runs both profiles, verifies a shared term once, one JSON and JUnit") {
+  TempDir dir;
+  std::string json = (dir.path / "r.json").string(), junit = (dir.path / "r.xml").string();
+  auto r = brdfgen(
+      {"verify", "--api", "ue4,ue5", "--terms", "Vis_Kelemen", "--samples", "256", "--json", json, "--junit", junit});
+  CHECK(r.status == 0);
+  CHECK(r.output.find("profile ue4") != std::string::npos);
+  CHECK(r.output.find("profile ue5") != std::string::npos);
+  CHECK(r.output.find("the ue4 run's result (the same code, not run again)") != std::string::npos);
+  std::string j = test::read_file(json);
+  CHECK(j.rfind("{\n  \"runs\": [", 0) == 0);
+  CHECK(j.find("\"profile\": \"ue4\"") < j.find("\"profile\": \"ue5\""));
+  CHECK(j.find("\"reused_from\": \"ue4\"") != std::string::npos);
+  std::string x = test::read_file(junit);
+  CHECK(x.find("<testsuites>") != std::string::npos);
+  CHECK(x.find("<testsuite name=\"brdfgen verify ue4\" tests=\"9\" failures=\"0\">") != std::string::npos);
+  CHECK(x.find("<testsuite name=\"brdfgen verify ue5\" tests=\"9\" failures=\"0\">") != std::string::npos);
+  auto twice = brdfgen({"verify", "--api", "ue4,ue4"});
+  CHECK(twice.status == 2);
+  CHECK(twice.output == "brdfgen: error: --api names 'ue4' twice\n");
+  auto unknown = brdfgen({"verify", "--api", "ue4,ue6"});
+  CHECK(unknown.status == 2);
+  CHECK(unknown.output == "brdfgen: error: unknown --api 'ue6' (expected ue4 or ue5)\n");
+}
+
 TEST_CASE("cli_test: verify's environment and usage errors are one line with their statuses") {
   auto shard = brdfgen({"verify", "--shard", "3/2"});
   CHECK(shard.status == 2);
