@@ -2,8 +2,10 @@
 #include "verify/backend_scan.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
+#include <stdexcept>
 
 #include "verify/ulp.h"
 
@@ -62,32 +64,44 @@ ScanResult scan_backend(Check check, uint32_t budget, const std::vector<std::vec
   ScanResult r;
   UlpStats to_cpp, to_exact;
   const size_t width = got.size();
-  const auto& cpp = *ref.cpp;
-  const auto& exact = *ref.exact;
-  const auto& allowed = *ref.allowed;
-  const auto& bound = *ref.bound;
+  if (width > 4) throw std::invalid_argument("scan_backend: more than 4 result components");
+  // Raw pointers per component, read once: the loop below runs for every result of every backend.
+  std::array<const float*, 4> g{}, cpp{}, exact{};
+  std::array<const FloatInterval*, 4> allowed{};
+  std::array<const uint64_t*, 4> bound{};
+  for (size_t c = 0; c < width; ++c) {
+    g[c] = got[c].data(), cpp[c] = (*ref.cpp)[c].data(), exact[c] = (*ref.exact)[c].data();
+    allowed[c] = (*ref.allowed)[c].data(), bound[c] = (*ref.bound)[c].data();
+  }
+  const char* defined_of = ref.defined->data();
+  const char* computed_of = ref.computed ? ref.computed->data() : nullptr;
+  uint64_t worst = 0, bound_ulp = 0, beyond = 0, defined_count = 0;
+  size_t worst_index = SIZE_MAX;
   for (size_t i = 0; i < ref.n; ++i) {
     bool fails = false;
-    const bool defined = (*ref.defined)[i] != 0;
-    const bool computed = !ref.computed || (*ref.computed)[i];
-    if (defined) ++r.defined;
+    const bool defined = defined_of[i] != 0;
+    const bool computed = !computed_of || computed_of[i];
+    defined_count += defined;
     for (size_t c = 0; c < width; ++c) {
-      const float g = got[c][i];
-      fails = fails || (computed && component_fails(check, budget, g, cpp[c][i], allowed[c][i], bound[c][i]));
+      const float x = g[c][i], y = cpp[c][i];
+      fails = fails || (computed && component_fails(check, budget, x, y, allowed[c][i], bound[c][i]));
       if (!defined) continue;
-      const uint64_t d_cpp = ulp_distance(g, cpp[c][i]), d_exact = ulp_distance(g, exact[c][i]);
+      const uint64_t d_cpp = ulp_distance(x, y), d_exact = ulp_distance(x, exact[c][i]);
       to_cpp.add(d_cpp);
       to_exact.add(d_exact);
-      if (d_exact > r.worst_to_exact || r.worst_index == SIZE_MAX) r.worst_to_exact = d_exact, r.worst_index = i;
-      r.bound_ulp = std::max(r.bound_ulp, bound[c][i]);
-      if (check == Check::Budget && computed && d_cpp > bound[c][i])
-        r.beyond_bound = std::max(r.beyond_bound, d_cpp - bound[c][i]);
+      if (d_exact > worst || worst_index == SIZE_MAX) worst = d_exact, worst_index = i;
+      const uint64_t b = bound[c][i];
+      bound_ulp = std::max(bound_ulp, b);
+      if (check == Check::Budget && computed && d_cpp > b) beyond = std::max(beyond, d_cpp - b);
     }
     if (fails) {
       ++r.failures;
       if (r.failing.size() < max_failures) r.failing.push_back(i);
     }
   }
+  r.defined = defined_count;
+  r.worst_to_exact = worst, r.worst_index = worst_index;
+  r.bound_ulp = bound_ulp, r.beyond_bound = beyond;
   r.to_cpp = to_cpp.summary();
   r.to_exact = to_exact.summary();
   return r;

@@ -207,7 +207,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     io.seed = term_seed(o.seed, terms[k]->info.key());
     prepared.push_back({&terms[k]->info, tm.term_functions[k], io});
   }
-  // Inputs and exact values come from a background thread, one term ahead of the loop below; it starts
+  // Inputs and exact values come from a background thread, a few terms ahead of the loop below; it starts
   // now, so it also overlaps the C++ compilation.
   ReferencePipeline pipeline(tm.module, std::move(prepared));
   std::optional<CppBackend> cpp;

@@ -65,7 +65,7 @@ struct TermResult {
   std::string reused_from;   // the profile of the earlier run this result was taken from (VerifyOptions::cache)
 };
 
-// Wall seconds per phase. Inputs and exact values come from a background thread one term ahead
+// Wall seconds per phase. Inputs and exact values come from a background thread a few terms ahead
 // (verify/reference_pipeline.h): |inputs| and |reference| are only the waits for them, |inputs_busy| and
 // |reference_busy| the thread-seconds they took in all (overlapping compile and dispatch).
 // |intervals| is the Vulkan acceptance intervals, evaluated after the backends ran and only where they

@@ -1,4 +1,4 @@
-// verify/reference_pipeline.cpp — the background thread one term ahead, and the chunks it shares with the
+// verify/reference_pipeline.cpp — the background thread a few terms ahead, and the chunks it shares with the
 // caller.
 #include "verify/reference_pipeline.h"
 
@@ -39,7 +39,7 @@ void ReferencePipeline::background() {
   for (size_t k = 0; k < terms_.size(); ++k) {
     {
       std::unique_lock lock(mutex_);
-      changed_.wait(lock, [&] { return stop_ || k < released_ + 2; });
+      changed_.wait(lock, [&] { return stop_ || k < released_ + 1 + kAhead; });
       if (stop_) break;
     }
     const auto t = Clock::now();

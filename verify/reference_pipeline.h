@@ -1,8 +1,8 @@
 // verify/reference_pipeline.h — the CPU work of a conformance run that does not depend on any backend:
-// each term's inputs and exact values, prepared on a background thread one term ahead of the caller. While
-// the caller compiles and dispatches term k's shaders (single-threaded glslang, then the driver's LLVM at
-// the first dispatch), the background thread finishes term k's exact values and goes on to term k+1's
-// inputs and exact values, so neither core waits.
+// each term's inputs and exact values, prepared on a background thread up to kAhead terms ahead of the
+// caller. While the caller compiles and dispatches term k's shaders (single-threaded glslang, then the
+// driver's LLVM at the first dispatch), the background thread finishes term k's exact values and goes on
+// to the next terms' inputs and exact values, so neither core waits.
 #pragma once
 #include <atomic>
 #include <condition_variable>
@@ -36,7 +36,7 @@ class ReferencePipeline {
   // Works on term k's remaining chunks of exact values, waits for the background thread's, and hands
   // them over (one stream per result component).
   std::vector<std::vector<float>> exact(size_t k);
-  // Frees term k's inputs and lets the background thread start term k + 2.
+  // Frees term k's inputs and lets the background thread start term k + 1 + kAhead.
   void release(size_t k);
 
   // Thread-seconds spent on exact values, and on inputs, so far.
@@ -45,6 +45,9 @@ class ReferencePipeline {
 
  private:
   static constexpr size_t kChunk = 4096;
+  // Terms prepared beyond the one the caller works on: cheap terms finish fast, so one is too few to keep
+  // the background thread busy; each costs its inputs and exact values (about 45 MB at 2^20 samples).
+  static constexpr size_t kAhead = 3;
   struct Slot {
     InputSet inputs;
     std::vector<std::vector<float>> exact;

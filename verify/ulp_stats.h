@@ -33,7 +33,9 @@ class UlpStats {
   static size_t bucket(uint64_t u);
   static uint64_t bucket_top(size_t b);
 
-  std::array<uint64_t, kExact + 64 * kSub> counts_{};
+  // 32-bit counts (a batch is far below 2^32 samples): a type the 64-bit totals cannot alias, so the
+  // compiler keeps those in registers across the histogram's increments.
+  std::array<uint32_t, kExact + 64 * kSub> counts_{};
   size_t count_ = 0;
   uint64_t max_ = 0;
   uint64_t sum_ = 0;  // of capped distances: exact below 2^32 additions (an integer, not a float, so the
