@@ -259,8 +259,10 @@ RunResult run_conformance(const VerifyOptions& o) {
 
     t = Clock::now();
     tc.cpp = cpp->run(ck, in, n);
-    Streams own = ir::evaluate_float_streams(ieee, tc.fn, in, n);
     run.times.cpp += since(t);
+    t = Clock::now();
+    Streams own = ir::evaluate_float_streams(ieee, tc.fn, in, n);
+    run.times.ieee += since(t);
 
     t = Clock::now();
     tc.exact = pipeline.exact(ck);

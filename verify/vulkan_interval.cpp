@@ -52,14 +52,8 @@ inline float float_down(float x) {
   return std::bit_cast<float>(x > 0 ? b - 1 : b + 1);
 }
 
-// Largest value of the format <= x (-inf below -max); exact for every finite double. fp32 converts and
-// steps back when the nearest float was above; fp16 works on its grid.
-double round_down(double x, const Format& f) {
-  if (!std::isfinite(x)) return x;
-  if (f.p == 23) {
-    const float r = static_cast<float>(x);  // to nearest; beyond the range: ±FLT_MAX or ±inf
-    return static_cast<double>(r) > x ? float_down(r) : r;
-  }
+// Largest value of fp16 <= x (-inf below -max), on its grid; exact for every finite double.
+double round_down_grid(double x, const Format& f) {
   const int e = std::max(std::ilogb(x), f.emin);  // ilogb(0) is FP_ILOGB0, far below emin
   const double q = std::ldexp(1.0, e - f.p);      // the grid spacing at x
   const double r = std::floor(x / q) * q;
@@ -67,15 +61,23 @@ double round_down(double x, const Format& f) {
   if (r < -f.max) return -kInf;
   return r;
 }
+// Largest value of the format <= x (-inf below -max); exact for every finite double. fp32 (inline: every
+// interval op rounds both ends) converts and steps back when the nearest float was above.
+[[gnu::always_inline]] inline double round_down(double x, const Format& f) {
+  if (!std::isfinite(x)) return x;
+  if (f.p != 23) return round_down_grid(x, f);
+  const float r = static_cast<float>(x);  // to nearest; beyond the range: ±FLT_MAX or ±inf
+  return static_cast<double>(r) > x ? float_down(r) : r;
+}
 // Smallest value of the format >= x (+inf above max).
-double round_up(double x, const Format& f) { return -round_down(-x, f); }
+[[gnu::always_inline]] inline double round_up(double x, const Format& f) { return -round_down(-x, f); }
 
 // Pushes a double k ULPs (of double) outward; infinities stay.
-double slop_down(double x, int k) {
+inline double slop_down(double x, int k) {
   for (int i = 0; i < k && std::isfinite(x); ++i) x = next_double_down(x);
   return x;
 }
-double slop_up(double x, int k) {
+inline double slop_up(double x, int k) {
   for (int i = 0; i < k && std::isfinite(x); ++i) x = next_double_up(x);
   return x;
 }

@@ -12,6 +12,7 @@
 #include "gen/cli/term_selection.h"
 #include "verify/conformance_run.h"
 #include "verify/cpp_backend.h"
+#include "verify/memory_reuse.h"
 #include "verify/report.h"
 #include "verify/run_cache.h"
 #include "verify/shader_compiler.h"
@@ -82,6 +83,7 @@ int run_verify(const VerifyArgs& a) {
   if (isatty(2)) o.progress = [](const std::string& s) { fmt::print(stderr, "\r\033[K{}", s); };
   std::vector<std::vector<const spec::Term*>> selected;  // every profile's terms first: a bad name fails early
   for (spec::Profile p : profiles) selected.push_back(select_terms(p, a.terms));
+  verify::reuse_freed_memory();
   verify::RunCache cache;
   o.cache = &cache;
   std::vector<verify::RunResult> runs;
