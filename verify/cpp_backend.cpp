@@ -2,10 +2,13 @@
 #include "verify/cpp_backend.h"
 
 #include <fmt/format.h>
+#include <sys/mman.h>
 #include <unistd.h>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 
 #include "verify/kernel_source.h"
@@ -26,12 +29,14 @@ std::string default_cxx_compiler() {
 
 namespace {
 
-// The driver: `driver FN IN OUT N` reads FN's input streams (floats, SoA) from IN and writes its output
-// streams to OUT.
+// The driver: `driver FD` maps the shared memory file FD and answers requests "FN N BYTES" on stdin, one
+// per line: FN's N-element input streams (floats, SoA) are at the start of the first BYTES of FD, its
+// output streams follow them; it replies "ok" on stdout. It stays up for the whole run, so a term costs
+// no process start and no file copies.
 std::string driver_source(const ir::Module& m, const std::vector<uint32_t>& fns) {
   std::string s =
-      "#include \"brdf.h\"\n#include <cstdio>\n#include <cstdlib>\n#include <vector>\n\n"
-      "static std::vector<float> in, out;\nstatic size_t n;\n"
+      "#include \"brdf.h\"\n#include <sys/mman.h>\n#include <cstdio>\n#include <cstdlib>\n\n"
+      "static const float* in;\nstatic float* out;\nstatic size_t n;\n"
       "static float I(size_t stream, size_t i) { return in[stream * n + i]; }\n\n";
   for (size_t k = 0; k < fns.size(); ++k) {
     const ir::Function& f = m.at(fns[k]);
@@ -54,20 +59,21 @@ std::string driver_source(const ir::Module& m, const std::vector<uint32_t>& fns)
     for (int c = 0; c < w && w > 1; ++c) s += fmt::format("    out[{} * n + i] = r.{};\n", c, "xyzw"[c]);
     s += "  }\n}\n";
   }
-  s += "\nint main(int argc, char** argv) {\n  if (argc != 5) return 2;\n  int fn = std::atoi(argv[1]);\n"
-       "  n = std::strtoull(argv[4], nullptr, 10);\n  size_t ins = 0, outs = 0;\n  switch (fn) {\n";
+  s += "\nint main(int argc, char** argv) {\n  if (argc != 2) return 2;\n  const int fd = std::atoi(argv[1]);\n"
+       "  void* map = MAP_FAILED;\n  size_t mapped = 0, count = 0, bytes = 0;\n  unsigned fn = 0;\n"
+       "  while (std::scanf(\"%u %zu %zu\", &fn, &count, &bytes) == 3) {\n"
+       "    if (bytes != mapped) {\n      if (map != MAP_FAILED) munmap(map, mapped);\n"
+       "      map = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);\n"
+       "      if (map == MAP_FAILED) return 3;\n      mapped = bytes;\n    }\n"
+       "    size_t ins = 0;\n    switch (fn) {\n";
   for (size_t k = 0; k < fns.size(); ++k) {
     KernelShape sh = kernel_shape(m.at(fns[k]));
-    s += fmt::format("    case {}: ins = {}; outs = {}; break;\n", k, sh.inputs, sh.outputs);
+    s += fmt::format("      case {}: ins = {}; break;\n", k, sh.inputs);
   }
-  s += "    default: return 2;\n  }\n  in.resize(ins * n);\n  out.resize(outs * n);\n"
-       "  FILE* fi = std::fopen(argv[2], \"rb\");\n"
-       "  if (!fi || std::fread(in.data(), sizeof(float), in.size(), fi) != in.size()) return 3;\n"
-       "  std::fclose(fi);\n  switch (fn) {\n";
-  for (size_t k = 0; k < fns.size(); ++k) s += fmt::format("    case {}: run{}(); break;\n", k, k);
-  s += "  }\n  FILE* fo = std::fopen(argv[3], \"wb\");\n"
-       "  if (!fo || std::fwrite(out.data(), sizeof(float), out.size(), fo) != out.size()) return 4;\n"
-       "  return std::fclose(fo) == 0 ? 0 : 4;\n}\n";
+  s += "      default: return 2;\n    }\n    n = count;\n    in = static_cast<const float*>(map);\n"
+       "    out = static_cast<float*>(map) + ins * n;\n    switch (fn) {\n";
+  for (size_t k = 0; k < fns.size(); ++k) s += fmt::format("      case {}: run{}(); break;\n", k, k);
+  s += "    }\n    std::printf(\"ok\\n\");\n    std::fflush(stdout);\n  }\n  return 0;\n}\n";
   return s;
 }
 
@@ -81,6 +87,19 @@ void write_text(const fs::path& p, const std::string& text) {
 
 CppBackend::CppBackend(const std::string& header_text, const ir::Module& module, const std::vector<uint32_t>& functions,
                        CppBackendOptions options) {
+  try {
+    build(header_text, module, functions, options);
+  } catch (...) {  // the destructor does not run for a constructor that throws
+    if (own_dir_) {
+      std::error_code ec;
+      fs::remove_all(dir_, ec);
+    }
+    throw;
+  }
+}
+
+void CppBackend::build(const std::string& header_text, const ir::Module& module, const std::vector<uint32_t>& functions,
+                       const CppBackendOptions& options) {
   dir_ = options.work_dir;
   if (dir_.empty()) {
     std::string tmpl = (fs::temp_directory_path() / "brdfgen-cpp-XXXXXX").string();
@@ -119,6 +138,9 @@ CppBackend::CppBackend(const std::string& header_text, const ir::Module& module,
 }
 
 CppBackend::~CppBackend() {
+  driver_.reset();  // closes its input; it exits
+  if (map_) munmap(map_, capacity_);
+  if (shm_ >= 0) close(shm_);
   if (own_dir_) {
     std::error_code ec;
     fs::remove_all(dir_, ec);
@@ -128,19 +150,40 @@ CppBackend::~CppBackend() {
 std::vector<std::vector<float>> CppBackend::run(size_t k, const std::vector<std::vector<float>>& inputs, size_t n) {
   auto [ins, outs] = shapes_.at(k);
   if (inputs.size() != ins) throw std::invalid_argument("C++ backend: wrong number of input streams");
-  {
-    std::ofstream f(dir_ / "in.bin", std::ios::binary);
-    for (const auto& s : inputs)
-      f.write(reinterpret_cast<const char*>(s.data()), static_cast<std::streamsize>(n * sizeof(float)));
-    if (!f) throw CppBackendError("C++ backend: cannot write inputs");
-  }
-  ProcessResult r = run_process(
-      {exe_.string(), std::to_string(k), (dir_ / "in.bin").string(), (dir_ / "out.bin").string(), std::to_string(n)});
-  if (r.status != 0) throw CppBackendError(fmt::format("C++ backend driver failed with status {}", r.status));
   std::vector<std::vector<float>> out(outs, std::vector<float>(n));
-  std::ifstream f(dir_ / "out.bin", std::ios::binary);
-  for (auto& s : out) f.read(reinterpret_cast<char*>(s.data()), static_cast<std::streamsize>(n * sizeof(float)));
-  if (!f) throw CppBackendError("C++ backend: short output");
+  if (n == 0) return out;
+  if (shm_ < 0) {  // shared with the driver: inherited (no close-on-exec)
+    shm_ = memfd_create("brdfgen-cpp", 0);
+    if (shm_ < 0) throw CppBackendError("C++ backend: cannot create shared memory");
+  }
+  const size_t bytes = (ins + outs) * n * sizeof(float);
+  if (bytes > capacity_) {  // grows by half at least, so a run re-maps a few times only
+    const size_t page = 4096, want = std::max(bytes, capacity_ + capacity_ / 2);
+    const size_t capacity = (want + page - 1) / page * page;
+    if (map_) munmap(map_, capacity_);
+    map_ = nullptr;
+    if (ftruncate(shm_, static_cast<off_t>(capacity)) != 0)
+      throw CppBackendError("C++ backend: cannot grow shared memory");
+    void* m = mmap(nullptr, capacity, PROT_READ | PROT_WRITE, MAP_SHARED, shm_, 0);
+    if (m == MAP_FAILED) throw CppBackendError("C++ backend: cannot map shared memory");
+    map_ = m, capacity_ = capacity;
+  }
+  float* base = static_cast<float*>(map_);
+  for (size_t s = 0; s < ins; ++s) std::memcpy(base + s * n, inputs[s].data(), n * sizeof(float));
+  if (!driver_) {
+    try {
+      driver_ = std::make_unique<ChildProcess>(std::vector<std::string>{exe_.string(), std::to_string(shm_)});
+    } catch (const std::runtime_error& e) {
+      throw CppBackendError(fmt::format("C++ backend: {}", e.what()));
+    }
+  }
+  std::string reply;
+  if (!driver_->send(fmt::format("{} {} {}", k, n, capacity_)) || !driver_->receive(reply) || reply != "ok") {
+    const int status = driver_->wait();
+    driver_.reset();
+    throw CppBackendError(fmt::format("C++ backend driver failed with status {}", status));
+  }
+  for (size_t c = 0; c < outs; ++c) std::memcpy(out[c].data(), base + (ins + c) * n, n * sizeof(float));
   return out;
 }
 

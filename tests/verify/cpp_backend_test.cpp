@@ -1,6 +1,7 @@
 // tests/verify/cpp_backend_test.cpp — the emitted C++ header compiles with -std=c++17 -Wall -Wextra
 // -Werror -ffp-contract=off into a driver that calls every function; the IR's float evaluator agrees
-// with it bit for bit on 10^5 random inputs per term; and the passes change no result.
+// with it bit for bit on 10^5 random inputs per term; the passes change no result; and the driver, which
+// stays up for the run, answers calls of any size and function in any order.
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
@@ -61,4 +62,26 @@ TEST_CASE("cpp_backend_test: a compile error names the compiler's error line") {
     CHECK(what.find("emitted C++ does not compile") != std::string::npos);
     CHECK(what.find("error") != std::string::npos);
   }
+}
+
+TEST_CASE("cpp_backend_test: one driver answers calls of any size and function in any order") {
+  // The driver stays up and shares memory that only grows: a small call after a large one reads only its
+  // own elements, and a call that needs more memory than any before it re-maps.
+  auto terms = spec::terms_in_profile(spec::Profile::Ue5);
+  std::string header = emit::emit_terms(terms, {emit::Target::Cpp, spec::Profile::Ue5, emit::Frame::Standalone, false});
+  spec::TracedModule tm = spec::trace_terms(terms);
+  verify::CppBackend cpp(header, tm.module, tm.term_functions);
+  ir::FloatEvaluator eval(tm.module);
+  const size_t sizes[] = {1, 50000, 3, 200000, 7, 1};
+  for (size_t j = 0; j < std::size(sizes); ++j) {
+    const size_t k = (j * 7) % terms.size(), n = sizes[j];
+    CAPTURE(terms[k]->info.key());
+    CAPTURE(n);
+    auto inputs = test::random_streams(terms[k]->info, n, 99 + j);
+    auto from_cpp = cpp.run(k, inputs, n);
+    REQUIRE(from_cpp.size() == terms[k]->info.result.width);
+    REQUIRE(from_cpp[0].size() == n);
+    CHECK(mismatches(from_cpp, ir::evaluate_float_streams(eval, tm.term_functions[k], inputs, n), "C++ vs IR") == 0);
+  }
+  CHECK(cpp.run(0, test::random_streams(terms[0]->info, 0, 1), 0)[0].empty());
 }
