@@ -22,5 +22,5 @@ target_compile_definitions(brdfgen_verify PRIVATE BRDFGEN_CXX_COMPILER="${CMAKE_
 target_sources(brdfgen_verify PRIVATE vulkan_interval.cpp exact_reference.cpp input_generator.cpp)
 target_link_libraries(brdfgen_verify PUBLIC brdfgen_spec MPFR::MPFR)
 # The conformance run: GPU variants, comparison, shrinking, orchestration and reports.
-target_sources(brdfgen_verify PRIVATE gpu_backend.cpp ulp_stats.cpp backend_scan.cpp reference_pipeline.cpp conformance_run.cpp reproducer.cpp report.cpp)
+target_sources(brdfgen_verify PRIVATE gpu_backend.cpp ulp_stats.cpp backend_scan.cpp interval_selection.cpp reference_pipeline.cpp run_cache.cpp conformance_run.cpp reproducer.cpp report.cpp)
 target_link_libraries(brdfgen_verify PUBLIC brdfgen_emit nlohmann_json::nlohmann_json)

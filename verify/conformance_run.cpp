@@ -17,6 +17,7 @@
 #include "verify/cpp_backend.h"
 #include "verify/exact_reference.h"
 #include "verify/input_generator.h"
+#include "verify/interval_selection.h"
 #include "verify/kernel_source.h"
 #include "verify/reference_pipeline.h"
 #include "verify/reproducer.h"
@@ -37,66 +38,6 @@ uint64_t term_seed(uint64_t seed, const std::string& key) {
   uint64_t h = 1469598103934665603ull ^ seed;
   for (char c : key) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
   return h;
-}
-
-// |work(begin, end)| over [0, n) split between two threads (this machine class has two cores).
-template <class F>
-void on_two_threads(size_t n, F work) {
-  const size_t half = n / 2;
-  std::thread t([&] { work(size_t{0}, half); });
-  work(half, n);
-  t.join();
-}
-
-// The acceptance interval of every result component of every sample.
-std::vector<std::vector<FloatInterval>> intervals(const ir::Module& m, uint32_t fn, const Streams& in, size_t n) {
-  std::vector<std::vector<FloatInterval>> out(m.at(fn).result_type.width, std::vector<FloatInterval>(n));
-  on_two_threads(n, [&](size_t b, size_t e) { evaluate_intervals(m, fn, VulkanIntervalOps{}, in, b, e, out); });
-  return out;
-}
-
-// Every this many samples gets its interval whatever the backends gave, so the derived-bound column
-// describes the whole input set and not only the samples where some backend disagreed with the C++.
-constexpr size_t kIntervalStride = 64;
-
-// Which samples need their acceptance interval. Elsewhere every pinned GPU result equals the C++ value
-// bit for bit, every as-shipped result is within the term's budget of it, and the C++ value equals the
-// IEEE evaluation of the term's operations (each correctly rounded, or within 1 ULP for libm's exp2, log2
-// and pow: inside every Vulkan per-operation bound), so that value is one the Vulkan rules allow: the
-// interval check and the budget check both pass without the interval.
-std::vector<char> samples_needing_intervals(const std::vector<Streams>& gpu, const Streams& cpp, const Streams& own,
-                                            size_t n, uint32_t budget) {
-  std::vector<char> need(n, 0);
-  auto differs = [&](const Streams& a, const Streams& b, uint32_t allowed_ulps) {
-    for (size_t c = 0; c < a.size(); ++c)
-      for (size_t i = 0; i < n; ++i) {
-        const uint32_t x = std::bit_cast<uint32_t>(a[c][i]), y = std::bit_cast<uint32_t>(b[c][i]);
-        if (x != y && (allowed_ulps == 0 || ulp_distance(a[c][i], b[c][i]) > allowed_ulps)) need[i] = 1;
-      }
-  };
-  for (size_t i = 0; i < n; i += kIntervalStride) need[i] = 1;
-  differs(cpp, own, 0);
-  const auto& variants = gpu_variants();
-  for (size_t v = 0; v < gpu.size(); ++v) differs(gpu[v], cpp, variants[v].form == Form::Pinned ? 0 : budget);
-  return need;
-}
-
-// The acceptance intervals of the samples |need| marks, on two threads; the others keep a default
-// (unused) interval.
-std::vector<std::vector<FloatInterval>> intervals_where(const ir::Module& m, uint32_t fn, const Streams& in,
-                                                        const std::vector<char>& need) {
-  const size_t n = need.size();
-  std::vector<size_t> index;
-  for (size_t i = 0; i < n; ++i)
-    if (need[i]) index.push_back(i);
-  Streams packed(in.size(), std::vector<float>(index.size()));
-  for (size_t s = 0; s < in.size(); ++s)
-    for (size_t j = 0; j < index.size(); ++j) packed[s][j] = in[s][index[j]];
-  const auto packed_out = intervals(m, fn, packed, index.size());
-  std::vector<std::vector<FloatInterval>> out(packed_out.size(), std::vector<FloatInterval>(n));
-  for (size_t c = 0; c < out.size(); ++c)
-    for (size_t j = 0; j < index.size(); ++j) out[c][index[j]] = packed_out[c][j];
-  return out;
 }
 
 Streams one_sample_streams(const std::vector<std::vector<float>>& samples) {
@@ -121,41 +62,6 @@ struct TermContext {
   std::vector<Streams> gpu;  // per variant
   std::vector<std::vector<FloatInterval>> allowed;
 };
-
-// Everything a term's result depends on: its key, the seed, the sample count, the options that shape the
-// result, the device, and the code emitted for it in every language and form. The banner line naming the
-// profile is left out: a term defined alike in two profiles emits the same code otherwise.
-std::string cache_key(const spec::Term& term, const VerifyOptions& o, const std::string& device) {
-  std::string key = fmt::format("{}\nseed {} samples {} max_failures {} shrink {} validation {} device {}\n",
-                                term.info.key(), o.seed, o.samples, o.max_failures, o.shrink, o.validation, device);
-  const std::string banner = fmt::format("api profile {}", spec::to_string(o.profile));
-  auto add = [&](emit::Target target, bool precise) {
-    std::string code = emit::emit_terms({&term}, {target, o.profile, emit::Frame::Standalone, precise});
-    if (const size_t at = code.find(banner); at != std::string::npos) code.erase(at, banner.size());
-    key += code;
-  };
-  for (emit::Target target : {emit::Target::Glsl, emit::Target::Hlsl})
-    for (bool precise : {false, true}) add(target, precise);
-  add(emit::Target::Cpp, false);
-  return key;
-}
-
-// A result computed by the run of profile |from|, as this run reports it: its reproducer commands name
-// this run's profile (the term is the same in both).
-TermResult retarget(TermResult tr, spec::Profile from, spec::Profile to) {
-  const std::string a = fmt::format("brdfgen verify --api {} ", spec::to_string(from)),
-                    b = fmt::format("brdfgen verify --api {} ", spec::to_string(to));
-  auto fix = [&](std::string& line) {
-    for (size_t at; (at = line.find(a)) != std::string::npos;) line.replace(at, a.size(), b);
-  };
-  for (BackendResult& backend : tr.backends) {
-    for (std::string& line : backend.reproducers) fix(line);
-    fix(backend.worst_to_exact);
-  }
-  tr.reused_from = std::string(spec::to_string(from));
-  tr.seconds = tr.setup_seconds = 0;
-  return tr;
-}
 
 // The workgroup size for the whole run, measured once on the first term's pinned GLSL kernel.
 uint32_t choose_workgroup_size(VulkanContext& ctx, const spec::Term& term, spec::Profile profile) {
@@ -197,8 +103,8 @@ RunResult run_conformance(const VerifyOptions& o) {
   std::vector<uint32_t> fresh_functions;
   std::vector<PipelineTerm> prepared;
   for (size_t k = 0; k < terms.size(); ++k) {
-    if (caching) keys[k] = cache_key(*terms[k], o, run.device);
-    if (caching && o.cache->find(keys[k])) continue;
+    if (caching) keys[k] = RunCache::key(*terms[k], o, run.device);
+    if (caching && o.cache->contains(keys[k])) continue;
     slot[k] = fresh.size();
     fresh.push_back(terms[k]);
     fresh_functions.push_back(tm.term_functions[k]);
@@ -224,7 +130,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     const ir::Function& f = tm.module.at(tm.term_functions[k]);
     say(fmt::format("[{}/{}] {}", k + 1, terms.size(), term.info.key()));
     if (slot[k] == SIZE_MAX) {  // reused
-      TermResult tr = retarget(*o.cache->find(keys[k]), o.cache->profile_of(keys[k]), o.profile);
+      TermResult tr = o.cache->reuse(keys[k], o.profile);
       run.pass = run.pass && tr.pass;
       run.terms.push_back(std::move(tr));
       continue;

@@ -12,13 +12,15 @@ namespace brdf::verify {
 
 class RunCache {
  public:
-  // |key| names everything the result depends on (see conformance_run.cpp): the term's emitted code, the
-  // seed, the sample count, the device and the options that shape the result.
-  const TermResult* find(const std::string& key) const {
-    auto it = results_.find(key);
-    return it == results_.end() ? nullptr : &it->second.result;
-  }
-  spec::Profile profile_of(const std::string& key) const { return results_.at(key).profile; }
+  // Everything a term's result depends on: its key, the seed, the sample count, the options that shape
+  // the result, the device, and the code emitted for it in every language and form. The banner line
+  // naming the profile is left out: a term defined alike in two profiles emits the same code otherwise.
+  static std::string key(const spec::Term& term, const VerifyOptions& options, const std::string& device);
+
+  bool contains(const std::string& key) const { return results_.count(key) != 0; }
+  // The stored result as a run of |profile| reports it: its reproducer commands name |profile| (the
+  // term is the same in both), reused_from names the profile that computed it, and no time was spent.
+  TermResult reuse(const std::string& key, spec::Profile profile) const;
   void store(const std::string& key, spec::Profile profile, const TermResult& result) {
     results_.insert_or_assign(key, Entry{profile, result});
   }

@@ -1,0 +1,64 @@
+// verify/interval_selection.cpp — the samples that need an interval, and their intervals on two threads.
+#include "verify/interval_selection.h"
+
+#include <bit>
+#include <thread>
+
+#include "verify/gpu_backend.h"
+#include "verify/ulp.h"
+
+namespace brdf::verify {
+namespace {
+using Streams = std::vector<std::vector<float>>;
+
+// |work(begin, end)| over [0, n) split between two threads (this machine class has two cores).
+template <class F>
+void on_two_threads(size_t n, F work) {
+  const size_t half = n / 2;
+  std::thread t([&] { work(size_t{0}, half); });
+  work(half, n);
+  t.join();
+}
+
+}  // namespace
+
+std::vector<std::vector<FloatInterval>> intervals(const ir::Module& m, uint32_t fn, const Streams& in, size_t n) {
+  std::vector<std::vector<FloatInterval>> out(m.at(fn).result_type.width, std::vector<FloatInterval>(n));
+  on_two_threads(n, [&](size_t b, size_t e) { evaluate_intervals(m, fn, VulkanIntervalOps{}, in, b, e, out); });
+  return out;
+}
+
+std::vector<char> samples_needing_intervals(const std::vector<Streams>& gpu, const Streams& cpp, const Streams& own,
+                                            size_t n, uint32_t budget) {
+  std::vector<char> need(n, 0);
+  auto differs = [&](const Streams& a, const Streams& b, uint32_t allowed_ulps) {
+    for (size_t c = 0; c < a.size(); ++c)
+      for (size_t i = 0; i < n; ++i) {
+        const uint32_t x = std::bit_cast<uint32_t>(a[c][i]), y = std::bit_cast<uint32_t>(b[c][i]);
+        if (x != y && (allowed_ulps == 0 || ulp_distance(a[c][i], b[c][i]) > allowed_ulps)) need[i] = 1;
+      }
+  };
+  for (size_t i = 0; i < n; i += kIntervalStride) need[i] = 1;
+  differs(cpp, own, 0);
+  const auto& variants = gpu_variants();
+  for (size_t v = 0; v < gpu.size(); ++v) differs(gpu[v], cpp, variants[v].form == Form::Pinned ? 0 : budget);
+  return need;
+}
+
+std::vector<std::vector<FloatInterval>> intervals_where(const ir::Module& m, uint32_t fn, const Streams& in,
+                                                        const std::vector<char>& need) {
+  const size_t n = need.size();
+  std::vector<size_t> index;
+  for (size_t i = 0; i < n; ++i)
+    if (need[i]) index.push_back(i);
+  Streams packed(in.size(), std::vector<float>(index.size()));
+  for (size_t s = 0; s < in.size(); ++s)
+    for (size_t j = 0; j < index.size(); ++j) packed[s][j] = in[s][index[j]];
+  const auto packed_out = intervals(m, fn, packed, index.size());
+  std::vector<std::vector<FloatInterval>> out(packed_out.size(), std::vector<FloatInterval>(n));
+  for (size_t c = 0; c < out.size(); ++c)
+    for (size_t j = 0; j < index.size(); ++j) out[c][index[j]] = packed_out[c][j];
+  return out;
+}
+
+}  // namespace brdf::verify
