@@ -25,7 +25,10 @@ int run_list(const ListArgs& a) {
   for (const spec::Term& t : spec::all_terms()) {
     if (only && !t.info.in_profile(*only)) continue;
     std::string profiles;
-    for (spec::Profile p : t.info.profiles) profiles += (profiles.empty() ? "" : ",") + std::string(spec::to_string(p));
+    for (spec::Profile p : t.info.profiles) {
+      if (!profiles.empty()) profiles += ',';
+      profiles += spec::to_string(p);
+    }
     fmt::print("{:<12} {:<8} {:<96} {}\n", spec::to_string(t.info.family), profiles, t.info.signature(),
                t.info.citation);
   }

@@ -7,7 +7,10 @@ namespace brdf::ir {
 
 std::string function_key(const std::string& name, const std::vector<Type>& param_types) {
   std::string key = name + "(";
-  for (size_t i = 0; i < param_types.size(); ++i) key += (i ? "," : "") + to_string(param_types[i]);
+  for (size_t i = 0; i < param_types.size(); ++i) {
+    if (i) key += ',';
+    key += to_string(param_types[i]);  // (appending, not "," + string: GCC 12 warns falsely on that)
+  }
   return key + ")";
 }
 
