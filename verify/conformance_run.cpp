@@ -6,6 +6,7 @@
 #include <atomic>
 #include <bit>
 #include <chrono>
+#include <cstring>
 #include <optional>
 #include <span>
 #include <thread>
@@ -38,6 +39,14 @@ uint64_t term_seed(uint64_t seed, const std::string& key) {
   uint64_t h = 1469598103934665603ull ^ seed;
   for (char c : key) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
   return h;
+}
+
+// Whether two batches hold the same bits in their first |n| elements (NaN payloads and zero signs count).
+bool same_bits(const Streams& a, const Streams& b, size_t n) {
+  if (a.size() != b.size()) return false;
+  for (size_t c = 0; c < a.size(); ++c)
+    if (std::memcmp(a[c].data(), b[c].data(), n * sizeof(float)) != 0) return false;
+  return true;
 }
 
 Streams one_sample_streams(const std::vector<std::vector<float>>& samples) {
@@ -194,23 +203,36 @@ RunResult run_conformance(const VerifyOptions& o) {
     own_ref.cpp = &own;
     const auto& variants = gpu_variants();
     // Every backend's batch scanned on two threads; reproducers (which run kernels) come after, in order.
+    // A variant whose results are bit for bit an earlier one's under the same check (pinned GLSL and HLSL,
+    // emitted and optimized, often are) shares that scan: the scan is a function of the results alone.
+    auto check_of = [&](size_t v) { return variants[v].form == Form::Pinned ? Check::Interval : Check::Budget; };
+    std::vector<size_t> scan_of(variants.size());
+    std::vector<size_t> todo;
+    for (size_t v = 0; v < variants.size(); ++v) {
+      scan_of[v] = v;
+      for (size_t u = 0; u < v && scan_of[v] == v; ++u)
+        if (scan_of[u] == u && check_of(u) == check_of(v) && same_bits(tc.gpu[u], tc.gpu[v], n)) scan_of[v] = u;
+      if (scan_of[v] == v) todo.push_back(v);
+    }
+    todo.push_back(variants.size());  // the C++
     std::vector<ScanResult> scans(variants.size() + 1);
     {
       std::atomic<size_t> next{0};
       auto worker = [&] {
-        for (size_t v; (v = next++) < scans.size();) {
-          if (v == variants.size()) {
+        for (size_t j; (j = next++) < todo.size();) {
+          const size_t v = todo[j];
+          if (v == variants.size())
             scans[v] = scan_backend(Check::Ieee, 0, tc.cpp, own_ref, o.max_failures);
-          } else {
-            const Check check = variants[v].form == Form::Pinned ? Check::Interval : Check::Budget;
-            scans[v] = scan_backend(check, term.info.ulp_budget, tc.gpu[v], ref, o.max_failures);
-          }
+          else
+            scans[v] = scan_backend(check_of(v), term.info.ulp_budget, tc.gpu[v], ref, o.max_failures);
         }
       };
       std::thread helper(worker);
       worker();
       helper.join();
     }
+    for (size_t v = 0; v < variants.size(); ++v)
+      if (scan_of[v] != v) scans[v] = scans[scan_of[v]];
     auto judge = [&](BackendResult& b, const ScanResult& scan, const BatchPredicate* shrink_pred) {
       b.samples = n;
       b.defined = scan.defined;
