@@ -1,32 +1,47 @@
-// verify/process.cpp — posix_spawn with a pipe for the child's output.
+// verify/process.cpp — posix_spawn with a pipe for the child's output, or a socket for a child that stays.
 #include "verify/process.h"
 
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <initializer_list>
 #include <stdexcept>
+#include <utility>
 
 extern char** environ;
 
 namespace brdf::verify {
+namespace {
+// posix_spawnp of |argv| with each (from, to) of |dups| dup2'ed into place (dup2 clears FD_CLOEXEC on
+// the copies, so descriptors made close-on-exec reach the child only there); posix_spawnp's result.
+int spawn(const std::vector<std::string>& argv, std::initializer_list<std::pair<int, int>> dups, pid_t& pid) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  for (auto [from, to] : dups) posix_spawn_file_actions_adddup2(&actions, from, to);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc;
+}
+// Waits for |pid|: its exit status, or 128 + the signal that killed it.
+int exit_status(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+}  // namespace
 
 ProcessResult run_process(const std::vector<std::string>& argv) {
   ProcessResult r;
   int fds[2];
-  if (pipe(fds) != 0) return r;
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], 2);
-  posix_spawn_file_actions_addclose(&actions, fds[0]);
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
+  if (pipe2(fds, O_CLOEXEC) != 0) return r;
   pid_t pid;
-  int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  const int rc = spawn(argv, {{fds[1], 1}, {fds[1], 2}}, pid);
   close(fds[1]);
   if (rc != 0) {
     close(fds[0]);
@@ -37,9 +52,7 @@ ProcessResult run_process(const std::vector<std::string>& argv) {
   ssize_t n;
   while ((n = read(fds[0], buf, sizeof buf)) > 0) r.output.append(buf, static_cast<size_t>(n));
   close(fds[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.status = exit_status(pid);
   return r;
 }
 
@@ -49,16 +62,8 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv) {
   int sv[2];
   if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
     throw std::runtime_error("cannot create a socket pair for " + argv[0]);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, sv[1], 0);  // dup2 clears FD_CLOEXEC on the copies
-  posix_spawn_file_actions_adddup2(&actions, sv[1], 1);
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
   pid_t pid;
-  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  const int rc = spawn(argv, {{sv[1], 0}, {sv[1], 1}}, pid);
   close(sv[1]);
   if (rc != 0) {
     close(sv[0]);
@@ -98,10 +103,8 @@ int ChildProcess::wait() {
   if (pid_ < 0) return status_;
   close(fd_);  // the child reads the end of its input
   fd_ = -1;
-  int status = 0;
-  waitpid(pid_, &status, 0);
+  status_ = exit_status(pid_);
   pid_ = -1;
-  status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return status_;
 }
 
