@@ -41,6 +41,9 @@ uint64_t term_seed(uint64_t seed, const std::string& key) {
   return h;
 }
 
+// Pinned results are held to the Vulkan interval, as-shipped ones to the derived bound plus the budget.
+Check check_for(const GpuVariant& v) { return v.form == Form::Pinned ? Check::Interval : Check::Budget; }
+
 // Whether two batches hold the same bits in their first |n| elements (NaN payloads and zero signs count).
 bool same_bits(const Streams& a, const Streams& b, size_t n) {
   if (a.size() != b.size()) return false;
@@ -66,7 +69,6 @@ struct TermContext {
   const spec::Term* term;
   const ir::Module* module;
   uint32_t fn;
-  size_t cpp_index;
   Streams cpp, exact;
   std::vector<Streams> gpu;  // per variant
   std::vector<std::vector<FloatInterval>> allowed;
@@ -145,7 +147,7 @@ RunResult run_conformance(const VerifyOptions& o) {
       continue;
     }
     const size_t ck = slot[k];  // in the pipeline and the compiled C++
-    TermContext tc{&term, &tm.module, tm.term_functions[k], ck, {}, {}, {}, {}};
+    TermContext tc{&term, &tm.module, tm.term_functions[k], {}, {}, {}, {}};
     const auto t_term = Clock::now();
     double setup = 0;  // this term's shader compilation and first dispatches
 
@@ -184,7 +186,10 @@ RunResult run_conformance(const VerifyOptions& o) {
     run.times.reference += since(t);
 
     t = Clock::now();
-    const std::vector<char> computed = samples_needing_intervals(tc.gpu, tc.cpp, own, n, term.info.ulp_budget);
+    const auto& variants = gpu_variants();
+    std::vector<uint32_t> slack;  // ULPs a variant may be from the C++ and still pass without its interval
+    for (const GpuVariant& v : variants) slack.push_back(check_for(v) == Check::Interval ? 0 : term.info.ulp_budget);
+    const std::vector<char> computed = samples_needing_intervals(tc.gpu, slack, tc.cpp, own, n);
     tc.allowed = intervals_where(tm.module, tc.fn, in, computed);
     run.times.intervals += since(t);
     run.intervals_computed += static_cast<size_t>(std::count(computed.begin(), computed.end(), 1));
@@ -201,17 +206,16 @@ RunResult run_conformance(const VerifyOptions& o) {
     ScanReference ref{n, &tc.cpp, &tc.exact, &tc.allowed, &bound, &defined, &computed};
     ScanReference own_ref = ref;  // the C++ is held to the IEEE semantics of its own operations
     own_ref.cpp = &own;
-    const auto& variants = gpu_variants();
     // Every backend's batch scanned on two threads; reproducers (which run kernels) come after, in order.
     // A variant whose results are bit for bit an earlier one's under the same check (pinned GLSL and HLSL,
     // emitted and optimized, often are) shares that scan: the scan is a function of the results alone.
-    auto check_of = [&](size_t v) { return variants[v].form == Form::Pinned ? Check::Interval : Check::Budget; };
     std::vector<size_t> scan_of(variants.size());
     std::vector<size_t> todo;
     for (size_t v = 0; v < variants.size(); ++v) {
       scan_of[v] = v;
       for (size_t u = 0; u < v && scan_of[v] == v; ++u)
-        if (scan_of[u] == u && check_of(u) == check_of(v) && same_bits(tc.gpu[u], tc.gpu[v], n)) scan_of[v] = u;
+        if (scan_of[u] == u && check_for(variants[u]) == check_for(variants[v]) && same_bits(tc.gpu[u], tc.gpu[v], n))
+          scan_of[v] = u;
       if (scan_of[v] == v) todo.push_back(v);
     }
     todo.push_back(variants.size());  // the C++
@@ -224,7 +228,7 @@ RunResult run_conformance(const VerifyOptions& o) {
           if (v == variants.size())
             scans[v] = scan_backend(Check::Ieee, 0, tc.cpp, own_ref, o.max_failures);
           else
-            scans[v] = scan_backend(check_of(v), term.info.ulp_budget, tc.gpu[v], ref, o.max_failures);
+            scans[v] = scan_backend(check_for(variants[v]), term.info.ulp_budget, tc.gpu[v], ref, o.max_failures);
         }
       };
       std::thread helper(worker);
@@ -305,8 +309,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     for (size_t v = 0; v < variants.size(); ++v) {
       BackendResult b;
       b.backend = variants[v].name();
-      bool pinned = variants[v].form == Form::Pinned;
-      const Check check = pinned ? Check::Interval : Check::Budget;
+      const Check check = check_for(variants[v]);
       b.check = std::string(to_string(check));
       b.budget = term.info.ulp_budget;
       ComputeKernel& kernel = *kernels.kernels[v];

@@ -4,7 +4,6 @@
 #include <bit>
 #include <thread>
 
-#include "verify/gpu_backend.h"
 #include "verify/ulp.h"
 
 namespace brdf::verify {
@@ -28,8 +27,8 @@ std::vector<std::vector<FloatInterval>> intervals(const ir::Module& m, uint32_t 
   return out;
 }
 
-std::vector<char> samples_needing_intervals(const std::vector<Streams>& gpu, const Streams& cpp, const Streams& own,
-                                            size_t n, uint32_t budget) {
+std::vector<char> samples_needing_intervals(const std::vector<Streams>& gpu, const std::vector<uint32_t>& slack,
+                                            const Streams& cpp, const Streams& own, size_t n) {
   std::vector<char> need(n, 0);
   auto differs = [&](const Streams& a, const Streams& b, uint32_t allowed_ulps) {
     for (size_t c = 0; c < a.size(); ++c)
@@ -40,8 +39,7 @@ std::vector<char> samples_needing_intervals(const std::vector<Streams>& gpu, con
   };
   for (size_t i = 0; i < n; i += kIntervalStride) need[i] = 1;
   differs(cpp, own, 0);
-  const auto& variants = gpu_variants();
-  for (size_t v = 0; v < gpu.size(); ++v) differs(gpu[v], cpp, variants[v].form == Form::Pinned ? 0 : budget);
+  for (size_t v = 0; v < gpu.size(); ++v) differs(gpu[v], cpp, slack.at(v));
   return need;
 }
 

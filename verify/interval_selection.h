@@ -18,12 +18,13 @@ namespace brdf::verify {
 // describes the whole input set and not only the samples where some backend disagreed with the C++.
 inline constexpr size_t kIntervalStride = 64;
 
-// Per sample, 1 where the interval can decide something: a pinned GPU result (gpu[v], parallel to
-// gpu_variants()) that is not bit for bit the C++, an as-shipped one farther than |budget| ULPs from it,
+// Per sample, 1 where the interval can decide something: a GPU result (gpu[v]) farther than slack[v] ULPs
+// from the C++ (0 for a pinned variant: not bit for bit the C++; the term's budget for an as-shipped one),
 // a C++ value that is not |own| (its operations' IEEE value), and every kIntervalStride-th sample.
 std::vector<char> samples_needing_intervals(const std::vector<std::vector<std::vector<float>>>& gpu,
+                                            const std::vector<uint32_t>& slack,
                                             const std::vector<std::vector<float>>& cpp,
-                                            const std::vector<std::vector<float>>& own, size_t n, uint32_t budget);
+                                            const std::vector<std::vector<float>>& own, size_t n);
 
 // The acceptance interval of every result component of the first |n| samples, on two threads.
 std::vector<std::vector<FloatInterval>> intervals(const ir::Module& m, uint32_t fn,
