@@ -333,19 +333,29 @@ void ExactReference::evaluate_range(uint32_t fn, const std::vector<std::vector<f
   for (int c = 0; c < w; ++c)
     if (out.size() != static_cast<size_t>(w) || out[c].size() < end || (out_double && (*out_double)[c].size() < end))
       internal_check(false) << "exact reference: an output stream is shorter than " << end;
+  pending_.clear();
+  run_midrad(fn, inputs, begin, end, out, out_double);
+  if (pending_.empty()) return;
+  // The endpoint tier over the samples left, gathered into streams of their own.
+  pending_inputs_.resize(inputs.size());
+  for (size_t s = 0; s < inputs.size(); ++s) {
+    pending_inputs_[s].resize(pending_.size());
+    for (size_t k = 0; k < pending_.size(); ++k) pending_inputs_[s][k] = inputs[s][pending_[k]];
+  }
   std::vector<float> args(inputs.size());
   auto lift = [](DoubleIntervalOps& o, float x) {
     o.undecided = false;
     return Interval{x, x};
   };
-  auto store = [&](size_t i, size_t lane, const auto& r) {
+  auto store = [&](size_t k, size_t lane, const auto& r) {
+    const size_t i = pending_[k];
     ExactResult e;
     std::array<Interval, 4> comps{};
     for (int c = 0; c < w; ++c) comps[c] = r.c[c][lane];
     if (!fast_lanes_.ops().lane[lane].undecided && decide_result(w, comps, e, out_double != nullptr)) {
       ++fast_count_;
     } else {
-      for (size_t s = 0; s < inputs.size(); ++s) args[s] = inputs[s][i];
+      for (size_t s = 0; s < inputs.size(); ++s) args[s] = pending_inputs_[s][k];
       ++mpfr_count_;
       e = run_mpfr(fn, args);
     }
@@ -353,7 +363,45 @@ void ExactReference::evaluate_range(uint32_t fn, const std::vector<std::vector<f
     if (out_double)
       for (int c = 0; c < w; ++c) (*out_double)[c][i] = e.value_double[c];
   };
-  ir::run_streams(fast_lanes_, fn, inputs, begin, end, lift, store);
+  ir::run_streams(fast_lanes_, fn, pending_inputs_, 0, pending_.size(), lift, store);
+}
+
+void ExactReference::run_midrad(uint32_t fn, const std::vector<std::vector<float>>& inputs, size_t begin, size_t end,
+                                std::vector<std::vector<float>>& out, std::vector<std::vector<double>>* out_double) {
+  const ir::Function& f = module_.at(fn);
+  const int w = f.result_type.width;
+  midrad_args_.resize(f.params.size());
+  MidradLanes<kLanes>& ops = midrad_.ops();
+  for (size_t base = begin; base < end; base += kLanes) {
+    const size_t count = std::min(kLanes, end - base);
+    ops.bad.fill(0);
+    size_t stream = 0;
+    for (size_t p = 0; p < f.params.size(); ++p)
+      for (int c = 0; c < f.params[p].type.width; ++c, ++stream) {
+        MidradLanes<kLanes>::T& v = midrad_args_[p].c[c];
+        for (size_t l = 0; l < kLanes; ++l) {
+          const float x = inputs[stream][l < count ? base + l : begin];
+          v.m[l] = x, v.r[l] = 0;
+          ops.bad[l] |= !std::isfinite(x);
+        }
+      }
+    const auto& r = midrad_.run(fn, midrad_args_);
+    for (size_t l = 0; l < count; ++l) {
+      const size_t i = base + l;
+      bool ok = !ops.bad[l];
+      std::array<float, 4> v{};
+      std::array<double, 4> d{};
+      for (int c = 0; c < w && ok; ++c) ok = round_midrad(r.c[c].m[l], r.c[c].r[l], v[c], d[c], out_double != nullptr);
+      if (!ok) {
+        pending_.push_back(i);
+        continue;
+      }
+      ++fast_count_, ++midrad_count_;
+      for (int c = 0; c < w; ++c) out[c][i] = v[c];
+      if (out_double)
+        for (int c = 0; c < w; ++c) (*out_double)[c][i] = d[c];
+    }
+  }
 }
 
 ExactResult ExactReference::run_mpfr(uint32_t fn, std::span<const float> args) {

@@ -1,6 +1,7 @@
 // verify/exact_reference.h — the ground truth: a term's mathematics evaluated exactly and rounded once to
 // float (nearest even, overflow to ±inf, subnormals correctly rounded). A rigorous double-interval fast
-// path decides almost every sample; MPFR (Ziv's strategy) takes the rest.
+// path decides almost every sample: midpoint-radius lanes first (verify/midpoint_radius.h), endpoint
+// intervals where those cannot bound; MPFR (Ziv's strategy) takes the rest.
 #pragma once
 #include <mpfr.h>
 
@@ -13,6 +14,7 @@
 
 #include "gen/ir/evaluator.h"
 #include "gen/ir/lanes.h"
+#include "verify/midpoint_radius.h"
 
 namespace brdf::verify {
 
@@ -237,7 +239,7 @@ class ExactReference {
   // |precision|: where MPFR starts. Every inexact MPFR result is confirmed at twice the precision (Ziv),
   // so this sets only the cost: 128 bits decides most samples in two cheap runs (128, 256).
   explicit ExactReference(const ir::Module& m, mpfr_prec_t precision = 128)
-      : module_(m), precision_(precision), fast_(m), fast_lanes_(m), exact_(m, MpfrOps{precision, false}) {
+      : module_(m), precision_(precision), fast_(m), fast_lanes_(m), midrad_(m), exact_(m, MpfrOps{precision, false}) {
     if (precision < 24) internal_check(false) << "exact reference: precision " << precision << " is below float's";
   }
 
@@ -277,9 +279,10 @@ class ExactReference {
   }
   // Elements [begin, end) only, into |out| (and |out_double|), which already hold one stream per result
   // component of at least |end| elements: separate instances may fill disjoint ranges concurrently. The
-  // fast path runs over kLanes samples per interpretation of the graph (gen/ir/lanes.h). Without
-  // |out_double| it needs no narrow interval, only both ends rounding to the same float, so MPFR runs
-  // only where the rounding itself is in doubt.
+  // fast path has two tiers, each over kLanes samples per interpretation of the graph: midpoint-radius
+  // lanes over every sample, then endpoint intervals (gen/ir/lanes.h) over the samples the first could not
+  // decide. Without |out_double| they need no narrow interval, only both ends rounding to the same float,
+  // so MPFR runs only where the rounding itself is in doubt.
   void evaluate_range(uint32_t fn, const std::vector<std::vector<float>>& inputs, size_t begin, size_t end,
                       std::vector<std::vector<float>>& out, std::vector<std::vector<double>>* out_double);
 
@@ -295,8 +298,10 @@ class ExactReference {
     return run_mpfr(fn, args);
   }
 
-  // Samples decided by each path in evaluate / evaluate_streams.
+  // Samples decided by each path in evaluate / evaluate_streams; midrad_path() is the part of fast_path()
+  // that the midpoint-radius tier decided (evaluate_range only).
   size_t fast_path() const { return fast_count_; }
+  size_t midrad_path() const { return midrad_count_; }
   size_t mpfr_path() const { return mpfr_count_; }
   // MPFR samples whose first precision was inexact, so a doubled precision had to confirm the rounding.
   size_t mpfr_retries() const { return retry_count_; }
@@ -322,15 +327,23 @@ class ExactReference {
   // within 2^-17 float ulp of the exact value where |need_double| (a narrower interval is needed then).
   bool decide_result(int width, const std::array<Interval, 4>& r, ExactResult& out, bool need_double);
   ExactResult run_mpfr(uint32_t fn, std::span<const float> args);
+  // The midpoint-radius tier over [begin, end): decided samples into |out|, the others' indices into
+  // pending_.
+  void run_midrad(uint32_t fn, const std::vector<std::vector<float>>& inputs, size_t begin, size_t end,
+                  std::vector<std::vector<float>>& out, std::vector<std::vector<double>>* out_double);
 
   const ir::Module& module_;
   mpfr_prec_t precision_;
   ir::Evaluator<DoubleIntervalOps> fast_;
   ir::Evaluator<ir::Lanes<DoubleIntervalOps, kLanes>> fast_lanes_;
+  ir::Evaluator<MidradLanes<kLanes>> midrad_;
+  std::vector<ir::Value<MidradLanes<kLanes>::T, MidradLanes<kLanes>::B>> midrad_args_;
+  std::vector<size_t> pending_;  // samples left to the endpoint tier
+  std::vector<std::vector<float>> pending_inputs_;
   ir::Evaluator<MpfrOps> exact_;
   std::vector<ir::Value<Interval, Tri>> fast_args_;
   std::vector<ir::Value<Mpfr, bool>> exact_args_;
-  size_t fast_count_ = 0, mpfr_count_ = 0, retry_count_ = 0;
+  size_t fast_count_ = 0, midrad_count_ = 0, mpfr_count_ = 0, retry_count_ = 0;
 };
 
 }  // namespace brdf::verify

@@ -44,7 +44,8 @@ ir::Module traced(R (*f)(A...), std::vector<std::string> names) {
 
 uint32_t bits(float f) { return std::bit_cast<uint32_t>(f); }
 
-// The correctly rounded scalar result of |f| at |args|, checked to be the same on both paths.
+// The correctly rounded scalar result of |f| at |args|, checked to be the same on every path: per sample
+// (endpoint intervals, then MPFR), batched (midpoint-radius lanes first) and MPFR alone.
 template <class R, class... A>
 float exact(R (*f)(A...), std::vector<float> args) {
   ir::Module m = traced(f, std::vector<std::string>(sizeof...(A), "p"));
@@ -52,6 +53,9 @@ float exact(R (*f)(A...), std::vector<float> args) {
   verify::ExactResult r = ref.evaluate(0, args);
   verify::ExactResult slow = ref.evaluate_mpfr(0, args);
   CHECK(test::same_bits(r.value[0], slow.value[0]));
+  std::vector<std::vector<float>> streams;
+  for (float a : args) streams.push_back({a});
+  CHECK(test::same_bits(r.value[0], ref.evaluate_streams(0, streams, 1)[0][0]));
   return r.value[0];
 }
 }  // namespace
