@@ -166,12 +166,17 @@ RunResult run_conformance(const VerifyOptions& o) {
     // separates that cost from the steady-state dispatches that follow.
     Streams first(in.size());
     for (size_t s = 0; s < in.size(); ++s) first[s].assign(1, in[s][0]);
-    for (auto& kernel : kernels.kernels) {
-      kernel->run(first, 1);
-      run.times.first_dispatch += kernel->last_timing().first_dispatch_ms / 1000;
-      setup += kernel->last_timing().first_dispatch_ms / 1000;
-      tc.gpu.push_back(kernel->run(in, n));
-      run.times.dispatch += kernel->last_timing().dispatch_ms / 1000;
+    for (size_t v = 0; v < kernels.kernels.size(); ++v) {
+      if (kernels.module_of[v] != v) {  // the same program as an earlier variant: its results
+        tc.gpu.push_back(tc.gpu[kernels.module_of[v]]);
+        continue;
+      }
+      ComputeKernel& kernel = *kernels.kernels[v];
+      kernel.run(first, 1);
+      run.times.first_dispatch += kernel.last_timing().first_dispatch_ms / 1000;
+      setup += kernel.last_timing().first_dispatch_ms / 1000;
+      tc.gpu.push_back(kernel.run(in, n));
+      run.times.dispatch += kernel.last_timing().dispatch_ms / 1000;
     }
 
     t = Clock::now();
@@ -297,8 +302,8 @@ RunResult run_conformance(const VerifyOptions& o) {
         Streams one = one_sample_streams({simplest});
         std::vector<float> gpu_out, cpp_out, exact_out;
         std::vector<FloatInterval> allowed;
-        for (auto& kernel : kernels.kernels)
-          for (auto& stream : kernel->run(one, 1)) gpu_out.push_back(stream[0]);
+        for (size_t v = 0; v < kernels.kernels.size(); ++v)
+          for (auto& stream : kernels.kernel(v).run(one, 1)) gpu_out.push_back(stream[0]);
         for (auto& stream : cpp->run(ck, one, 1)) cpp_out.push_back(stream[0]);
         for (auto& stream : ExactReference(tm.module).evaluate_streams(tc.fn, one, 1)) exact_out.push_back(stream[0]);
         for (auto& stream : intervals(tm.module, tc.fn, one, 1)) allowed.push_back(stream[0]);
@@ -312,7 +317,8 @@ RunResult run_conformance(const VerifyOptions& o) {
       const Check check = check_for(variants[v]);
       b.check = std::string(to_string(check));
       b.budget = term.info.ulp_budget;
-      ComputeKernel& kernel = *kernels.kernels[v];
+      ComputeKernel& kernel = kernels.kernel(v);
+      if (kernels.module_of[v] != v) b.same_program_as = variants[kernels.module_of[v]].name();
       BatchPredicate pred = [&](const std::vector<std::vector<float>>& candidates) {
         Streams cs = one_sample_streams(candidates);
         Streams g = kernel.run(cs, candidates.size());

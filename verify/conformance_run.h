@@ -49,6 +49,9 @@ struct BackendResult {
                               // samples with an interval; the others were within the budget)
   std::vector<std::string> reproducers;
   std::string worst_to_exact;  // the defined sample farthest from the exact value, as a reproducer line
+  // A GPU variant whose SPIR-V is an earlier variant's program (GpuKernels): that variant, whose dispatch
+  // gave both results. Empty when it ran its own.
+  std::string same_program_as;
   bool pass = true;
 };
 

@@ -2,9 +2,11 @@
 #include "verify/gpu_backend.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <chrono>
 
 #include "emit/emit.h"
+#include "gen/ir/diagnostics.h"
 #include "spec/registry.h"
 #include "verify/kernel_source.h"
 
@@ -34,17 +36,32 @@ GpuKernels build_gpu_kernels(VulkanContext& ctx, const spec::Term& term, spec::P
   const ir::Function& f = tm.module.at(tm.term_functions[0]);
   KernelShape shape = kernel_shape(f);
   GpuKernels out;
-  for (const GpuVariant& v : gpu_variants()) {
-    bool glsl = v.language == ShaderLanguage::Glsl;
-    emit::EmitOptions o{glsl ? emit::Target::Glsl : emit::Target::Hlsl, profile, emit::Frame::Standalone,
-                        v.form == Form::Pinned};
-    std::string library = emit::emit_terms({&term}, o);
-    if (mutate) library = mutate(term.info, v.language, v.form, std::move(library));
-    std::string source = glsl ? glsl_kernel(library, f) : hlsl_kernel(library, f);
-    std::string name = fmt::format("{} [{}]", term.info.key(), v.name());
-    std::vector<uint32_t> spirv = compile_to_spirv(source, v.language, name);
-    if (v.spirv == SpirvVariant::Optimized) spirv = optimize_spirv(spirv);
+  const std::vector<GpuVariant>& variants = gpu_variants();
+  std::vector<std::vector<uint32_t>> programs;  // per variant, without debug instructions
+  std::vector<uint32_t> emitted;                // the last (language, form)'s glslang output
+  for (size_t k = 0; k < variants.size(); ++k) {
+    const GpuVariant& v = variants[k];
+    const bool glsl = v.language == ShaderLanguage::Glsl;
+    const std::string name = fmt::format("{} [{}]", term.info.key(), v.name());
+    if (v.spirv == SpirvVariant::Emitted) {
+      emit::EmitOptions o{glsl ? emit::Target::Glsl : emit::Target::Hlsl, profile, emit::Frame::Standalone,
+                          v.form == Form::Pinned};
+      std::string library = emit::emit_terms({&term}, o);
+      if (mutate) library = mutate(term.info, v.language, v.form, std::move(library));
+      std::string source = glsl ? glsl_kernel(library, f) : hlsl_kernel(library, f);
+      emitted = compile_to_spirv(source, v.language, name);
+    } else if (emitted.empty()) {
+      internal_check(false) << "gpu_variants(): an optimized variant before its emitted one";
+    }
+    std::vector<uint32_t> spirv = v.spirv == SpirvVariant::Optimized ? optimize_spirv(emitted) : emitted;
     if (auto err = validate_spirv(spirv)) throw CompileError(fmt::format("{}: SPIR-V validation: {}", name, *err));
+    programs.push_back(without_debug_instructions(spirv));
+    const auto same = std::find(programs.begin(), programs.end() - 1, programs.back());
+    out.module_of.push_back(static_cast<size_t>(same - programs.begin()));
+    if (out.module_of.back() != k) {
+      out.kernels.emplace_back();
+      continue;
+    }
     KernelOptions ko;
     ko.workgroup_size = workgroup_size;
     out.kernels.push_back(std::make_unique<ComputeKernel>(ctx, std::move(spirv), shape.inputs, shape.outputs, ko));

@@ -27,12 +27,20 @@ const std::vector<GpuVariant>& gpu_variants();
 // Rewrites an emitted library before it is wrapped (fault injection in tests); identity by default.
 using SourceMutator = std::function<std::string(const spec::TermInfo&, ShaderLanguage, Form, std::string)>;
 
+// One kernel per distinct program. A variant whose SPIR-V equals an earlier variant's once debug
+// instructions are removed (without_debug_instructions) runs that variant's kernel: the same program
+// gives the same results, so it is dispatched once. With HLSL this is common: glslang's legalization is
+// spirv-opt already, and the performance passes often change nothing more.
 struct GpuKernels {
-  std::vector<std::unique_ptr<ComputeKernel>> kernels;  // parallel to gpu_variants()
+  std::vector<std::unique_ptr<ComputeKernel>> kernels;  // parallel to gpu_variants(); null where shared
+  std::vector<size_t> module_of;                        // per variant: the variant whose kernel it runs
   double compile_seconds = 0;                           // emit + glslang + validation + spirv-opt + pipelines
+
+  ComputeKernel& kernel(size_t variant) { return *kernels[module_of[variant]]; }
 };
 
-// Emits |term| (and its helpers) for each variant, compiles and validates it, and builds its kernels.
+// Emits |term| (and its helpers) for each variant, compiles and validates it, and builds its kernels
+// (glslang runs once per language and form; the optimized variant is spirv-opt of the emitted one).
 // Throws CompileError naming the term, the backend and the line.
 GpuKernels build_gpu_kernels(VulkanContext& ctx, const spec::Term& term, spec::Profile profile,
                              const SourceMutator& mutate, uint32_t workgroup_size);

@@ -42,10 +42,15 @@ std::string format_table(const RunResult& r) {
                        b.pass ? "pass" : "FAIL", b.failures, ulps(b.to_cpp.max), ulps(b.to_cpp.p999),
                        ulps(b.to_exact.max), b.to_exact.max_bits, bound);
     }
+    std::string shared;  // variants that ran an earlier variant's program
+    for (const BackendResult& b : t.backends)
+      if (!b.same_program_as.empty())
+        shared += fmt::format("{}{} = {}", shared.empty() ? "; the same SPIR-V program, run once: " : ", ", b.backend,
+                              b.same_program_as);
     s += fmt::format(
         "{:<44} rewriting moved as-shipped from pinned by ≤ {} ULP (GLSL), ≤ {} ULP (HLSL); {} samples ({} "
-        "extreme){}\n",
-        t.key, ulps(t.rewrite_glsl), ulps(t.rewrite_hlsl), t.samples, t.extremes,
+        "extreme){}{}\n",
+        t.key, ulps(t.rewrite_glsl), ulps(t.rewrite_hlsl), t.samples, t.extremes, shared,
         t.reused_from.empty() ? std::string()
                               : fmt::format("; the {} run's result (the same code, not run again)", t.reused_from));
   }
@@ -95,7 +100,7 @@ nlohmann::json to_json(const RunResult& r) {
                       {"rewrite_ulp", {{"glsl", t.rewrite_glsl}, {"hlsl", t.rewrite_hlsl}}}};
     if (!t.reused_from.empty()) jt["reused_from"] = t.reused_from;
     jt["backends"] = nlohmann::json::array();
-    for (const BackendResult& b : t.backends)
+    for (const BackendResult& b : t.backends) {
       jt["backends"].push_back({{"backend", b.backend},
                                 {"check", b.check},
                                 {"pass", b.pass},
@@ -109,6 +114,8 @@ nlohmann::json to_json(const RunResult& r) {
                                 {"beyond_bound_ulp", b.beyond_bound},
                                 {"reproducers", b.reproducers},
                                 {"worst_to_exact", b.worst_to_exact}});
+      if (!b.same_program_as.empty()) jt["backends"].back()["same_program_as"] = b.same_program_as;
+    }
     j["terms"].push_back(std::move(jt));
   }
   return j;

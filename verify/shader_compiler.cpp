@@ -211,6 +211,27 @@ InstructionCount count_instructions_detailed(const std::vector<uint32_t>& words)
 
 size_t count_instructions(const std::vector<uint32_t>& words) { return count_instructions_detailed(words).total; }
 
+std::vector<uint32_t> without_debug_instructions(const std::vector<uint32_t>& words) {
+  const std::vector<Instruction> insns = parse_instructions(words);
+  std::vector<uint32_t> out(words.begin(), words.begin() + 5);
+  out[2] = 0;  // the generator
+  for (const Instruction& insn : insns) {
+    switch (insn.opcode) {
+      case 2:
+      case 3:
+      case 4:
+      case 5:
+      case 6:
+      case 7:
+      case 8:
+      case 317:
+      case 330: continue;  // debug
+      default: out.insert(out.end(), words.begin() + insn.pos, words.begin() + insn.pos + insn.words);
+    }
+  }
+  return out;
+}
+
 std::vector<uint32_t> make_workgroup_size_x_specializable(const std::vector<uint32_t>& words, uint32_t spec_id) {
   const std::vector<Instruction> insns = parse_instructions(words);
   uint32_t uint_id = 0, uvec3_id = 0, builtin_id = 0;

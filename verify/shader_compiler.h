@@ -63,6 +63,11 @@ struct InstructionCount {
 InstructionCount count_instructions_detailed(const std::vector<uint32_t>& words);
 size_t count_instructions(const std::vector<uint32_t>& words);
 
+// The module without its debug instructions (OpSource*, OpString, OpName, OpMemberName, OpLine, OpNoLine,
+// OpModuleProcessed) and with the generator word zeroed: two modules that are equal this way are the same
+// program. Throws CompileError on a truncated or malformed stream.
+std::vector<uint32_t> without_debug_instructions(const std::vector<uint32_t>& words);
+
 // Makes workgroup size x a specialization constant with SpecId `spec_id` (y and z keep the module's
 // LocalSize values), so that the caller chooses it at pipeline creation.
 // - GLSL `layout(local_size_x_id = 0) in;` already has that form: the module is returned unchanged.

@@ -56,6 +56,36 @@ TEST_CASE("conformance_test: two runs with the same seed give identical JSON; an
   CHECK(verify::to_json(verify::run_conformance(o)).dump() != a);
 }
 
+TEST_CASE("conformance_test: a variant whose SPIR-V is an earlier variant's program runs once and says so") {
+  // HLSL legalization is spirv-opt already: D_GGX's optimized HLSL is its emitted HLSL, while F_Fresnel's
+  // performance passes change every module (measured with glslang 12 and SPIRV-Tools 2023.1 here).
+  verify::VerifyOptions o;
+  o.terms = {spec::find_terms(spec::Profile::Ue4, "D_GGX")[0], spec::find_terms(spec::Profile::Ue4, "F_Fresnel")[0]};
+  o.samples = 2048;
+  verify::RunResult r = verify::run_conformance(o);
+  REQUIRE(r.terms.size() == 2);
+  auto backend = [&](size_t term, const std::string& name) -> const verify::BackendResult& {
+    for (const verify::BackendResult& b : r.terms[term].backends)
+      if (b.backend == name) return b;
+    FAIL("no backend " << name);
+    return r.terms[term].backends[0];
+  };
+  const verify::BackendResult& shared = backend(0, "hlsl/pinned/optimized");
+  const verify::BackendResult& own = backend(0, "hlsl/pinned/emitted");
+  CHECK(shared.same_program_as == "hlsl/pinned/emitted");
+  CHECK(own.same_program_as.empty());
+  CHECK(backend(0, "glsl/pinned/optimized").same_program_as.empty());
+  CHECK(shared.to_exact.max == own.to_exact.max);
+  CHECK(shared.to_cpp.mean == own.to_cpp.mean);
+  for (const verify::BackendResult& b : r.terms[1].backends) CHECK(b.same_program_as.empty());
+  const nlohmann::json j = verify::to_json(r);
+  CHECK(j["terms"][0]["backends"][5]["backend"] == "hlsl/pinned/optimized");
+  CHECK(j["terms"][0]["backends"][5]["same_program_as"] == "hlsl/pinned/emitted");
+  CHECK_FALSE(j["terms"][0]["backends"][4].contains("same_program_as"));
+  CHECK(verify::format_table(r).find(
+            "the same SPIR-V program, run once: hlsl/pinned/optimized = hlsl/pinned/emitted") != std::string::npos);
+}
+
 TEST_CASE("conformance_test: --shard splits the terms between machines") {
   verify::VerifyOptions o;
   o.terms = spec::terms_in_profile(spec::Profile::Ue4);

@@ -195,3 +195,20 @@ TEST_CASE("verify: HLSL modules get a specializable workgroup size while GLSL lo
   CHECK(make_workgroup_size_x_specializable(glsl, 0) == glsl);
   CHECK_THROWS_AS(make_workgroup_size_x_specializable(glsl, 3), CompileError);
 }
+
+TEST_CASE("verify: modules that differ only in debug names are one program; a changed constant is another") {
+  std::string renamed = kGlsl;
+  for (auto [from, to] : {std::pair<std::string, std::string>{"in0", "source"}, {"out0", "result"}, {"Params", "Push"}})
+    for (size_t at; (at = renamed.find(from)) != std::string::npos;) renamed.replace(at, from.size(), to);
+  std::string changed = kGlsl;
+  changed.replace(changed.find("0.5"), 3, "0.25");
+  const auto a = compile_to_spirv(kGlsl, ShaderLanguage::Glsl, "a.glsl");
+  const auto b = compile_to_spirv(renamed, ShaderLanguage::Glsl, "b.glsl");
+  const auto c = compile_to_spirv(changed, ShaderLanguage::Glsl, "c.glsl");
+  CHECK(a != b);                                                          // the names are in the module...
+  CHECK(without_debug_instructions(a) == without_debug_instructions(b));  // ...and nowhere in the program
+  CHECK(without_debug_instructions(a) != without_debug_instructions(c));
+  CHECK(count_instructions(without_debug_instructions(a)) < count_instructions(a));
+  CHECK_FALSE(validate_spirv(without_debug_instructions(a)).has_value());
+  CHECK_THROWS_AS(without_debug_instructions(std::vector<uint32_t>{1, 2, 3}), CompileError);
+}
