@@ -194,7 +194,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     const auto& variants = gpu_variants();
     std::vector<uint32_t> slack;  // ULPs a variant may be from the C++ and still pass without its interval
     for (const GpuVariant& v : variants) slack.push_back(check_for(v) == Check::Interval ? 0 : term.info.ulp_budget);
-    const std::vector<char> computed = samples_needing_intervals(tc.gpu, slack, tc.cpp, own, n);
+    const std::vector<char> computed = samples_needing_intervals(tc.gpu, slack, tc.cpp, own, tc.exact, n);
     tc.allowed = intervals_where(tm.module, tc.fn, in, computed);
     run.times.intervals += since(t);
     run.intervals_computed += static_cast<size_t>(std::count(computed.begin(), computed.end(), 1));

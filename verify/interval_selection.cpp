@@ -28,18 +28,21 @@ std::vector<std::vector<FloatInterval>> intervals(const ir::Module& m, uint32_t 
 }
 
 std::vector<char> samples_needing_intervals(const std::vector<Streams>& gpu, const std::vector<uint32_t>& slack,
-                                            const Streams& cpp, const Streams& own, size_t n) {
+                                            const Streams& cpp, const Streams& own, const Streams& exact, size_t n) {
   std::vector<char> need(n, 0);
-  auto differs = [&](const Streams& a, const Streams& b, uint32_t allowed_ulps) {
-    for (size_t c = 0; c < a.size(); ++c)
-      for (size_t i = 0; i < n; ++i) {
-        const uint32_t x = std::bit_cast<uint32_t>(a[c][i]), y = std::bit_cast<uint32_t>(b[c][i]);
-        if (x != y && (allowed_ulps == 0 || ulp_distance(a[c][i], b[c][i]) > allowed_ulps)) need[i] = 1;
-      }
-  };
   for (size_t i = 0; i < n; i += kIntervalStride) need[i] = 1;
-  differs(cpp, own, 0);
-  for (size_t v = 0; v < gpu.size(); ++v) differs(gpu[v], cpp, slack.at(v));
+  for (size_t c = 0; c < cpp.size(); ++c)
+    for (size_t i = 0; i < n; ++i) need[i] |= std::bit_cast<uint32_t>(cpp[c][i]) != std::bit_cast<uint32_t>(own[c][i]);
+  for (size_t v = 0; v < gpu.size(); ++v)
+    for (size_t c = 0; c < cpp.size(); ++c)
+      for (size_t i = 0; i < n; ++i) {
+        const float x = gpu[v][c][i], y = cpp[c][i], e = exact[c][i];
+        if (std::bit_cast<uint32_t>(x) == std::bit_cast<uint32_t>(y)) continue;
+        if (slack[v] != 0)
+          need[i] |= ulp_distance(x, y) > slack[v];
+        else  // pinned: between the C++ and the exact value passes (a NaN fails both comparisons)
+          need[i] |= !((y <= x && x <= e) || (e <= x && x <= y));
+      }
   return need;
 }
 

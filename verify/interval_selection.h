@@ -19,12 +19,17 @@ namespace brdf::verify {
 inline constexpr size_t kIntervalStride = 64;
 
 // Per sample, 1 where the interval can decide something: a GPU result (gpu[v]) farther than slack[v] ULPs
-// from the C++ (0 for a pinned variant: not bit for bit the C++; the term's budget for an as-shipped one),
-// a C++ value that is not |own| (its operations' IEEE value), and every kIntervalStride-th sample.
+// from the C++ (the term's budget, for an as-shipped variant), a pinned one (slack 0) that is neither the
+// C++ value nor between it and the correctly rounded exact value, a C++ value that is not |own| (its
+// operations' IEEE value), and every kIntervalStride-th sample. Between the two passes: the interval
+// holds the C++ value (above) and the exact value (interval arithmetic encloses it at every operation,
+// and the interval's ends are floats, so they hold its rounding too), and it is every float between its
+// ends (interval_premise_test checks both for every term).
 std::vector<char> samples_needing_intervals(const std::vector<std::vector<std::vector<float>>>& gpu,
                                             const std::vector<uint32_t>& slack,
                                             const std::vector<std::vector<float>>& cpp,
-                                            const std::vector<std::vector<float>>& own, size_t n);
+                                            const std::vector<std::vector<float>>& own,
+                                            const std::vector<std::vector<float>>& exact, size_t n);
 
 // The acceptance interval of every result component of the first |n| samples, on two threads.
 std::vector<std::vector<FloatInterval>> intervals(const ir::Module& m, uint32_t fn,
