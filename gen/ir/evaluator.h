@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <array>
 #include <deque>
+#include <new>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "gen/ir/diagnostics.h"
@@ -74,13 +76,13 @@ class Evaluator {
       return arg(k).c[a.type.width == 1 ? 0 : i];
     };
     auto map1 = [&](auto f) {
-      for (int i = 0; i < w; ++i) r.c[i] = f(comp(0, i));
+      for (int i = 0; i < w; ++i) put(r.c[i], [&] { return f(comp(0, i)); });
     };
     auto map2 = [&](auto f) {
-      for (int i = 0; i < w; ++i) r.c[i] = f(comp(0, i), comp(1, i));
+      for (int i = 0; i < w; ++i) put(r.c[i], [&] { return f(comp(0, i), comp(1, i)); });
     };
     auto map3 = [&](auto f) {
-      for (int i = 0; i < w; ++i) r.c[i] = f(comp(0, i), comp(1, i), comp(2, i));
+      for (int i = 0; i < w; ++i) put(r.c[i], [&] { return f(comp(0, i), comp(1, i), comp(2, i)); });
     };
     Ops& o = ops_;
     switch (n.op) {
@@ -148,6 +150,16 @@ class Evaluator {
       }
     }
     internal_check(false) << "unknown op";
+  }
+
+  // slot = make(): for a trivially destructible T the result is built in the slot itself (guaranteed
+  // elision: a wide lane value is not copied), else assigned.
+  template <class F>
+  static void put(T& slot, F make) {
+    if constexpr (std::is_trivially_destructible_v<T>)
+      ::new (static_cast<void*>(&slot)) T(make());
+    else
+      slot = make();
   }
 
   T dot(const V& a, const V& b, int w) {
