@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <optional>
 #include <thread>
 #include <unordered_set>
 
@@ -48,19 +47,33 @@ class Rng {
   uint64_t s_[4];
 };
 
-// 2^-t for t >= 0 with IEEE operations only (no libm, so the same inputs on every platform):
-// ldexp(2^-frac(t)), 2^-frac by its Taylor series to 14 terms (relative error < 1e-13; the result is
-// rounded to float), multiplying by reciprocals fixed at compile time rather than dividing.
+// 2^-t for 0 <= t < 1024 with IEEE operations only (no libm, so the same inputs on every platform):
+// 2^-t = 2^-e · 2^(-k/16) · 2^-g with e = floor(t), k/16 <= t - e < (k+1)/16 (every step exact), the 16
+// values 2^(-k/16) tabulated at compile time and 2^-g = e^y, y = -g ln 2 in (-0.0434, 0], by its Taylor
+// series to y^7 (truncation < 4e-16; the result is rounded to float).
+constexpr double kLn2 = 0.6931471805599453;
+constexpr double taylor_exp(double y, int terms) {  // Horner, coefficients 1/n!
+  double r = 1;
+  for (int n = terms; n >= 1; --n) r = 1 + y * r / n;
+  return r;
+}
+constexpr auto kExp2Sixteenths = [] {  // 2^(-k/16): 24 series terms at |y| <= 0.65, far below double's ulp
+  std::array<double, 16> v{};
+  for (int k = 0; k < 16; ++k) v[k] = taylor_exp(-k / 16.0 * kLn2, 24);
+  return v;
+}();
+constexpr auto kInverseFactorial = [] {
+  std::array<double, 8> c{};
+  double f = 1;
+  for (int n = 0; n < 8; ++n) c[n] = 1 / f, f *= n + 1;
+  return c;
+}();
 double exp2_neg(double t) {
-  static constexpr int kTerms = 14;
-  static constexpr auto kInverse = [] {
-    std::array<double, kTerms + 1> r{};
-    for (int k = 1; k <= kTerms; ++k) r[k] = 1.0 / k;
-    return r;
-  }();
-  double e = std::floor(t), y = -(t - e) * 0.6931471805599453, r = 1;
-  for (int k = kTerms; k >= 1; --k) r = 1 + y * r * kInverse[k];
-  return std::ldexp(r, -static_cast<int>(e));
+  const double e = std::floor(t), f = t - e, k = std::floor(f * 16), y = -(f - k / 16) * kLn2;
+  double r = kInverseFactorial[7];
+  for (int n = 6; n >= 0; --n) r = r * y + kInverseFactorial[n];
+  const double scale = std::bit_cast<double>(static_cast<uint64_t>(1023 - static_cast<int>(e)) << 52);  // 2^-e
+  return kExp2Sixteenths[static_cast<size_t>(k)] * r * scale;
 }
 
 float sample_scalar(SampleKind kind, float lo, float hi, Rng& g) {
@@ -382,9 +395,11 @@ InputSet generate_inputs(const spec::TermInfo& term, const InputOptions& options
     for (size_t i = begin; i < end; ++i) {
       Rng g(options.seed, i);
       const SampleKind kind = set.kinds[i] = slots[i % 20];
-      std::optional<Geometry> q;
-      if (kind == SampleKind::Geometric) q = random_geometry(g);
-      for (size_t p = 0; p < np; ++p) fill_param(term.params[p], kind, q ? &*q : nullptr, g, &row[offset[p]]);
+      Geometry q;  // (not std::optional: that zeroes its storage for every sample)
+      const bool geometric_sample = kind == SampleKind::Geometric;
+      if (geometric_sample) q = random_geometry(g);
+      for (size_t p = 0; p < np; ++p)
+        fill_param(term.params[p], kind, geometric_sample ? &q : nullptr, g, &row[offset[p]]);
       for (size_t s = 0; s < width; ++s) set.streams[s][i] = row[s];
     }
   };
