@@ -33,16 +33,28 @@ std::vector<char> samples_needing_intervals(const std::vector<Streams>& gpu, con
   for (size_t i = 0; i < n; i += kIntervalStride) need[i] = 1;
   for (size_t c = 0; c < cpp.size(); ++c)
     for (size_t i = 0; i < n; ++i) need[i] |= std::bit_cast<uint32_t>(cpp[c][i]) != std::bit_cast<uint32_t>(own[c][i]);
+  // Branch-free loops over raw pointers (they vectorize): this runs for every result of every variant.
+  char* out = need.data();
   for (size_t v = 0; v < gpu.size(); ++v)
-    for (size_t c = 0; c < cpp.size(); ++c)
-      for (size_t i = 0; i < n; ++i) {
-        const float x = gpu[v][c][i], y = cpp[c][i], e = exact[c][i];
-        if (std::bit_cast<uint32_t>(x) == std::bit_cast<uint32_t>(y)) continue;
-        if (slack[v] != 0)
-          need[i] |= ulp_distance(x, y) > slack[v];
-        else  // pinned: between the C++ and the exact value passes (a NaN fails both comparisons)
-          need[i] |= !((y <= x && x <= e) || (e <= x && x <= y));
+    for (size_t c = 0; c < cpp.size(); ++c) {
+      const float *g = gpu[v][c].data(), *y = cpp[c].data(), *e = exact[c].data();
+      if (slack[v] != 0) {
+        const int64_t allowed = slack[v];
+        for (size_t i = 0; i < n; ++i) {
+          // ulp_distance > allowed: two NaNs are 0 apart, a NaN and a number the farthest.
+          const int64_t d = ordered_float(g[i]) - ordered_float(y[i]);
+          const bool nan_g = g[i] != g[i], nan_y = y[i] != y[i];
+          out[i] |= (nan_g != nan_y) | (!nan_g & !nan_y & ((d > allowed) | (d < -allowed)));
+        }
+      } else {  // pinned: the C++ value itself, or between it and the exact value (a NaN fails both)
+        for (size_t i = 0; i < n; ++i) {
+          const float x = g[i];
+          const bool same = std::bit_cast<uint32_t>(x) == std::bit_cast<uint32_t>(y[i]);
+          const bool between = ((y[i] <= x) & (x <= e[i])) | ((e[i] <= x) & (x <= y[i]));
+          out[i] |= !same & !between;
+        }
       }
+    }
   return need;
 }
 

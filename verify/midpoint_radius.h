@@ -261,8 +261,13 @@ inline bool round_midrad(double m, double r, float& f, double& d, bool need_doub
     f = static_cast<float>(m);
     return true;
   }
-  const auto next = [](double x, int dir) { return std::nextafter(x, dir * std::numeric_limits<double>::infinity()); };
-  const double lo = next(m - r, -1), hi = next(m + r, 1);
+  // One double outward (bit steps; the values here are finite and inside the tier's range).
+  const auto step = [](double x, int dir) {
+    if (x == 0) return dir * std::numeric_limits<double>::denorm_min();
+    const uint64_t b = std::bit_cast<uint64_t>(x);
+    return std::bit_cast<double>((x > 0) == (dir > 0) ? b + 1 : b - 1);
+  };
+  const double lo = step(m - r, -1), hi = step(m + r, 1);
   f = static_cast<float>(lo);
   if (f != static_cast<float>(hi)) return false;
   if (f == 0) {
