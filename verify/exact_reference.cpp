@@ -382,13 +382,13 @@ void ExactReference::run_midrad(uint32_t fn, const std::vector<std::vector<float
         for (size_t l = 0; l < kLanes; ++l) {
           const float x = inputs[stream][l < count ? base + l : begin];
           v.m[l] = x, v.r[l] = 0;
-          ops.bad[l] |= !std::isfinite(x);
+          ops.flag(l, !std::isfinite(x));
         }
       }
     const auto& r = midrad_.run(fn, midrad_args_);
     for (size_t l = 0; l < count; ++l) {
       const size_t i = base + l;
-      bool ok = !ops.bad[l];
+      bool ok = ops.bad[l] == 0;
       std::array<float, 4> v{};
       std::array<double, 4> d{};
       for (int c = 0; c < w && ok; ++c) ok = round_midrad(r.c[c].m[l], r.c[c].r[l], v[c], d[c], out_double != nullptr);

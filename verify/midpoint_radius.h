@@ -37,11 +37,13 @@ struct MidradLanes {
   struct T {
     std::array<double, N> m, r;
   };
-  static constexpr uint8_t kFalse = 0, kTrue = 1, kUnknown = 2;
-  using B = std::array<uint8_t, N>;
+  // Lane booleans and flags are doubles too, so that every lane loop is of one width and vectorizes
+  // (with -fno-trapping-math, see verify/CMakeLists.txt; the results do not depend on it).
+  static constexpr double kFalse = 0, kTrue = 1, kUnknown = 2;
+  using B = std::array<double, N>;
   static constexpr size_t kLanes = N;
 
-  std::array<uint8_t, N> bad{};  // per lane: this tier cannot decide the sample
+  std::array<double, N> bad{};  // per lane, nonzero: this tier cannot decide the sample
 
   static constexpr double kU = 0x1p-53;
   static constexpr double kSlack = 1 + 0x1p-48;
@@ -51,15 +53,24 @@ struct MidradLanes {
   static constexpr double kExp2Slope = 0.6931486;  // ln 2 · 1.000002, rounded up
   static constexpr double kInvLn2 = 1.4426951;     // 1 / ln 2, rounded up
 
-  // Whether |x|'s significand fits in 26 bits (so a product of two such is exact in double).
-  static bool short_significand(double x) { return (std::bit_cast<uint64_t>(x) & ((uint64_t{1} << 27) - 1)) == 0; }
-  static bool power_of_two(double x) { return (std::bit_cast<uint64_t>(x) & ((uint64_t{1} << 52) - 1)) == 0; }
+  // Whether x's significand fits in |bits| bits, in double arithmetic: Veltkamp's split rounds x to that
+  // many bits (x itself when it fits). Beyond 2^(1023 - 53 + bits) the split overflows and says no.
+  template <int Bits>
+  static bool fits(double x) {
+    constexpr double c = static_cast<double>((uint64_t{1} << (53 - Bits)) + 1);
+    const double p = x * c, hi = p - (p - x);
+    return hi == x;
+  }
+  static bool short_significand(double x) { return fits<26>(x); }  // a product of two such is exact
+  static bool power_of_two(double x) { return fits<1>(x); }        // (or zero)
   // A bound on what this tier may carry: finite and inside [kTiny, kHuge] unless exactly zero.
   static bool out_of_range(double x) {
     const double a = std::fabs(x);
     return !(a <= kHuge) || (a != 0 && a < kTiny);
   }
   static bool radius_out_of_range(double r) { return !(r <= kHuge) || (r != 0 && r < kTiny); }
+  // bad[i] set where |cond| holds (a select, not an or of converted booleans: that vectorizes).
+  void flag(size_t i, bool cond) { bad[i] = cond ? 1.0 : bad[i]; }
 
   T constant(float v) {
     T o;
@@ -85,7 +96,8 @@ struct MidradLanes {
       const double err = (a.m[i] - (s - bb)) + (b.m[i] - bb);  // TwoSum: exact
       const double r = (a.r[i] + b.r[i] + std::fabs(err)) * kSlack;
       o.m[i] = s, o.r[i] = r;
-      bad[i] |= out_of_range(s) | radius_out_of_range(r);
+      flag(i, out_of_range(s));
+      flag(i, radius_out_of_range(r));
     }
     return o;
   }
@@ -97,7 +109,9 @@ struct MidradLanes {
       const double round = short_significand(x) && short_significand(y) ? 0.0 : kU * std::fabs(c);
       const double r = (std::fabs(x) * b.r[i] + std::fabs(y) * a.r[i] + a.r[i] * b.r[i] + round) * kSlack;
       o.m[i] = c, o.r[i] = r;
-      bad[i] |= out_of_range(c) | radius_out_of_range(r) | (c == 0 && x != 0 && y != 0);
+      flag(i, out_of_range(c));
+      flag(i, radius_out_of_range(r));
+      flag(i, c == 0 && x != 0 && y != 0);
     }
     return o;
   }
@@ -106,21 +120,26 @@ struct MidradLanes {
     for (size_t i = 0; i < N; ++i) {
       const double x = a.m[i], y = b.m[i], c = x / y, g = std::fabs(y) - b.r[i];
       const double round = power_of_two(y) || x == 0 ? 0.0 : kU * std::fabs(c);
-      const double spread = a.r[i] + std::fabs(c) * b.r[i];
-      const double r = ((spread == 0 ? 0.0 : spread / g) + round) * kSlack;
+      const double spread = a.r[i] + std::fabs(c) * b.r[i], q = spread / g;  // (g <= 0: a bad lane)
+      const double r = ((spread == 0 ? 0.0 : q) + round) * kSlack;
       o.m[i] = c, o.r[i] = r;
-      bad[i] |= !(g > 0) | out_of_range(c) | out_of_range(y) | radius_out_of_range(r) | (c == 0 && x != 0);
+      flag(i, !(g > 0));
+      flag(i, out_of_range(c) || out_of_range(y));
+      flag(i, radius_out_of_range(r));
+      flag(i, c == 0 && x != 0);
     }
     return o;
   }
   T sqrt(const T& a) {
     T o;
     for (size_t i = 0; i < N; ++i) {
-      const double x = a.m[i], c = std::sqrt(x);
+      const double x = a.m[i], c = std::sqrt(x), q = a.r[i] / c;
       const double round = short_significand(c) && c * c == x ? 0.0 : kU * c;
-      const double r = ((a.r[i] == 0 ? 0.0 : a.r[i] / c) + round) * kSlack;
+      const double r = ((a.r[i] == 0 ? 0.0 : q) + round) * kSlack;
       o.m[i] = c, o.r[i] = r;
-      bad[i] |= !(x > a.r[i] || (a.r[i] == 0 && x >= 0)) | out_of_range(x) | radius_out_of_range(r);
+      flag(i, !(x > a.r[i] || (a.r[i] == 0 && x >= 0)));
+      flag(i, out_of_range(x));
+      flag(i, radius_out_of_range(r));
     }
     return o;
   }
@@ -130,7 +149,7 @@ struct MidradLanes {
     T o;
     for (size_t i = 0; i < N; ++i) {
       o.m[i] = std::fabs(a.m[i]), o.r[i] = a.r[i];
-      bad[i] |= !(std::fabs(a.m[i]) >= a.r[i]);  // the interval must not straddle 0
+      flag(i, !(std::fabs(a.m[i]) >= a.r[i]));  // the interval must not straddle 0
     }
     return o;
   }
@@ -145,7 +164,7 @@ struct MidradLanes {
       const double c = exact ? std::ldexp(1.0, static_cast<int>(x)) : Base2 ? std::exp2(x) : std::exp(x);
       const double r = exact ? 0.0 : (c * a.r[i] * (Base2 ? kExp2Slope : kExpSlope) + 4 * kU * c) * kSlack;
       o.m[i] = c, o.r[i] = r;
-      bad[i] |= !(a.r[i] <= kMaxExponentError) | out_of_range(c) | (c == 0) | radius_out_of_range(r);
+      flag(i, !(a.r[i] <= kMaxExponentError) || out_of_range(c) || c == 0 || radius_out_of_range(r));
     }
     return o;
   }
@@ -163,7 +182,7 @@ struct MidradLanes {
       const double spread = a.r[i] == 0 ? 0.0 : a.r[i] / (x - a.r[i]) * (Base2 ? kInvLn2 : 1.0);
       const double r = exact ? 0.0 : (spread + 4 * kU * std::fabs(c)) * kSlack;
       o.m[i] = c, o.r[i] = r;
-      bad[i] |= !(x > a.r[i]) | !(x >= kTiny && x <= kHuge) | radius_out_of_range(r);
+      flag(i, !(x > a.r[i]) || !(x >= kTiny && x <= kHuge) || radius_out_of_range(r));
     }
     return o;
   }
@@ -172,7 +191,7 @@ struct MidradLanes {
 
   T pow(const T& a, const T& b) {
     // The exact cases first, as whole-group ops (a lane takes them only where they apply).
-    const std::array<uint8_t, N> before = bad;
+    const std::array<double, N> before = bad;
     const T square = mul(a, a);
     T o;
     for (size_t i = 0; i < N; ++i) {
@@ -191,15 +210,17 @@ struct MidradLanes {
                        : sq        ? square.r[i]
                                    : (c * delta * kExpSlope + 4 * kU * c) * kSlack;
       o.m[i] = c, o.r[i] = r;
-      const bool general_bad = !(x > ar) | out_of_range(x) | !(delta <= kMaxExponentError) | out_of_range(c) | (c == 0);
-      bad[i] = (sq ? bad[i] : before[i]) | (exact ? false : general_bad) | radius_out_of_range(r);
+      const bool general_bad =
+          !(x > ar) || out_of_range(x) || !(delta <= kMaxExponentError) || out_of_range(c) || c == 0;
+      bad[i] = sq ? bad[i] : before[i];  // the square's flags count only where it was taken
+      flag(i, (!exact && general_bad) || radius_out_of_range(r));
     }
     return o;
   }
 
   // b - a against the radii: kTrue when b > a for certain, kFalse when b < a, kUnknown otherwise; |equal|
   // receives whether a and b are the same point.
-  static uint8_t order(double am, double ar, double bm, double br, bool& equal) {
+  static double order(double am, double ar, double bm, double br, bool& equal) {
     const double d = bm - am, slack = (ar + br + kU * std::fabs(d)) * kSlack;
     equal = d == 0 && slack == 0;
     return d > slack ? kTrue : d < -slack ? kFalse : kUnknown;
@@ -208,7 +229,7 @@ struct MidradLanes {
     B o;
     for (size_t i = 0; i < N; ++i) {
       bool equal;
-      const uint8_t k = order(a.m[i], a.r[i], b.m[i], b.r[i], equal);
+      const double k = order(a.m[i], a.r[i], b.m[i], b.r[i], equal);
       o[i] = equal ? kFalse : k;
     }
     return o;
@@ -217,7 +238,7 @@ struct MidradLanes {
     B o;
     for (size_t i = 0; i < N; ++i) {
       bool equal;
-      const uint8_t k = order(a.m[i], a.r[i], b.m[i], b.r[i], equal);
+      const double k = order(a.m[i], a.r[i], b.m[i], b.r[i], equal);
       o[i] = equal ? kTrue : k;
     }
     return o;
@@ -226,7 +247,7 @@ struct MidradLanes {
     B o;
     for (size_t i = 0; i < N; ++i) {
       bool equal;
-      const uint8_t k = order(a.m[i], a.r[i], b.m[i], b.r[i], equal);
+      const double k = order(a.m[i], a.r[i], b.m[i], b.r[i], equal);
       o[i] = equal ? kTrue : k == kUnknown ? kUnknown : kFalse;
     }
     return o;
@@ -239,9 +260,10 @@ struct MidradLanes {
   T select(const B& c, const T& a, const T& b) {
     T o;
     for (size_t i = 0; i < N; ++i) {
-      o.m[i] = c[i] == kFalse ? b.m[i] : a.m[i];
-      o.r[i] = c[i] == kFalse ? b.r[i] : a.r[i];
-      bad[i] |= c[i] == kUnknown;
+      const double am = a.m[i], ar = a.r[i], bm = b.m[i], br = b.r[i], k = c[i];
+      o.m[i] = k == kFalse ? bm : am;
+      o.r[i] = k == kFalse ? br : ar;
+      flag(i, k == kUnknown);
     }
     return o;
   }

@@ -13,8 +13,8 @@
 #include "spec/registry.h"
 #include "verify/backend_scan.h"
 #include "verify/exact_reference.h"
-#include "verify/interval_selection.h"
 #include "verify/input_generator.h"
+#include "verify/interval_selection.h"
 #include "verify/vulkan_interval.h"
 
 using namespace brdf;

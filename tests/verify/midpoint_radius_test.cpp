@@ -86,7 +86,7 @@ size_t check_unary(const char* name, Unary op, MpfrUnary exact, double lo_exp, d
     Lanes ops;
     const T r = op(ops, a);
     for (size_t l = 0; l < kN; ++l) {
-      if (ops.bad[l]) continue;
+      if (ops.bad[l] != 0) continue;
       ++good;
       for (const verify::Mpfr& x : ends(a, l)) {
         verify::Mpfr y(kBits);
@@ -107,7 +107,7 @@ size_t check_binary(const char* name, Binary op, MpfrBinary exact, double lo_exp
     Lanes ops;
     const T r = op(ops, a, b);
     for (size_t l = 0; l < kN; ++l) {
-      if (ops.bad[l]) continue;
+      if (ops.bad[l] != 0) continue;
       ++good;
       for (const verify::Mpfr& x : ends(a, l))
         for (const verify::Mpfr& y : ends(b, l)) {
