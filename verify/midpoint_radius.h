@@ -225,32 +225,25 @@ struct MidradLanes {
     equal = d == 0 && slack == 0;
     return d > slack ? kTrue : d < -slack ? kFalse : kUnknown;
   }
-  B lt(const T& a, const T& b) {
+  // Per lane, |decide(order, equal)| (see order()).
+  template <class F>
+  static B compare(const T& a, const T& b, F decide) {
     B o;
     for (size_t i = 0; i < N; ++i) {
       bool equal;
       const double k = order(a.m[i], a.r[i], b.m[i], b.r[i], equal);
-      o[i] = equal ? kFalse : k;
+      o[i] = decide(k, equal);
     }
     return o;
+  }
+  B lt(const T& a, const T& b) {
+    return compare(a, b, [](double k, bool equal) { return equal ? kFalse : k; });
   }
   B le(const T& a, const T& b) {
-    B o;
-    for (size_t i = 0; i < N; ++i) {
-      bool equal;
-      const double k = order(a.m[i], a.r[i], b.m[i], b.r[i], equal);
-      o[i] = equal ? kTrue : k;
-    }
-    return o;
+    return compare(a, b, [](double k, bool equal) { return equal ? kTrue : k; });
   }
   B eq(const T& a, const T& b) {
-    B o;
-    for (size_t i = 0; i < N; ++i) {
-      bool equal;
-      const double k = order(a.m[i], a.r[i], b.m[i], b.r[i], equal);
-      o[i] = equal ? kTrue : k == kUnknown ? kUnknown : kFalse;
-    }
-    return o;
+    return compare(a, b, [](double k, bool equal) { return equal ? kTrue : k == kUnknown ? kUnknown : kFalse; });
   }
   B ne(const T& a, const T& b) {
     B o = eq(a, b);
