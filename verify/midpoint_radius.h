@@ -69,6 +69,8 @@ struct MidradLanes {
     return !(a <= kHuge) || (a != 0 && a < kTiny);
   }
   static bool radius_out_of_range(double r) { return !(r <= kHuge) || (r != 0 && r < kTiny); }
+  // Whether every value of (m, r) has the sign of m (an exact point: its bits).
+  static bool sign_known(double m, double r) { return r == 0 || std::fabs(m) > r; }
   // bad[i] set where |cond| holds (a select, not an or of converted booleans: that vectorizes).
   void flag(size_t i, bool cond) { bad[i] = cond ? 1.0 : bad[i]; }
 
@@ -112,6 +114,9 @@ struct MidradLanes {
       flag(i, out_of_range(c));
       flag(i, radius_out_of_range(r));
       flag(i, c == 0 && x != 0 && y != 0);
+      // An exact zero product takes its sign from both operands: unknown if either may have either sign
+      // (0 · x for x in [-r, r] is -0 or +0).
+      flag(i, c == 0 && r == 0 && !(sign_known(x, a.r[i]) && sign_known(y, b.r[i])));
     }
     return o;
   }

@@ -182,10 +182,14 @@ TEST_CASE("midpoint_radius_test: what the tier cannot bound marks the lane bad")
   CHECK(bad([](Lanes& o) { o.pow(point(-2.0), point(3.0)); }));            // a negative base
   CHECK(bad([](Lanes& o) { o.abs(value(0.5, 1.0)); }));                    // |x| of an interval around 0
   CHECK(bad([](Lanes& o) { o.min(value(1.0, 0.1), value(1.05, 0.1)); }));  // an undecided comparison
+  // 0 · x for x in [-r, r]: an exact zero whose sign is unknown (F_Schlick at VoH = -2^-149 and a -0
+  // colour: 1 - Pow5(1 - VoH) is -5·2^-149, its midpoint 0).
+  CHECK(bad([](Lanes& o) { o.mul(value(0.0, 0x1p-147), point(-0.0)); }));
   // The same ops on ground the tier can bound leave the lane good.
   CHECK_FALSE(bad([](Lanes& o) { o.sqrt(value(2.0, 1.0)); }));
   CHECK_FALSE(bad([](Lanes& o) { o.div(point(1.0), value(3.0, 2.0)); }));
   CHECK_FALSE(bad([](Lanes& o) { o.min(value(1.0, 0.01), value(1.05, 0.01)); }));
+  CHECK_FALSE(bad([](Lanes& o) { o.mul(value(2.0, 0.1), point(-0.0)); }));
   // Comparisons: decided, equal points, undecided.
   Lanes o;
   CHECK(o.lt(value(1.0, 0.01), value(1.05, 0.01))[0] == Lanes::kTrue);
