@@ -24,8 +24,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> only(argv + std::min(argc, 2), argv + argc);
   auto seconds = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
   double t_inputs = 0, t_exact = 0, t_interval = 0, t_float = 0, total = 0;
-  fmt::print("{:<34} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8}\n", "term (M samples/s, one thread)", "inputs", "exact",
-             "interval", "float", "tier 2 %", "mpfr %");
+  fmt::print("{:<34} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8} {:>8}\n", "term (M samples/s, one thread)", "inputs", "exact",
+             "interval", "float", "tier 2 %", "dd %", "mpfr %");
   for (auto profile : {spec::Profile::Ue4, spec::Profile::Ue5})
     for (const spec::Term* term : spec::terms_in_profile(profile)) {
       if (!only.empty() && std::find(only.begin(), only.end(), term->info.name) == only.end()) continue;
@@ -53,9 +53,10 @@ int main(int argc, char** argv) {
       const double df = seconds(t);
       const double m = static_cast<double>(in.n) / 1e6;
       const double share = 100.0 / static_cast<double>(in.n);
-      fmt::print("{:<34} {:>9.2f} {:>9.2f} {:>9.2f} {:>9.2f} {:>8.3f} {:>8.3f}\n", term->info.name, m / di, m / de,
-                 m / dv, m / df, share * static_cast<double>(ref.fast_path() - ref.midrad_path()),
-                 share * static_cast<double>(ref.mpfr_path()));
+      fmt::print("{:<34} {:>9.2f} {:>9.2f} {:>9.2f} {:>9.2f} {:>8.3f} {:>8.3f} {:>8.3f}\n", term->info.name, m / di,
+                 m / de, m / dv, m / df,
+                 share * static_cast<double>(ref.fast_path() - ref.midrad_path() - ref.double_double_path()),
+                 share * static_cast<double>(ref.double_double_path()), share * static_cast<double>(ref.mpfr_path()));
       t_inputs += di, t_exact += de, t_interval += dv, t_float += df, total += m;
     }
   fmt::print("{:<34} {:>9.2f} {:>9.2f} {:>9.2f} {:>9.2f}\n", "all (M samples/s)", total / t_inputs, total / t_exact,

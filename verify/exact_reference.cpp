@@ -356,8 +356,12 @@ void ExactReference::evaluate_range(uint32_t fn, const std::vector<std::vector<f
       ++fast_count_;
     } else {
       for (size_t s = 0; s < inputs.size(); ++s) args[s] = pending_inputs_[s][k];
-      ++mpfr_count_;
-      e = run_mpfr(fn, args);
+      if (!out_double && run_double_double(fn, args, e)) {
+        ++fast_count_, ++dd_count_;
+      } else {
+        ++mpfr_count_;
+        e = run_mpfr(fn, args);
+      }
     }
     for (int c = 0; c < w; ++c) out[c][i] = e.value[c];
     if (out_double)
@@ -402,6 +406,28 @@ void ExactReference::run_midrad(uint32_t fn, const std::vector<std::vector<float
         for (int c = 0; c < w; ++c) (*out_double)[c][i] = d[c];
     }
   }
+}
+
+bool ExactReference::run_double_double(uint32_t fn, std::span<const float> args, ExactResult& out) {
+  const ir::Function& f = module_.at(fn);
+  dd_args_.resize(f.params.size());
+  size_t k = 0;
+  for (size_t p = 0; p < f.params.size(); ++p)
+    for (int c = 0; c < f.params[p].type.width; ++c, ++k) {
+      if (!std::isfinite(args[k])) return false;
+      dd_args_[p].c[c] = {args[k], 0, 0};
+    }
+  DoubleDoubleOps& o = dd_.ops();
+  o.bad = false;
+  const ir::Value<DoubleDouble, double> r = dd_.run(fn, dd_args_);
+  if (o.bad) return false;
+  out.width = f.result_type.width;
+  for (int c = 0; c < out.width; ++c) {
+    if (!round_double_double(r.c[c], out.value[c])) return false;
+    out.value_double[c] = r.c[c].hi + r.c[c].lo;
+  }
+  out.fast = true;
+  return true;
 }
 
 ExactResult ExactReference::run_mpfr(uint32_t fn, std::span<const float> args) {

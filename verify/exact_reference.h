@@ -1,7 +1,8 @@
 // verify/exact_reference.h — the ground truth: a term's mathematics evaluated exactly and rounded once to
 // float (nearest even, overflow to ±inf, subnormals correctly rounded). A rigorous double-interval fast
 // path decides almost every sample: midpoint-radius lanes first (verify/midpoint_radius.h), endpoint
-// intervals where those cannot bound; MPFR (Ziv's strategy) takes the rest.
+// intervals where those cannot bound, double-double values (verify/double_double.h) where cancellation
+// defeats double; MPFR (Ziv's strategy) takes the rest.
 #pragma once
 #include <mpfr.h>
 
@@ -14,6 +15,7 @@
 
 #include "gen/ir/evaluator.h"
 #include "gen/ir/lanes.h"
+#include "verify/double_double.h"
 #include "verify/midpoint_radius.h"
 
 namespace brdf::verify {
@@ -239,7 +241,13 @@ class ExactReference {
   // |precision|: where MPFR starts. Every inexact MPFR result is confirmed at twice the precision (Ziv),
   // so this sets only the cost: 128 bits decides most samples in two cheap runs (128, 256).
   explicit ExactReference(const ir::Module& m, mpfr_prec_t precision = 128)
-      : module_(m), precision_(precision), fast_(m), fast_lanes_(m), midrad_(m), exact_(m, MpfrOps{precision, false}) {
+      : module_(m),
+        precision_(precision),
+        fast_(m),
+        fast_lanes_(m),
+        midrad_(m),
+        dd_(m),
+        exact_(m, MpfrOps{precision, false}) {
     if (precision < 24) internal_check(false) << "exact reference: precision " << precision << " is below float's";
   }
 
@@ -302,6 +310,8 @@ class ExactReference {
   // that the midpoint-radius tier decided (evaluate_range only).
   size_t fast_path() const { return fast_count_; }
   size_t midrad_path() const { return midrad_count_; }
+  // The part of fast_path() the double-double tier decided (evaluate_range without |out_double|).
+  size_t double_double_path() const { return dd_count_; }
   size_t mpfr_path() const { return mpfr_count_; }
   // MPFR samples whose first precision was inexact, so a doubled precision had to confirm the rounding.
   size_t mpfr_retries() const { return retry_count_; }
@@ -327,6 +337,8 @@ class ExactReference {
   // within 2^-17 float ulp of the exact value where |need_double| (a narrower interval is needed then).
   bool decide_result(int width, const std::array<Interval, 4>& r, ExactResult& out, bool need_double);
   ExactResult run_mpfr(uint32_t fn, std::span<const float> args);
+  // The double-double tier on one sample: true, with |out|, when it decides every component.
+  bool run_double_double(uint32_t fn, std::span<const float> args, ExactResult& out);
   // The midpoint-radius tier over [begin, end): decided samples into |out|, the others' indices into
   // pending_.
   void run_midrad(uint32_t fn, const std::vector<std::vector<float>>& inputs, size_t begin, size_t end,
@@ -337,13 +349,15 @@ class ExactReference {
   ir::Evaluator<DoubleIntervalOps> fast_;
   ir::Evaluator<ir::Lanes<DoubleIntervalOps, kLanes>> fast_lanes_;
   ir::Evaluator<MidradLanes<kLanes>> midrad_;
+  ir::Evaluator<DoubleDoubleOps> dd_;
+  std::vector<ir::Value<DoubleDouble, double>> dd_args_;
   std::vector<ir::Value<MidradLanes<kLanes>::T, MidradLanes<kLanes>::B>> midrad_args_;
   std::vector<size_t> pending_;  // samples left to the endpoint tier
   std::vector<std::vector<float>> pending_inputs_;
   ir::Evaluator<MpfrOps> exact_;
   std::vector<ir::Value<Interval, Tri>> fast_args_;
   std::vector<ir::Value<Mpfr, bool>> exact_args_;
-  size_t fast_count_ = 0, midrad_count_ = 0, mpfr_count_ = 0, retry_count_ = 0;
+  size_t fast_count_ = 0, midrad_count_ = 0, dd_count_ = 0, mpfr_count_ = 0, retry_count_ = 0;
 };
 
 }  // namespace brdf::verify
