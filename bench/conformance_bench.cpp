@@ -58,8 +58,7 @@ int main(int argc, char** argv) {
                      b.reproducers.empty() ? std::string("(no reproducer)") : b.reproducers[0].substr(0, 1500));
     }
     sum.inputs += r.times.inputs, sum.compile += r.times.compile, sum.first_dispatch += r.times.first_dispatch;
-    sum.dispatch += r.times.dispatch, sum.cpp += r.times.cpp, sum.ieee += r.times.ieee,
-        sum.reference += r.times.reference;
+    sum.dispatch += r.times.dispatch, sum.cpp += r.times.cpp, sum.reference += r.times.reference;
     sum.compare += r.times.compare, sum.intervals += r.times.intervals;
     intervals += r.intervals_computed;
   }
@@ -67,8 +66,8 @@ int main(int argc, char** argv) {
   getrusage(RUSAGE_SELF, &ru);
   fmt::print(
       "both profiles: {:.2f} s wall (target 15 s): inputs {:.2f}, compile {:.2f}, first dispatch {:.2f}, dispatch "
-      "{:.2f}, C++ {:.2f}, IEEE {:.2f}, reference {:.2f}, intervals {:.2f} ({} samples), compare {:.2f}\n",
-      total, sum.inputs, sum.compile, sum.first_dispatch, sum.dispatch, sum.cpp, sum.ieee, sum.reference, sum.intervals,
+      "{:.2f}, C++ {:.2f}, reference {:.2f}, intervals {:.2f} ({} samples), compare {:.2f}\n",
+      total, sum.inputs, sum.compile, sum.first_dispatch, sum.dispatch, sum.cpp, sum.reference, sum.intervals,
       intervals, sum.compare);
   fmt::print(
       "checked samples: {:.0f} ({:.2f} M/s end to end, target 50 M/s; {} term results reused from the ue4 run); peak "

@@ -12,7 +12,6 @@
 #include <thread>
 
 #include "emit/emit.h"
-#include "gen/ir/float_evaluator.h"
 #include "spec/registry.h"
 #include "verify/backend_scan.h"
 #include "verify/cpp_backend.h"
@@ -124,7 +123,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     io.seed = term_seed(o.seed, terms[k]->info.key());
     prepared.push_back({&terms[k]->info, tm.term_functions[k], io});
   }
-  // Inputs and exact values come from a background thread, a few terms ahead of the loop below; it starts
+  // Inputs, exact and IEEE values come from a background thread, a few terms ahead of the loop below; it starts
   // now, so it also overlaps the C++ compilation.
   ReferencePipeline pipeline(tm.module, std::move(prepared));
   std::optional<CppBackend> cpp;
@@ -134,7 +133,6 @@ RunResult run_conformance(const VerifyOptions& o) {
     cpp.emplace(header, tm.module, fresh_functions);
   }
   run.times.compile += since(t);
-  ir::FloatEvaluator ieee(tm.module);
 
   for (size_t k = 0; k < terms.size(); ++k) {
     const spec::Term& term = *terms[k];
@@ -183,11 +181,9 @@ RunResult run_conformance(const VerifyOptions& o) {
     tc.cpp = cpp->run(ck, in, n);
     run.times.cpp += since(t);
     t = Clock::now();
-    Streams own = ir::evaluate_float_streams(ieee, tc.fn, in, n);
-    run.times.ieee += since(t);
-
-    t = Clock::now();
-    tc.exact = pipeline.exact(ck);
+    ReferencePipeline::Values values = pipeline.values(ck);
+    tc.exact = std::move(values.exact);
+    Streams own = std::move(values.ieee);
     run.times.reference += since(t);
 
     t = Clock::now();

@@ -112,7 +112,8 @@ struct DoubleDoubleOps {
     fast_two_sum(q1, q2, zh, zl);
     if (zh == 0) zh = q1, zl = 0;  // 0/y: IEEE's sign
     const double spread = x.r + std::fabs(zh) * (1 + 0x1p-50) * y.r;
-    return finish(zh, zl, spread == 0 ? 0.0 : spread / g, exact_zero(x) || (x.r == 0 && s == 0 && pl == 0 && y.lo == 0));
+    return finish(zh, zl, spread == 0 ? 0.0 : spread / g,
+                  exact_zero(x) || (x.r == 0 && s == 0 && pl == 0 && y.lo == 0));
   }
   T rcp(const T& a) { return div(constant(1.0f), a); }
   T sqrt(const T& x) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "gen/ir/float_evaluator.h"
 #include "verify/exact_reference.h"
 
 namespace brdf::verify {
@@ -45,7 +46,9 @@ void ReferencePipeline::background() {
     const auto t = Clock::now();
     auto slot = std::make_unique<Slot>();
     slot->inputs = generate_inputs(*terms_[k].info, terms_[k].inputs);
-    slot->exact.assign(module_.at(terms_[k].fn).result_type.width, std::vector<float>(slot->inputs.n));
+    const size_t width = module_.at(terms_[k].fn).result_type.width;
+    slot->values.exact.assign(width, std::vector<float>(slot->inputs.n));
+    slot->values.ieee.assign(width, std::vector<float>(slot->inputs.n));
     add_seconds(inputs_seconds_, since(t));
     {
       std::lock_guard lock(mutex_);
@@ -70,7 +73,8 @@ void ReferencePipeline::work_on(size_t k) {
   ExactReference ref(module_);
   for (size_t b; (b = slot->next.fetch_add(kChunk)) < n;) {
     const size_t e = std::min(n, b + kChunk);
-    ref.evaluate_range(terms_[k].fn, slot->inputs.streams, b, e, slot->exact, nullptr);
+    ref.evaluate_range(terms_[k].fn, slot->inputs.streams, b, e, slot->values.exact, nullptr);
+    ir::evaluate_float_range(module_, terms_[k].fn, slot->inputs.streams, b, e, slot->values.ieee);
     {
       std::lock_guard lock(mutex_);
       slot->done += e - b;
@@ -91,13 +95,13 @@ const InputSet& ReferencePipeline::inputs(size_t k) {
   return slots_[k]->inputs;
 }
 
-std::vector<std::vector<float>> ReferencePipeline::exact(size_t k) {
+ReferencePipeline::Values ReferencePipeline::values(size_t k) {
   inputs(k);
   work_on(k);
   std::unique_lock lock(mutex_);
   Slot& slot = *slots_[k];
   changed_.wait(lock, [&] { return slot.done == slot.inputs.n; });
-  return std::move(slot.exact);
+  return std::move(slot.values);
 }
 
 void ReferencePipeline::release(size_t k) {

@@ -1,8 +1,8 @@
 // verify/reference_pipeline.h — the CPU work of a conformance run that does not depend on any backend:
-// each term's inputs and exact values, prepared on a background thread up to kAhead terms ahead of the
-// caller. While the caller compiles and dispatches term k's shaders (single-threaded glslang, then the
-// driver's LLVM at the first dispatch), the background thread finishes term k's exact values and goes on
-// to the next terms' inputs and exact values, so neither core waits.
+// each term's inputs, exact values and IEEE float values, prepared on a background thread up to kAhead terms ahead of
+// the caller. While the caller compiles and dispatches term k's shaders (single-threaded glslang, then the driver's
+// LLVM at the first dispatch), the background thread finishes term k's exact values and goes on to the next terms'
+// inputs and exact values, so neither core waits.
 #pragma once
 #include <atomic>
 #include <condition_variable>
@@ -33,9 +33,13 @@ class ReferencePipeline {
 
   // Term k's inputs, once they exist (waits); valid until release(k). Call with k = 0, 1, 2, ... in order.
   const InputSet& inputs(size_t k);
-  // Works on term k's remaining chunks of exact values, waits for the background thread's, and hands
-  // them over (one stream per result component).
-  std::vector<std::vector<float>> exact(size_t k);
+  // Term k's exact values and the IEEE float evaluation of its operations (which the C++ is held to),
+  // one stream per result component each.
+  struct Values {
+    std::vector<std::vector<float>> exact, ieee;
+  };
+  // Works on term k's remaining chunks, waits for the background thread's, and hands them over.
+  Values values(size_t k);
   // Frees term k's inputs and lets the background thread start term k + 1 + kAhead.
   void release(size_t k);
 
@@ -50,7 +54,7 @@ class ReferencePipeline {
   static constexpr size_t kAhead = 3;
   struct Slot {
     InputSet inputs;
-    std::vector<std::vector<float>> exact;
+    Values values;
     std::atomic<size_t> next{0};  // the next unclaimed chunk's first sample
     size_t done = 0;              // samples finished (under mutex_)
     int workers = 0;              // threads inside work_on for this slot (under mutex_)

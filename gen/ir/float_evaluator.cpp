@@ -36,15 +36,20 @@ std::vector<float> evaluate_float(FloatEvaluator& e, uint32_t fn, std::span<cons
 
 std::vector<std::vector<float>> evaluate_float_streams(FloatEvaluator& e, uint32_t fn,
                                                        const std::vector<std::vector<float>>& inputs, size_t n) {
-  const Function& f = e.module().at(fn);
-  std::vector<std::vector<float>> out(f.result_type.width, std::vector<float>(n));
-  Evaluator<Lanes<FloatOps, 64>> lanes(e.module());
-  run_streams(
-      lanes, fn, inputs, 0, n, [](FloatOps&, float x) { return x; },
-      [&](size_t i, size_t l, const auto& r) {
-        for (int c = 0; c < f.result_type.width; ++c) out[c][i] = r.c[c][l];
-      });
+  std::vector<std::vector<float>> out(e.module().at(fn).result_type.width, std::vector<float>(n));
+  evaluate_float_range(e.module(), fn, inputs, 0, n, out);
   return out;
+}
+
+void evaluate_float_range(const Module& m, uint32_t fn, const std::vector<std::vector<float>>& inputs, size_t begin,
+                          size_t end, std::vector<std::vector<float>>& out) {
+  const int width = m.at(fn).result_type.width;
+  Evaluator<Lanes<FloatOps, 64>> lanes(m);
+  run_streams(
+      lanes, fn, inputs, begin, end, [](FloatOps&, float x) { return x; },
+      [&](size_t i, size_t l, const auto& r) {
+        for (int c = 0; c < width; ++c) out[c][i] = r.c[c][l];
+      });
 }
 
 }  // namespace brdf::ir

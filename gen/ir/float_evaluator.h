@@ -51,5 +51,9 @@ std::vector<float> evaluate_float(FloatEvaluator& e, uint32_t fn, std::span<cons
 // returns one stream per result component.
 std::vector<std::vector<float>> evaluate_float_streams(FloatEvaluator& e, uint32_t fn,
                                                        const std::vector<std::vector<float>>& inputs, size_t n);
+// Elements [begin, end) only, into |out| (one stream per result component, each at least |end| long):
+// separate calls may fill disjoint ranges concurrently.
+void evaluate_float_range(const Module& m, uint32_t fn, const std::vector<std::vector<float>>& inputs, size_t begin,
+                          size_t end, std::vector<std::vector<float>>& out);
 
 }  // namespace brdf::ir

@@ -88,9 +88,9 @@ size_t check_binary(const char* name, Op op, MpfrBinary exact, int lo_exp, int h
       for (const verify::Mpfr& y : ends(b)) {
         verify::Mpfr z(kBits);
         exact(z.get(), x.get(), y.get(), MPFR_RNDN);
-        CHECK_MESSAGE(encloses(r, z), std::string(name) << "(" << a.hi << " + " << a.lo << " ± " << a.r << ", " << b.hi
-                                                        << " + " << b.lo << " ± " << b.r << ") = " << r.hi << " + "
-                                                        << r.lo << " ± " << r.r);
+        CHECK_MESSAGE(encloses(r, z), std::string(name)
+                                          << "(" << a.hi << " + " << a.lo << " ± " << a.r << ", " << b.hi << " + "
+                                          << b.lo << " ± " << b.r << ") = " << r.hi << " + " << r.lo << " ± " << r.r);
       }
   }
   return good;
@@ -102,25 +102,37 @@ TEST_CASE("double_double_test: every op encloses the exact values at its operand
   auto most = [](size_t good) { return good > 1000; };  // of 2000
   using O = DoubleDoubleOps;
   using DD = const DoubleDouble&;
-  CHECK(most(check_binary("add", [](O& o, DD a, DD b) { return o.add(a, b); }, mpfr_add, -30, 30, false, -30, 30)));
-  CHECK(most(check_binary("sub", [](O& o, DD a, DD b) { return o.sub(a, b); }, mpfr_sub, -3, 3, false, -3, 3)));
-  CHECK(most(check_binary("mul", [](O& o, DD a, DD b) { return o.mul(a, b); }, mpfr_mul, -300, 300, false, -300, 300)));
-  CHECK(most(check_binary("div", [](O& o, DD a, DD b) { return o.div(a, b); }, mpfr_div, -300, 300, false, -300, 300)));
-  CHECK(most(check_unary("sqrt", [](O& o, DD a) { return o.sqrt(a); }, mpfr_sqrt, -600, 600, true)));
-  CHECK(most(check_unary("rcp", [](O& o, DD a) { return o.rcp(a); }, mpfr_rcp, -600, 600, false)));
-  CHECK(most(check_unary("exp", [](O& o, DD a) { return o.exp(a); }, mpfr_exp, -70, 8, false)));
-  CHECK(most(check_unary("exp2", [](O& o, DD a) { return o.exp2(a); }, mpfr_exp2, -70, 8, false)));
-  CHECK(most(check_unary("log", [](O& o, DD a) { return o.log(a); }, mpfr_log, -600, 600, true)));
-  CHECK(most(check_unary("log2", [](O& o, DD a) { return o.log2(a); }, mpfr_log2, -600, 600, true)));
-  CHECK(most(check_binary("pow", [](O& o, DD a, DD b) { return o.pow(a, b); }, mpfr_pow, -4, 4, true, -4, 3)));
+  CHECK(most(check_binary(
+      "add", [](O& o, DD a, DD b) { return o.add(a, b); }, mpfr_add, -30, 30, false, -30, 30)));
+  CHECK(most(check_binary(
+      "sub", [](O& o, DD a, DD b) { return o.sub(a, b); }, mpfr_sub, -3, 3, false, -3, 3)));
+  CHECK(most(check_binary(
+      "mul", [](O& o, DD a, DD b) { return o.mul(a, b); }, mpfr_mul, -300, 300, false, -300, 300)));
+  CHECK(most(check_binary(
+      "div", [](O& o, DD a, DD b) { return o.div(a, b); }, mpfr_div, -300, 300, false, -300, 300)));
+  CHECK(most(check_unary(
+      "sqrt", [](O& o, DD a) { return o.sqrt(a); }, mpfr_sqrt, -600, 600, true)));
+  CHECK(most(check_unary(
+      "rcp", [](O& o, DD a) { return o.rcp(a); }, mpfr_rcp, -600, 600, false)));
+  CHECK(most(check_unary(
+      "exp", [](O& o, DD a) { return o.exp(a); }, mpfr_exp, -70, 8, false)));
+  CHECK(most(check_unary(
+      "exp2", [](O& o, DD a) { return o.exp2(a); }, mpfr_exp2, -70, 8, false)));
+  CHECK(most(check_unary(
+      "log", [](O& o, DD a) { return o.log(a); }, mpfr_log, -600, 600, true)));
+  CHECK(most(check_unary(
+      "log2", [](O& o, DD a) { return o.log2(a); }, mpfr_log2, -600, 600, true)));
+  CHECK(most(check_binary(
+      "pow", [](O& o, DD a, DD b) { return o.pow(a, b); }, mpfr_pow, -4, 4, true, -4, 3)));
   // Near 1, where the tier earns its keep: 1 ± tiny to a power, and the difference of two such.
-  CHECK(most(check_binary("pow near 1", [](O& o, DD a, DD b) { return o.pow(o.sub(o.constant(1.0f), a), b); },
-                          [](mpfr_ptr r, mpfr_srcptr a, mpfr_srcptr b, mpfr_rnd_t rnd) {
-                            verify::Mpfr t(kBits);
-                            mpfr_ui_sub(t.get(), 1, a, MPFR_RNDN);  // exact at kBits
-                            return mpfr_pow(r, t.get(), b, rnd);
-                          },
-                          -120, -20, true, -4, 3)));
+  CHECK(most(check_binary(
+      "pow near 1", [](O& o, DD a, DD b) { return o.pow(o.sub(o.constant(1.0f), a), b); },
+      [](mpfr_ptr r, mpfr_srcptr a, mpfr_srcptr b, mpfr_rnd_t rnd) {
+        verify::Mpfr t(kBits);
+        mpfr_ui_sub(t.get(), 1, a, MPFR_RNDN);  // exact at kBits
+        return mpfr_pow(r, t.get(), b, rnd);
+      },
+      -120, -20, true, -4, 3)));
 }
 
 TEST_CASE("double_double_test: the cancellations double cannot follow") {
@@ -159,12 +171,12 @@ TEST_CASE("double_double_test: what the tier cannot bound marks it bad") {
     f(o);
     return o.bad;
   };
-  CHECK(bad([](DoubleDoubleOps& o) { o.sqrt({0.5, 0, 1.0}); }));          // the interval reaches below 0
-  CHECK(bad([](DoubleDoubleOps& o) { o.div({1, 0, 0}, {1, 0, 2}); }));     // a divisor that may be 0
-  CHECK(bad([](DoubleDoubleOps& o) { o.div({1, 0, 0}, {0, 0, 0}); }));     // a pole
-  CHECK(bad([](DoubleDoubleOps& o) { o.log({1, 0, 1.5}); }));              // log of a value that may be <= 0
-  CHECK(bad([](DoubleDoubleOps& o) { o.pow({-2, 0, 0}, {3, 0, 0}); }));    // a negative base
-  CHECK(bad([](DoubleDoubleOps& o) { o.exp({800, 0, 0}); }));              // beyond the range
+  CHECK(bad([](DoubleDoubleOps& o) { o.sqrt({0.5, 0, 1.0}); }));                      // the interval reaches below 0
+  CHECK(bad([](DoubleDoubleOps& o) { o.div({1, 0, 0}, {1, 0, 2}); }));                // a divisor that may be 0
+  CHECK(bad([](DoubleDoubleOps& o) { o.div({1, 0, 0}, {0, 0, 0}); }));                // a pole
+  CHECK(bad([](DoubleDoubleOps& o) { o.log({1, 0, 1.5}); }));                         // log of a value that may be <= 0
+  CHECK(bad([](DoubleDoubleOps& o) { o.pow({-2, 0, 0}, {3, 0, 0}); }));               // a negative base
+  CHECK(bad([](DoubleDoubleOps& o) { o.exp({800, 0, 0}); }));                         // beyond the range
   CHECK(bad([](DoubleDoubleOps& o) { o.mul({0x1p-500, 0, 0}, {0x1p-500, 0, 0}); }));  // below it
   CHECK(bad([](DoubleDoubleOps& o) { o.min({1, 0, 0.1}, {1.05, 0, 0.1}); }));         // an undecided comparison
   CHECK(bad([](DoubleDoubleOps& o) { o.mul({0, 0, 0}, {0, 0, 1e-30}); }));            // 0 · (±tiny): the sign
