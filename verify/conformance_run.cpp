@@ -121,7 +121,9 @@ RunResult run_conformance(const VerifyOptions& o) {
     InputOptions io;
     io.random = o.samples;
     io.seed = term_seed(o.seed, terms[k]->info.key());
-    prepared.push_back({&terms[k]->info, tm.term_functions[k], io});
+    const spec::Term* term = terms[k];
+    prepared.push_back({&term->info, tm.term_functions[k], io,
+                        [term, &o] { return compile_gpu_programs(*term, o.profile, o.mutate_source); }});
   }
   // Inputs, exact and IEEE values come from a background thread, a few terms ahead of the loop below; it starts
   // now, so it also overlaps the C++ compilation.
@@ -157,7 +159,7 @@ RunResult run_conformance(const VerifyOptions& o) {
 
     t = Clock::now();
     if (run.workgroup_size == 0) run.workgroup_size = choose_workgroup_size(ctx, term, o.profile);
-    GpuKernels kernels = build_gpu_kernels(ctx, term, o.profile, o.mutate_source, run.workgroup_size);
+    GpuKernels kernels = make_gpu_kernels(ctx, pipeline.programs(ck), run.workgroup_size);
     setup += since(t);
     run.times.compile += since(t);
     // One element first: the driver compiles the pipeline at its first dispatch (lavapipe: LLVM), so this
@@ -360,6 +362,7 @@ RunResult run_conformance(const VerifyOptions& o) {
   }
   run.times.reference_busy = pipeline.exact_seconds();
   run.times.inputs_busy = pipeline.inputs_seconds();
+  run.times.compile_busy = pipeline.programs_seconds();
   run.validation_messages = ctx.validation_messages();
   if (!run.validation_messages.empty()) run.pass = false;
   run.times.total = since(t_total);

@@ -71,13 +71,14 @@ struct TermResult {
 // Wall seconds per phase. Inputs, exact values and the IR's IEEE float values (which the C++ is held to)
 // come from a background thread a few terms ahead (verify/reference_pipeline.h): |inputs| and |reference|
 // are only the waits for them, |inputs_busy| and |reference_busy| the thread-seconds they took in all
-// (overlapping compile and dispatch). |cpp| runs the compiled C++ (a separate process). |intervals| is
-// the Vulkan acceptance intervals, evaluated after the backends ran and only where they can matter
-// (RunResult::intervals_computed).
+// (overlapping compile and dispatch). The same thread compiles the terms' shader programs when it gets
+// to them first (|compile_busy|); |compile| is the caller's wait for them and its pipeline creation. |cpp| runs the
+// compiled C++ (a separate process). |intervals| is the Vulkan acceptance intervals, evaluated after the backends ran
+// and only where they can matter (RunResult::intervals_computed).
 struct RunTimes {
   double inputs = 0, compile = 0, first_dispatch = 0, dispatch = 0, cpp = 0, reference = 0, intervals = 0, compare = 0,
          total = 0;
-  double reference_busy = 0, inputs_busy = 0;
+  double reference_busy = 0, inputs_busy = 0, compile_busy = 0;
 };
 
 struct RunResult {

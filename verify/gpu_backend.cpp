@@ -29,13 +29,13 @@ const std::vector<GpuVariant>& gpu_variants() {
   return v;
 }
 
-GpuKernels build_gpu_kernels(VulkanContext& ctx, const spec::Term& term, spec::Profile profile,
-                             const SourceMutator& mutate, uint32_t workgroup_size) {
+GpuPrograms compile_gpu_programs(const spec::Term& term, spec::Profile profile, const SourceMutator& mutate) {
   auto t0 = std::chrono::steady_clock::now();
   spec::TracedModule tm = spec::trace_terms({&term});
   const ir::Function& f = tm.module.at(tm.term_functions[0]);
-  KernelShape shape = kernel_shape(f);
-  GpuKernels out;
+  const KernelShape shape = kernel_shape(f);
+  GpuPrograms out;
+  out.inputs = shape.inputs, out.outputs = shape.outputs;
   const std::vector<GpuVariant>& variants = gpu_variants();
   std::vector<std::vector<uint32_t>> programs;  // per variant, without debug instructions
   std::vector<uint32_t> emitted;                // the last (language, form)'s glslang output
@@ -58,16 +58,33 @@ GpuKernels build_gpu_kernels(VulkanContext& ctx, const spec::Term& term, spec::P
     programs.push_back(without_debug_instructions(spirv));
     const auto same = std::find(programs.begin(), programs.end() - 1, programs.back());
     out.module_of.push_back(static_cast<size_t>(same - programs.begin()));
-    if (out.module_of.back() != k) {
+    out.spirv.push_back(out.module_of.back() == k ? std::move(spirv) : std::vector<uint32_t>{});
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+GpuKernels make_gpu_kernels(VulkanContext& ctx, GpuPrograms programs, uint32_t workgroup_size) {
+  auto t0 = std::chrono::steady_clock::now();
+  GpuKernels out;
+  out.module_of = programs.module_of;
+  KernelOptions ko;
+  ko.workgroup_size = workgroup_size;
+  for (size_t k = 0; k < programs.spirv.size(); ++k) {
+    if (out.module_of[k] != k) {
       out.kernels.emplace_back();
       continue;
     }
-    KernelOptions ko;
-    ko.workgroup_size = workgroup_size;
-    out.kernels.push_back(std::make_unique<ComputeKernel>(ctx, std::move(spirv), shape.inputs, shape.outputs, ko));
+    out.kernels.push_back(
+        std::make_unique<ComputeKernel>(ctx, std::move(programs.spirv[k]), programs.inputs, programs.outputs, ko));
   }
-  out.compile_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.compile_seconds = programs.seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
+}
+
+GpuKernels build_gpu_kernels(VulkanContext& ctx, const spec::Term& term, spec::Profile profile,
+                             const SourceMutator& mutate, uint32_t workgroup_size) {
+  return make_gpu_kernels(ctx, compile_gpu_programs(term, profile, mutate), workgroup_size);
 }
 
 }  // namespace brdf::verify

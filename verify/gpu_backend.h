@@ -39,9 +39,22 @@ struct GpuKernels {
   ComputeKernel& kernel(size_t variant) { return *kernels[module_of[variant]]; }
 };
 
-// Emits |term| (and its helpers) for each variant, compiles and validates it, and builds its kernels
-// (glslang runs once per language and form; the optimized variant is spirv-opt of the emitted one).
+// The part of build_gpu_kernels that needs no device, so another thread may do it: every variant's
+// validated SPIR-V (glslang runs once per language and form; the optimized variant is spirv-opt of the
+// emitted one) and which earlier variant's program each one is.
+struct GpuPrograms {
+  std::vector<std::vector<uint32_t>> spirv;  // parallel to gpu_variants(); empty where shared
+  std::vector<size_t> module_of;
+  uint32_t inputs = 0, outputs = 0;  // the kernels' stream counts
+  double seconds = 0;                // emit + glslang + validation + spirv-opt
+};
 // Throws CompileError naming the term, the backend and the line.
+GpuPrograms compile_gpu_programs(const spec::Term& term, spec::Profile profile, const SourceMutator& mutate);
+// The kernels of compiled programs (lavapipe compiles each at its first dispatch).
+GpuKernels make_gpu_kernels(VulkanContext& ctx, GpuPrograms programs, uint32_t workgroup_size);
+
+// Both: emits |term| (and its helpers) for each variant, compiles and validates it, and builds its
+// kernels. Throws CompileError naming the term, the backend and the line.
 GpuKernels build_gpu_kernels(VulkanContext& ctx, const spec::Term& term, spec::Profile profile,
                              const SourceMutator& mutate, uint32_t workgroup_size);
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 #include "gen/ir/float_evaluator.h"
 #include "verify/exact_reference.h"
@@ -56,6 +57,8 @@ void ReferencePipeline::background() {
       slots_.push_back(std::move(slot));
     }
     changed_.notify_all();
+    const auto tp = Clock::now();
+    if (compile_programs(k)) add_seconds(programs_seconds_, since(tp));
     work_on(k);
   }
   mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);  // this thread's MPFR caches (constants), freed as it ends
@@ -87,6 +90,42 @@ void ReferencePipeline::work_on(size_t k) {
     --slot->workers;
   }
   changed_.notify_all();
+}
+
+bool ReferencePipeline::compile_programs(size_t k) {
+  Slot* slot;
+  {
+    std::lock_guard lock(mutex_);
+    slot = slots_[k].get();
+    if (slot->programs_claimed || !terms_[k].programs) return false;
+    slot->programs_claimed = true;
+  }
+  GpuPrograms p;
+  std::exception_ptr error;
+  try {
+    p = terms_[k].programs();
+  } catch (...) {
+    error = std::current_exception();
+  }
+  {
+    std::lock_guard lock(mutex_);
+    slot->programs = std::move(p);
+    slot->programs_error = error;
+    slot->programs_done = true;
+  }
+  changed_.notify_all();
+  return true;
+}
+
+GpuPrograms ReferencePipeline::programs(size_t k) {
+  inputs(k);
+  if (!terms_[k].programs) throw std::logic_error("reference pipeline: term without programs");
+  compile_programs(k);
+  std::unique_lock lock(mutex_);
+  Slot& slot = *slots_[k];
+  changed_.wait(lock, [&] { return slot.programs_done; });
+  if (slot.programs_error) std::rethrow_exception(slot.programs_error);
+  return std::move(slot.programs);
 }
 
 const InputSet& ReferencePipeline::inputs(size_t k) {

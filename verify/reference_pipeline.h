@@ -6,12 +6,15 @@
 #pragma once
 #include <atomic>
 #include <condition_variable>
+#include <exception>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
 
 #include "gen/ir/module.h"
+#include "verify/gpu_backend.h"
 #include "verify/input_generator.h"
 
 namespace brdf::verify {
@@ -20,6 +23,9 @@ struct PipelineTerm {
   const spec::TermInfo* info;
   uint32_t fn;  // its function in the module
   InputOptions inputs;
+  // The term's shader programs (compile_gpu_programs), compiled on whichever thread gets to them first;
+  // null: none.
+  std::function<GpuPrograms()> programs;
 };
 
 class ReferencePipeline {
@@ -40,12 +46,17 @@ class ReferencePipeline {
   };
   // Works on term k's remaining chunks, waits for the background thread's, and hands them over.
   Values values(size_t k);
+  // Term k's shader programs: compiled here unless the background thread already began them (then it
+  // waits); rethrows their CompileError.
+  GpuPrograms programs(size_t k);
   // Frees term k's inputs and lets the background thread start term k + 1 + kAhead.
   void release(size_t k);
 
   // Thread-seconds spent on exact values, and on inputs, so far.
   double exact_seconds() const { return exact_seconds_.load(); }
   double inputs_seconds() const { return inputs_seconds_.load(); }
+  // Thread-seconds the background thread spent compiling shader programs.
+  double programs_seconds() const { return programs_seconds_.load(); }
 
  private:
   static constexpr size_t kChunk = 4096;
@@ -55,13 +66,18 @@ class ReferencePipeline {
   struct Slot {
     InputSet inputs;
     Values values;
-    std::atomic<size_t> next{0};  // the next unclaimed chunk's first sample
-    size_t done = 0;              // samples finished (under mutex_)
-    int workers = 0;              // threads inside work_on for this slot (under mutex_)
+    GpuPrograms programs;
+    std::exception_ptr programs_error;
+    bool programs_claimed = false, programs_done = false;  // (under mutex_)
+    std::atomic<size_t> next{0};                           // the next unclaimed chunk's first sample
+    size_t done = 0;                                       // samples finished (under mutex_)
+    int workers = 0;                                       // threads inside work_on for this slot (under mutex_)
   };
   void background();
   // Claims and evaluates chunks of |k| until none is left.
   void work_on(size_t k);
+  // Compiles term k's programs unless another thread has claimed them; true when this call did.
+  bool compile_programs(size_t k);
   void add_seconds(std::atomic<double>& total, double s);
 
   const ir::Module& module_;
@@ -71,7 +87,7 @@ class ReferencePipeline {
   std::condition_variable changed_;
   size_t released_ = 0;  // terms released so far (under mutex_)
   bool stop_ = false;    // (under mutex_)
-  std::atomic<double> exact_seconds_{0}, inputs_seconds_{0};
+  std::atomic<double> exact_seconds_{0}, inputs_seconds_{0}, programs_seconds_{0};
   std::thread thread_;  // last: starts once everything above is constructed
 };
 

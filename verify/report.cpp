@@ -76,10 +76,11 @@ std::string format_times(const RunResult& r) {
   const RunTimes& t = r.times;
   return fmt::format(
       "time: total {:.2f} s = inputs {:.2f} + compile {:.2f} + first dispatch {:.2f} + dispatch {:.2f} + C++ {:.2f} "
-      "+ reference {:.2f} + intervals {:.2f} + compare {:.2f} (+ rest); inputs and exact and IEEE values took "
-      "{:.2f} and {:.2f} thread-s on a background thread, overlapping the rest; intervals for {} samples\n",
+      "+ reference {:.2f} + intervals {:.2f} + compare {:.2f} (+ rest); inputs, exact and IEEE values, and "
+      "shader programs took {:.2f}, {:.2f} and {:.2f} thread-s on a background thread, overlapping the rest; "
+      "intervals for {} samples\n",
       t.total, t.inputs, t.compile, t.first_dispatch, t.dispatch, t.cpp, t.reference, t.intervals, t.compare,
-      t.inputs_busy, t.reference_busy, r.intervals_computed);
+      t.inputs_busy, t.reference_busy, t.compile_busy, r.intervals_computed);
 }
 
 nlohmann::json to_json(const RunResult& r) {
