@@ -151,7 +151,7 @@ struct DoubleDoubleOps {
       return {0, 0, 0};
     }
     double v, e;
-    if (x.hi == 1 && x.lo == 0) {
+    if (x.hi == 1 && x.lo == 0 && x.r == 0) {
       v = 0, e = 0;  // log 1 = 0 exactly
     } else {
       log_of(x.hi, x.lo, v, e);

@@ -154,6 +154,10 @@ TEST_CASE("double_double_test: the cancellations double cannot follow") {
   const DoubleDouble e = o.sub(one, o.exp2({-7e-20, 0, 0}));
   REQUIRE(verify::round_double_double(e, f));
   CHECK(f == static_cast<float>(7e-20 * 0.6931471805599453));
+  // An inexact 1 is not log's exact point: log(1 ± 2^-40) needs the radius.
+  const DoubleDouble l1 = o.log({1, 0, 0x1p-40});
+  CHECK(l1.hi == 0);
+  CHECK(l1.r >= 0x1p-40);
   const DoubleDouble l = o.log(x);
   CHECK(std::fabs(l.hi + 0x1p-110) <= 0x1p-160);
   CHECK_FALSE(o.bad);
