@@ -18,6 +18,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "verify/midpoint_radius.h"
+
 namespace brdf::verify {
 
 struct DoubleDouble {
@@ -269,14 +271,7 @@ inline bool round_double_double(const DoubleDouble& v, float& f) {
     f = static_cast<float>(v.hi);
     return true;
   }
-  const double lo = step(v.hi + (v.lo - v.r), -1, 4), hi = step(v.hi + (v.lo + v.r), 1, 4);
-  f = static_cast<float>(lo);
-  if (f != static_cast<float>(hi)) return false;
-  if (f == 0) {
-    if (!(lo > 0 || hi < 0)) return false;
-    f = lo > 0 ? 0.0f : -0.0f;
-  }
-  return true;
+  return round_between(step(v.hi + (v.lo - v.r), -1, 4), step(v.hi + (v.lo + v.r), 1, 4), f);
 }
 
 }  // namespace brdf::verify

@@ -272,6 +272,18 @@ struct MidradLanes {
   T lerp(const T& a, const T& b, const T& t) { return add(a, mul(sub(b, a), t)); }
 };
 
+// The correctly rounded float |f| of an exact value known to lie in [lo, hi] (doubles), if that decides
+// it: both ends round to the same float, and a zero's sign is known. Shared by the tiers' verdicts.
+inline bool round_between(double lo, double hi, float& f) {
+  f = static_cast<float>(lo);
+  if (f != static_cast<float>(hi)) return false;
+  if (f == 0) {
+    if (!(lo > 0 || hi < 0)) return false;
+    f = lo > 0 ? 0.0f : -0.0f;
+  }
+  return true;
+}
+
 // The correctly rounded float |f| of the exact value of a good lane's (m, r), if the enclosure decides it:
 // the doubles just outside the rounded ends of [m - r, m + r] round to the same float, and a zero's sign
 // is known. |d| = m, within 2^-17 ulp of |f| when |need_double| (else it may be refused as too wide).
@@ -287,13 +299,7 @@ inline bool round_midrad(double m, double r, float& f, double& d, bool need_doub
     const uint64_t b = std::bit_cast<uint64_t>(x);
     return std::bit_cast<double>((x > 0) == (dir > 0) ? b + 1 : b - 1);
   };
-  const double lo = step(m - r, -1), hi = step(m + r, 1);
-  f = static_cast<float>(lo);
-  if (f != static_cast<float>(hi)) return false;
-  if (f == 0) {
-    if (!(lo > 0 || hi < 0)) return false;
-    f = lo > 0 ? 0.0f : -0.0f;
-  }
+  if (!round_between(step(m - r, -1), step(m + r, 1), f)) return false;
   if (std::isinf(f) || !need_double) return true;
   const int e = std::max(std::ilogb(f), -126);  // the float ulp at |f|: 2^(e - 23), subnormals 2^-149
   return r <= std::ldexp(1.0, e - 23 - 17);
