@@ -131,43 +131,77 @@ ComputeKernel::~ComputeKernel() {
   vkQueueWaitIdle(context_.queue());
 }
 
+HostBuffer make_host_buffer(VulkanContext& context, size_t bytes, bool cached) {
+  const VkDevice device = context.device();
+  HostBuffer out;
+  auto buffer_info = vk_struct<VkBufferCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO);
+  buffer_info.size = bytes;
+  buffer_info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  buffer_info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  check_vk(vkCreateBuffer(device, &buffer_info, nullptr, &buffer), "vkCreateBuffer");
+  out.buffer = own(device, buffer, vkDestroyBuffer);
+  VkMemoryRequirements requirements{};
+  vkGetBufferMemoryRequirements(device, buffer, &requirements);
+  auto alloc = vk_struct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
+  alloc.allocationSize = requirements.size;
+  alloc.memoryTypeIndex = context.find_memory_type(
+      requirements.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+      cached ? VK_MEMORY_PROPERTY_HOST_CACHED_BIT : 0);
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  check_vk(vkAllocateMemory(device, &alloc, nullptr, &memory),
+           fmt::format("vkAllocateMemory({} bytes)", requirements.size));
+  out.memory = own(device, memory, vkFreeMemory);
+  check_vk(vkBindBufferMemory(device, buffer, memory, 0), "vkBindBufferMemory");
+  check_vk(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &out.mapped), "vkMapMemory");
+  return out;
+}
+
+KernelInputs::KernelInputs(VulkanContext& context, const std::vector<std::vector<float>>& inputs, size_t n,
+                           size_t chunk_elements)
+    : n_(n), chunk_(chunk_elements), streams_(static_cast<uint32_t>(inputs.size())) {
+  if (chunk_elements == 0) throw std::invalid_argument("kernel inputs: chunk_elements must be positive");
+  for (size_t k = 0; k < inputs.size(); ++k)
+    if (inputs[k].size() < n)
+      throw std::invalid_argument(
+          fmt::format("input stream {} holds {} floats, fewer than n = {}", k, inputs[k].size(), n));
+  for (size_t offset = 0; offset < n; offset += chunk_) {
+    const size_t count = std::min(chunk_, n - offset);
+    std::vector<HostBuffer>& segment = segments_.emplace_back();
+    for (const std::vector<float>& stream : inputs) {
+      segment.push_back(make_host_buffer(context, count * sizeof(float), false));
+      std::memcpy(segment.back().mapped, stream.data() + offset, count * sizeof(float));
+    }
+  }
+}
+
 void ComputeKernel::ensure_capacity(size_t elements) {
   if (elements <= capacity_) return;
-  const VkDevice device = context_.device();
-  buffers_.clear();
-  buffers_.resize(inputs_ + outputs_);
-  std::vector<VkDescriptorBufferInfo> infos(buffers_.size());
-  std::vector<VkWriteDescriptorSet> writes(buffers_.size());
-  for (uint32_t i = 0; i < buffers_.size(); ++i) {
-    auto buffer_info = vk_struct<VkBufferCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO);
-    buffer_info.size = elements * sizeof(float);
-    buffer_info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-    buffer_info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    VkBuffer buffer = VK_NULL_HANDLE;
-    check_vk(vkCreateBuffer(device, &buffer_info, nullptr, &buffer), "vkCreateBuffer");
-    buffers_[i].buffer = own(device, buffer, vkDestroyBuffer);
-    VkMemoryRequirements requirements{};
-    vkGetBufferMemoryRequirements(device, buffer, &requirements);
-    auto alloc = vk_struct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
-    alloc.allocationSize = requirements.size;
-    alloc.memoryTypeIndex = context_.find_memory_type(
-        requirements.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
-        i < inputs_ ? 0 : VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    check_vk(vkAllocateMemory(device, &alloc, nullptr, &memory),
-             fmt::format("vkAllocateMemory({} bytes)", requirements.size));
-    buffers_[i].memory = own(device, memory, vkFreeMemory);
-    check_vk(vkBindBufferMemory(device, buffer, memory, 0), "vkBindBufferMemory");
-    check_vk(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &buffers_[i].mapped), "vkMapMemory");
-    infos[i] = {buffer, 0, VK_WHOLE_SIZE};
-    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, descriptor_set_, i,      0, 1,
-                 VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,      nullptr, &infos[i],       nullptr};
+  outputs_buffers_.clear();
+  std::vector<VkDescriptorBufferInfo> infos(outputs_);
+  std::vector<VkWriteDescriptorSet> writes(outputs_);
+  for (uint32_t k = 0; k < outputs_; ++k) {
+    outputs_buffers_.push_back(make_host_buffer(context_, elements * sizeof(float), true));
+    infos[k] = {outputs_buffers_[k].buffer.get(), 0, VK_WHOLE_SIZE};
+    writes[k] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, descriptor_set_, inputs_ + k, 0, 1,
+                 VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,      nullptr, &infos[k],       nullptr};
   }
-  vkUpdateDescriptorSets(device, static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
+  vkUpdateDescriptorSets(context_.device(), outputs_, writes.data(), 0, nullptr);
   capacity_ = elements;
 }
 
-double ComputeKernel::submit_and_wait(uint32_t count, uint32_t offset, double* device_ms) {
+void ComputeKernel::bind_inputs(const std::vector<HostBuffer>& segment) {
+  std::vector<VkDescriptorBufferInfo> infos(inputs_);
+  std::vector<VkWriteDescriptorSet> writes(inputs_);
+  for (uint32_t k = 0; k < inputs_; ++k) {
+    infos[k] = {segment[k].buffer.get(), 0, VK_WHOLE_SIZE};
+    writes[k] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, descriptor_set_, k,      0, 1,
+                 VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,      nullptr, &infos[k],       nullptr};
+  }
+  vkUpdateDescriptorSets(context_.device(), inputs_, writes.data(), 0, nullptr);
+}
+
+void ComputeKernel::submit(uint32_t count, uint32_t offset) {
   const VkDevice device = context_.device();
   check_vk(vkResetCommandBuffer(command_buffer_, 0), "vkResetCommandBuffer");
   auto begin = vk_struct<VkCommandBufferBeginInfo>(VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO);
@@ -196,8 +230,16 @@ double ComputeKernel::submit_and_wait(uint32_t count, uint32_t offset, double* d
   auto submit = vk_struct<VkSubmitInfo>(VK_STRUCTURE_TYPE_SUBMIT_INFO);
   submit.commandBufferCount = 1;
   submit.pCommandBuffers = &command_buffer_;
-  const auto start = std::chrono::steady_clock::now();
   check_vk(vkQueueSubmit(context_.queue(), 1, &submit, fence), "vkQueueSubmit");
+}
+
+double ComputeKernel::submit_and_wait(uint32_t count, uint32_t offset, double* device_ms) {
+  const VkDevice device = context_.device();
+  wait_primed();
+  const auto start = std::chrono::steady_clock::now();
+  submit(count, offset);
+  VkFence fence = fence_.get();
+  const VkQueryPool queries = query_pool_.get();
   check_vk(vkWaitForFences(device, 1, &fence, VK_TRUE, kFenceTimeoutNs), "vkWaitForFences");
   const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
@@ -213,13 +255,41 @@ double ComputeKernel::submit_and_wait(uint32_t count, uint32_t offset, double* d
   return wall_ms;
 }
 
+void ComputeKernel::prime() {
+  if (primed_) return;
+  prime_inputs_ = std::make_unique<KernelInputs>(
+      context_, std::vector<std::vector<float>>(inputs_, std::vector<float>(1, 0.0f)), 1, chunk_elements_);
+  ensure_capacity(1);
+  if (inputs_ > 0) bind_inputs(prime_inputs_->segments_[0]);
+  submit(1, 0);
+  primed_ = true;
+}
+
+double ComputeKernel::wait_primed() {
+  if (!primed_) return 0;
+  const auto start = std::chrono::steady_clock::now();
+  VkFence fence = fence_.get();
+  primed_ = false;
+  check_vk(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, kFenceTimeoutNs), "vkWaitForFences");
+  prime_inputs_.reset();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 std::vector<std::vector<float>> ComputeKernel::run(const std::vector<std::vector<float>>& inputs, size_t n) {
   if (inputs.size() != inputs_)
     throw std::invalid_argument(fmt::format("kernel takes {} input streams, got {}", inputs_, inputs.size()));
-  for (size_t k = 0; k < inputs.size(); ++k)
-    if (inputs[k].size() < n)
-      throw std::invalid_argument(
-          fmt::format("input stream {} holds {} floats, fewer than n = {}", k, inputs[k].size(), n));
+  if (n > std::numeric_limits<uint32_t>::max())
+    throw std::invalid_argument(fmt::format("n = {} exceeds the 32-bit element index of the kernel interface", n));
+  return run(KernelInputs(context_, inputs, n, chunk_elements_));
+}
+
+std::vector<std::vector<float>> ComputeKernel::run(const KernelInputs& inputs) {
+  if (inputs.streams() != inputs_)
+    throw std::invalid_argument(fmt::format("kernel takes {} input streams, got {}", inputs_, inputs.streams()));
+  if (inputs.chunk_elements() != chunk_elements_)
+    throw std::invalid_argument(fmt::format("kernel inputs in chunks of {} elements, the kernel's are {}",
+                                            inputs.chunk_elements(), chunk_elements_));
+  const size_t n = inputs.size();
   if (n > std::numeric_limits<uint32_t>::max())
     throw std::invalid_argument(fmt::format("n = {} exceeds the 32-bit element index of the kernel interface", n));
 
@@ -227,11 +297,11 @@ std::vector<std::vector<float>> ComputeKernel::run(const std::vector<std::vector
   timing_.device_timing = query_pool_.get() != VK_NULL_HANDLE;
   std::vector<std::vector<float>> outputs(outputs_, std::vector<float>(n));
   if (n == 0) return outputs;
+  wait_primed();  // before the descriptor set and the buffers it uses change
   ensure_capacity(std::min(n, chunk_elements_));
-  for (size_t offset = 0; offset < n; offset += chunk_elements_) {
-    const size_t count = std::min(chunk_elements_, n - offset);
-    for (uint32_t k = 0; k < inputs_; ++k)
-      std::memcpy(buffers_[k].mapped, inputs[k].data() + offset, count * sizeof(float));
+  for (size_t c = 0; c < inputs.segments_.size(); ++c) {
+    const size_t offset = c * chunk_elements_, count = std::min(chunk_elements_, n - offset);
+    if (inputs_ > 0) bind_inputs(inputs.segments_[c]);
     double device_ms = 0;
     const double wall_ms = submit_and_wait(static_cast<uint32_t>(count), static_cast<uint32_t>(offset), &device_ms);
     if (timing_.chunks == 0) timing_.first_dispatch_ms = wall_ms;
@@ -239,7 +309,7 @@ std::vector<std::vector<float>> ComputeKernel::run(const std::vector<std::vector
     timing_.device_ms += device_ms;
     ++timing_.chunks;
     for (uint32_t k = 0; k < outputs_; ++k)
-      std::memcpy(outputs[k].data() + offset, buffers_[inputs_ + k].mapped, count * sizeof(float));
+      std::memcpy(outputs[k].data() + offset, outputs_buffers_[k].mapped, count * sizeof(float));
   }
   return outputs;
 }

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -43,7 +44,8 @@ namespace brdf::verify {
 // HLSL has no write-only buffer: outputs are RWStructuredBuffer. Where results must match C++ bit for bit,
 // pin expressions with `precise` (both languages): unpinned a*b+c may legally be fused into an fma.
 // Buffers are host-visible, host-coherent memory mapped once (on a discrete GPU that is system memory,
-// so device_ms includes bus traffic); the inputs are copied in and the outputs out per chunk.
+// so device_ms includes bus traffic); the inputs are copied in once per KernelInputs (one chunk a buffer)
+// and the outputs out per chunk.
 // The example kernels in tests/verify/compute_harness_test.cpp (kExampleGlslKernel, kExampleHlslKernel)
 // are compiled and run there.
 
@@ -63,6 +65,33 @@ struct RunTiming {
   size_t chunks = 0;
 };
 
+// A buffer of host-visible, host-coherent memory, mapped for its lifetime.
+struct HostBuffer {
+  DeviceHandle<VkDeviceMemory> memory;  // declared first: destroyed after the buffer bound to it
+  DeviceHandle<VkBuffer> buffer;
+  void* mapped = nullptr;
+};
+// A storage buffer of |bytes| (cached memory preferred when |cached|: the host reads it back).
+HostBuffer make_host_buffer(VulkanContext& context, size_t bytes, bool cached);
+
+// Input streams copied once into device-visible memory, in segments of |chunk_elements| (a kernel's
+// chunk_elements()), so that any number of kernels with those chunks read them without another copy:
+// every variant of a term reads the same inputs. Throws std::invalid_argument on a stream shorter than
+// n or chunk_elements == 0, VulkanError on device failure.
+class KernelInputs {
+ public:
+  KernelInputs(VulkanContext& context, const std::vector<std::vector<float>>& inputs, size_t n, size_t chunk_elements);
+  size_t size() const { return n_; }
+  uint32_t streams() const { return streams_; }
+  size_t chunk_elements() const { return chunk_; }
+
+ private:
+  friend class ComputeKernel;
+  size_t n_ = 0, chunk_ = 0;
+  uint32_t streams_ = 0;
+  std::vector<std::vector<HostBuffer>> segments_;  // [chunk][stream]
+};
+
 class ComputeKernel {
  public:
   // Throws CompileError (module rewrite), VulkanError (pipeline creation) or std::invalid_argument
@@ -74,10 +103,20 @@ class ComputeKernel {
   ComputeKernel& operator=(const ComputeKernel&) = delete;
 
   // Evaluates n elements; inputs.size() must equal the input count and each stream hold >= n floats.
-  // Returns `outputs` streams of n floats. Splits into chunks of chunk_elements(); host-visible buffers
-  // are allocated for min(n, chunk_elements()) elements and reused by later chunks and runs.
+  // Returns `outputs` streams of n floats. Splits into chunks of chunk_elements(); the output buffers
+  // are allocated for min(n, chunk_elements()) elements and reused by later chunks and runs. The inputs
+  // are copied in for this run alone (KernelInputs).
   // Throws std::invalid_argument on mismatched inputs or n >= 2^32, VulkanError on device failure.
   std::vector<std::vector<float>> run(const std::vector<std::vector<float>>& inputs, size_t n);
+  // The same over inputs already in device memory; they must have this kernel's input count and chunks.
+  std::vector<std::vector<float>> run(const KernelInputs& inputs);
+
+  // Dispatches one element of zeros and returns without waiting for it, so that the driver's compile at
+  // the first dispatch (lavapipe: LLVM, on its queue thread) overlaps the caller's own work. Its result is
+  // dropped. run() and wait_primed() wait for it first; while it is in flight, prime() does nothing.
+  void prime();
+  // Waits for a prime() dispatch; returns the milliseconds waited (0 when none was in flight).
+  double wait_primed();
 
   const RunTiming& last_timing() const { return timing_; }
   // Elements per chunk: min(option, min(maxStorageBufferRange, 128 MiB) / 4,
@@ -96,12 +135,9 @@ class ComputeKernel {
                                         std::span<const uint32_t> candidates = {});
 
  private:
-  struct Buffer {
-    DeviceHandle<VkDeviceMemory> memory;  // declared first: destroyed after the buffer bound to it
-    DeviceHandle<VkBuffer> buffer;
-    void* mapped = nullptr;
-  };
   void ensure_capacity(size_t elements);
+  void bind_inputs(const std::vector<HostBuffer>& segment);
+  void submit(uint32_t count, uint32_t offset);
   double submit_and_wait(uint32_t count, uint32_t offset, double* device_ms);
 
   VulkanContext& context_;
@@ -111,7 +147,9 @@ class ComputeKernel {
   size_t chunk_elements_ = 0;
   size_t capacity_ = 0;
   RunTiming timing_;
-  std::vector<Buffer> buffers_;
+  bool primed_ = false;  // a prime() dispatch is in flight
+  std::vector<HostBuffer> outputs_buffers_;
+  std::unique_ptr<KernelInputs> prime_inputs_;  // the one element of a prime() in flight
   DeviceHandle<VkShaderModule> module_;
   DeviceHandle<VkDescriptorSetLayout> set_layout_;
   DeviceHandle<VkPipelineLayout> pipeline_layout_;

@@ -83,6 +83,13 @@ uint32_t choose_workgroup_size(VulkanContext& ctx, const spec::Term& term, spec:
   return ComputeKernel::choose_workgroup_size(ctx, spirv, shape.inputs, shape.outputs);
 }
 
+// Primes every kernel (ComputeKernel::prime): the driver's compiles begin without anyone waiting.
+GpuKernels prime(GpuKernels kernels) {
+  for (auto& kernel : kernels.kernels)
+    if (kernel) kernel->prime();
+  return kernels;
+}
+
 }  // namespace
 
 RunResult run_conformance(const VerifyOptions& o) {
@@ -136,6 +143,33 @@ RunResult run_conformance(const VerifyOptions& o) {
   }
   run.times.compile += since(t);
 
+  // The next fresh term's kernels, made and primed while this term's C++, intervals and comparisons run,
+  // so that the driver compiles them meanwhile. A failure is kept and thrown at that term, as if it had
+  // happened there.
+  struct NextKernels {
+    size_t slot = SIZE_MAX;
+    std::optional<GpuKernels> kernels;
+    std::exception_ptr error;
+    double seconds = 0;
+  } next;
+  auto prime_next = [&](size_t k, bool wait_for_programs) {
+    size_t j = k + 1;
+    while (j < terms.size() && slot[j] == SIZE_MAX) ++j;
+    if (j == terms.size() || next.slot == slot[j]) return 0.0;
+    if (!(wait_for_programs ? pipeline.inputs_ready(slot[j]) : pipeline.programs_ready(slot[j]))) return 0.0;
+    const auto t0 = Clock::now();
+    next = {};
+    next.slot = slot[j];
+    try {
+      next.kernels = prime(make_gpu_kernels(ctx, pipeline.programs(slot[j]), run.workgroup_size));
+    } catch (...) {
+      next.error = std::current_exception();
+    }
+    next.seconds = since(t0);
+    run.times.compile += next.seconds;
+    return next.seconds;
+  };
+
   for (size_t k = 0; k < terms.size(); ++k) {
     const spec::Term& term = *terms[k];
     const ir::Function& f = tm.module.at(tm.term_functions[k]);
@@ -159,25 +193,38 @@ RunResult run_conformance(const VerifyOptions& o) {
 
     t = Clock::now();
     if (run.workgroup_size == 0) run.workgroup_size = choose_workgroup_size(ctx, term, o.profile);
-    GpuKernels kernels = make_gpu_kernels(ctx, pipeline.programs(ck), run.workgroup_size);
+    GpuKernels kernels;
+    if (next.slot == ck) {  // made and primed during the previous term
+      if (next.error) std::rethrow_exception(next.error);
+      kernels = std::move(*next.kernels);
+      setup += next.seconds;
+      next = {};
+    } else {
+      kernels = prime(make_gpu_kernels(ctx, pipeline.programs(ck), run.workgroup_size));
+    }
     setup += since(t);
     run.times.compile += since(t);
-    // One element first: the driver compiles the pipeline at its first dispatch (lavapipe: LLVM), so this
-    // separates that cost from the steady-state dispatches that follow.
-    Streams first(in.size());
-    for (size_t s = 0; s < in.size(); ++s) first[s].assign(1, in[s][0]);
-    for (size_t v = 0; v < kernels.kernels.size(); ++v) {
-      if (kernels.module_of[v] != v) {  // the same program as an earlier variant: its results
-        tc.gpu.push_back(tc.gpu[kernels.module_of[v]]);
-        continue;
+    // The driver compiles a pipeline at its first dispatch (lavapipe: LLVM): the primed one-element
+    // dispatch. Waiting for it here is the first-dispatch time, apart from the steady-state dispatches.
+    // The inputs go to device memory once, for every kernel (all have the run's workgroup size, so the
+    // same chunks).
+    {
+      const KernelInputs device_inputs(ctx, in, n, kernels.kernel(0).chunk_elements());
+      for (size_t v = 0; v < kernels.kernels.size(); ++v) {
+        if (kernels.module_of[v] != v) {  // the same program as an earlier variant: its results
+          tc.gpu.push_back(tc.gpu[kernels.module_of[v]]);
+          continue;
+        }
+        ComputeKernel& kernel = *kernels.kernels[v];
+        const double waited = kernel.wait_primed() / 1000;
+        run.times.first_dispatch += waited;
+        setup += waited;
+        tc.gpu.push_back(kernel.run(device_inputs));
+        run.times.dispatch += kernel.last_timing().dispatch_ms / 1000;
       }
-      ComputeKernel& kernel = *kernels.kernels[v];
-      kernel.run(first, 1);
-      run.times.first_dispatch += kernel.last_timing().first_dispatch_ms / 1000;
-      setup += kernel.last_timing().first_dispatch_ms / 1000;
-      tc.gpu.push_back(kernel.run(in, n));
-      run.times.dispatch += kernel.last_timing().dispatch_ms / 1000;
     }
+
+    double ahead = prime_next(k, false);  // the next term's kernels, if its programs are ready
 
     t = Clock::now();
     tc.cpp = cpp->run(ck, in, n);
@@ -187,6 +234,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     tc.exact = std::move(values.exact);
     Streams own = std::move(values.ieee);
     run.times.reference += since(t);
+    ahead += prime_next(k, true);
 
     t = Clock::now();
     const auto& variants = gpu_variants();
@@ -354,7 +402,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     }
     run.times.compare += since(t);
     run.pass = run.pass && tr.pass;
-    tr.seconds = since(t_term);
+    tr.seconds = since(t_term) - ahead;
     tr.setup_seconds = setup;
     if (caching) o.cache->store(keys[k], o.profile, tr);
     run.terms.push_back(std::move(tr));

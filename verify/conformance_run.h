@@ -64,7 +64,8 @@ struct TermResult {
   uint64_t rewrite_hlsl = 0;
   bool pass = true;
   double seconds = 0;        // wall time of this term, input generation to the last comparison
-  double setup_seconds = 0;  // of which shader compilation and the driver's compile at first dispatch
+  double setup_seconds = 0;  // of which shader compilation and the wait for the driver's compile at first
+                             // dispatch (primed while the previous term ran: see RunTimes)
   std::string reused_from;   // the profile of the earlier run this result was taken from (VerifyOptions::cache)
 };
 
@@ -74,7 +75,10 @@ struct TermResult {
 // (overlapping compile and dispatch). The same thread compiles the terms' shader programs when it gets
 // to them first (|compile_busy|); |compile| is the caller's wait for them and its pipeline creation. |cpp| runs the
 // compiled C++ (a separate process). |intervals| is the Vulkan acceptance intervals, evaluated after the backends ran
-// and only where they can matter (RunResult::intervals_computed).
+// and only where they can matter (RunResult::intervals_computed). The driver compiles a pipeline at its first
+// dispatch (lavapipe: LLVM): each kernel's one-element first dispatch is submitted a term ahead, as soon as that
+// term's programs are ready, and not waited for (ComputeKernel::prime), so the driver's thread compiles it while
+// this term's C++, intervals and comparisons run; |first_dispatch| is only the wait for what was left of it.
 struct RunTimes {
   double inputs = 0, compile = 0, first_dispatch = 0, dispatch = 0, cpp = 0, reference = 0, intervals = 0, compare = 0,
          total = 0;

@@ -128,6 +128,16 @@ GpuPrograms ReferencePipeline::programs(size_t k) {
   return std::move(slot.programs);
 }
 
+bool ReferencePipeline::inputs_ready(size_t k) {
+  std::lock_guard lock(mutex_);
+  return k < slots_.size();
+}
+
+bool ReferencePipeline::programs_ready(size_t k) {
+  std::lock_guard lock(mutex_);
+  return k < slots_.size() && slots_[k]->programs_done;
+}
+
 const InputSet& ReferencePipeline::inputs(size_t k) {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [&] { return k < slots_.size(); });

@@ -49,6 +49,9 @@ class ReferencePipeline {
   // Term k's shader programs: compiled here unless the background thread already began them (then it
   // waits); rethrows their CompileError.
   GpuPrograms programs(size_t k);
+  // Whether inputs(k) would return without waiting; whether programs(k) would also neither compile nor wait.
+  bool inputs_ready(size_t k);
+  bool programs_ready(size_t k);
   // Frees term k's inputs and lets the background thread start term k + 1 + kAhead.
   void release(size_t k);
 

@@ -189,6 +189,63 @@ TEST_CASE("verify: chunked runs are correct at chunk boundaries and the workgrou
   check_no_validation_messages();
 }
 
+TEST_CASE("verify: inputs in device memory serve several kernels, chunk by chunk") {
+  context().clear_validation_messages();
+  const size_t n = 4567;  // 5 chunks of 1000
+  const std::vector<std::vector<float>> in = {random_floats(n, 6)};
+  ComputeKernel glsl(context(), compile_to_spirv(kIndexGlsl, ShaderLanguage::Glsl, "index"), 1, 2,
+                     KernelOptions{32, 1000});
+  ComputeKernel hlsl(context(), compile_to_spirv(kIndexHlsl, ShaderLanguage::Hlsl, "index"), 1, 2,
+                     KernelOptions{32, 1000});
+  const KernelInputs shared(context(), in, n, glsl.chunk_elements());
+  CHECK(shared.size() == n);
+  CHECK(shared.streams() == 1);
+  for (ComputeKernel* kernel : {&glsl, &hlsl, &glsl}) {  // glsl twice: the inputs are unchanged by a run
+    const auto out = kernel->run(shared);
+    CHECK(kernel->last_timing().chunks == 5);
+    size_t bad = 0;
+    for (size_t j = 0; j < n; ++j)
+      if (out[0][j] != in[0][j] + static_cast<float>(j)) ++bad;
+    CHECK(bad == 0);
+  }
+  ComputeKernel other(context(), compile_to_spirv(kIndexGlsl, ShaderLanguage::Glsl, "index"), 1, 2,
+                      KernelOptions{32, 999});
+  CHECK_THROWS_WITH_AS(other.run(shared), "kernel inputs in chunks of 1000 elements, the kernel's are 999",
+                       std::invalid_argument);
+  const KernelInputs two(context(), {in[0], in[0]}, n, 1000);
+  CHECK_THROWS_WITH_AS(glsl.run(two), "kernel takes 1 input streams, got 2", std::invalid_argument);
+  CHECK_THROWS_WITH_AS(KernelInputs(context(), in, n + 1, 1000),
+                       "input stream 0 holds 4567 floats, fewer than n = 4568", std::invalid_argument);
+  check_no_validation_messages();
+}
+
+TEST_CASE("verify: a primed kernel compiles without the caller waiting and then runs as before") {
+  context().clear_validation_messages();
+  const size_t n = 3000;
+  const std::vector<std::vector<float>> in = {random_floats(n, 7), random_floats(n, 8)};
+  const auto spirv = compile_to_spirv(kExampleGlslKernel, ShaderLanguage::Glsl, "multiply_add");
+  {
+    ComputeKernel kernel(context(), spirv, 2, 1);
+    CHECK(kernel.wait_primed() == 0.0);  // nothing in flight
+    kernel.prime();
+    kernel.prime();  // in flight already: nothing more
+    kernel.wait_primed();
+    CHECK(kernel.wait_primed() == 0.0);
+    CHECK(bit_mismatches(kernel.run(in, n)[0], in[0], in[1]) == 0);
+  }
+  {
+    ComputeKernel kernel(context(), spirv, 2, 1);
+    kernel.prime();  // run() waits for it, then grows the buffers the prime used
+    CHECK(bit_mismatches(kernel.run(in, n)[0], in[0], in[1]) == 0);
+    CHECK(kernel.wait_primed() == 0.0);
+  }
+  {
+    ComputeKernel kernel(context(), spirv, 2, 1);
+    kernel.prime();  // destroyed in flight: the destructor waits
+  }
+  check_no_validation_messages();
+}
+
 TEST_CASE("verify: the chunk size respects the device limits") {
   const auto spirv = compile_to_spirv(kExampleGlslKernel, ShaderLanguage::Glsl, "multiply_add");
   ComputeKernel kernel(context(), spirv, 2, 1, KernelOptions{256, 0});
