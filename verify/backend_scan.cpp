@@ -59,12 +59,14 @@ void derive_bounds(const std::vector<std::vector<FloatInterval>>& allowed, const
     }
 }
 
-ScanResult scan_backend(Check check, uint32_t budget, const std::vector<std::vector<float>>& got,
-                        const ScanReference& ref, size_t max_failures) {
+namespace {
+// The pass of scan_backend for one check (a template parameter: the switch leaves the loop).
+template <Check kCheck>
+ScanResult scan_with(uint32_t budget, const std::vector<std::vector<float>>& got, const ScanReference& ref,
+                     size_t max_failures) {
   ScanResult r;
   UlpStats to_cpp, to_exact;
   const size_t width = got.size();
-  if (width > 4) throw std::invalid_argument("scan_backend: more than 4 result components");
   // Raw pointers per component, read once: the loop below runs for every result of every backend.
   std::array<const float*, 4> g{}, cpp{}, exact{};
   std::array<const FloatInterval*, 4> allowed{};
@@ -84,15 +86,20 @@ ScanResult scan_backend(Check check, uint32_t budget, const std::vector<std::vec
     defined_count += defined;
     for (size_t c = 0; c < width; ++c) {
       const float x = g[c][i], y = cpp[c][i];
-      fails = fails || (computed && component_fails(check, budget, x, y, allowed[c][i], bound[c][i]));
+      if (computed) {  // (without an interval the bound is 0 and every check passes: see backend_scan.h)
+        const uint64_t b = bound[c][i];
+        fails = fails || component_fails(kCheck, budget, x, y, allowed[c][i], b);
+        if (defined) {
+          bound_ulp = std::max(bound_ulp, b);
+          const uint64_t d = ulp_distance(x, y);
+          if (kCheck == Check::Budget && d > b) beyond = std::max(beyond, d - b);
+        }
+      }
       if (!defined) continue;
       const uint64_t d_cpp = ulp_distance(x, y), d_exact = ulp_distance(x, exact[c][i]);
       to_cpp.add(d_cpp);
       to_exact.add(d_exact);
       if (d_exact > worst || worst_index == SIZE_MAX) worst = d_exact, worst_index = i;
-      const uint64_t b = bound[c][i];
-      bound_ulp = std::max(bound_ulp, b);
-      if (check == Check::Budget && computed && d_cpp > b) beyond = std::max(beyond, d_cpp - b);
     }
     if (fails) {
       ++r.failures;
@@ -105,6 +112,18 @@ ScanResult scan_backend(Check check, uint32_t budget, const std::vector<std::vec
   r.to_cpp = to_cpp.summary();
   r.to_exact = to_exact.summary();
   return r;
+}
+}  // namespace
+
+ScanResult scan_backend(Check check, uint32_t budget, const std::vector<std::vector<float>>& got,
+                        const ScanReference& ref, size_t max_failures) {
+  if (got.size() > 4) throw std::invalid_argument("scan_backend: more than 4 result components");
+  switch (check) {
+    case Check::Interval: return scan_with<Check::Interval>(budget, got, ref, max_failures);
+    case Check::Budget: return scan_with<Check::Budget>(budget, got, ref, max_failures);
+    case Check::Ieee: return scan_with<Check::Ieee>(budget, got, ref, max_failures);
+  }
+  throw std::invalid_argument("scan_backend: unknown check");
 }
 
 }  // namespace brdf::verify
