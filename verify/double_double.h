@@ -75,15 +75,23 @@ struct DoubleDoubleOps {
   static double bool_constant(bool v) { return v ? kTrue : kFalse; }
 
   static T neg(const T& a) { return {-a.hi, -a.lo, a.r}; }
+  // JMP's accurate sum with TwoSum in place of its two Fast2Sums (the same values where those are exact,
+  // as JMP's conditions make them). Every step but the two plain additions is then error-free, so the
+  // result's error is exactly e1 + e2, their rounding errors: its bound is |e1| + |e2|, not 2^-98·|sum|
+  // (1 + (−2^-138 + 2^-254) is off by 2^-307, not 2^-98, and 1 − that is not lost).
   T add(const T& x, const T& y) {
-    double sh, sl, th, tl, vh, vl, zh, zl;
+    double sh, sl, th, tl, s1, e1, vh, vl, s2, e2, zh, zl;
     two_sum(x.hi, y.hi, sh, sl);
     two_sum(x.lo, y.lo, th, tl);
-    fast_two_sum(sh, sl + th, vh, vl);
-    fast_two_sum(vh, tl + vl, zh, zl);
-    const bool exact = sl == 0 && th == 0 && tl == 0;  // the hi sum and the lo sum were exact and one is 0
+    two_sum(sl, th, s1, e1);
+    two_sum(sh, s1, vh, vl);
+    two_sum(tl, vl, s2, e2);
+    two_sum(vh, s2, zh, zl);
     if (zh == 0 && zl == 0) zh = x.hi + y.hi, zl = 0;  // an exact zero: IEEE's sign (x − x = +0)
-    return finish(zh, zl, x.r + y.r, exact && x.lo == 0 && y.lo == 0);
+    if (!std::isfinite(zh)) bad = true;
+    double err = std::fabs(e1) + std::fabs(e2);
+    if (err != 0 && err < kTiny * 0x1p-106) err = kTiny * 0x1p-106;  // a radius check() accepts, and larger
+    return finish(zh, zl, x.r + y.r + err, true);
   }
   T sub(const T& a, const T& b) { return add(a, neg(b)); }
   T mul(const T& x, const T& y) {
@@ -93,7 +101,8 @@ struct DoubleDoubleOps {
     fast_two_sum(ch, cl3, zh, zl);
     if (zh == 0) zh = ch, zl = 0;  // a zero operand: IEEE's sign
     const double ax = std::fabs(x.hi) * (1 + 0x1p-50), ay = std::fabs(y.hi) * (1 + 0x1p-50);
-    const bool exact = cl1 == 0 && x.lo == 0 && y.lo == 0;
+    // Two doubles: TwoProd's (ch, cl1) is their exact product (its error term is normal above kTiny).
+    const bool exact = x.lo == 0 && y.lo == 0;
     if (ch != 0 && std::fabs(ch) < kTiny) bad = true;
     const T out = finish(zh, zl, ax * y.r + ay * x.r + x.r * y.r, exact);
     // An exact zero product takes its sign from both operands: unknown if either may have either sign.

@@ -6,6 +6,7 @@
 #pragma once
 #include <mpfr.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -75,10 +76,10 @@ class Mpfr {
 inline float round_to_float(const Mpfr& x) { return mpfr_get_flt(x.get(), MPFR_RNDN); }
 inline double round_to_double(const Mpfr& x) { return mpfr_get_d(x.get(), MPFR_RNDN); }
 
-// Exact semantics, each op correctly rounded to |precision| bits (256 is far beyond float; + − × of a
-// few floats are exact there). |inexact| is sticky: false after a run means no op rounded, so the result
-// is the exact value. min/max/clamp/saturate follow the C++ target (min(x, y) = y < x ? y : x);
-// lerp = a + (b − a)·t; rsqrt = 1/sqrt (rsqrt(±0) = ±inf, as 1/sqrt(±0)); NaN where the math is undefined.
+// Exact semantics: + − × (and neg, abs) exact while the result fits in kExactBits bits, every other op (and
+// those beyond) correctly rounded to |precision| bits. |inexact| is sticky: false after a run means no op rounded, so
+// the result is the exact value. min/max/clamp/saturate follow the C++ target (min(x, y) = y < x ? y : x); lerp = a +
+// (b − a)·t; rsqrt = 1/sqrt (rsqrt(±0) = ±inf, as 1/sqrt(±0)); NaN where the math is undefined.
 struct MpfrOps {
   using T = Mpfr;
   using B = bool;
@@ -90,7 +91,11 @@ struct MpfrOps {
   // of becoming ±0 or ±inf, so it still behaves as the nonzero, finite value it is.
   template <class F>
   Mpfr op(F f) {
-    Mpfr r(precision);
+    return op_at(precision, f);
+  }
+  template <class F>
+  Mpfr op_at(mpfr_prec_t bits, F f) {
+    Mpfr r(bits);
     const int t = f(r.get());
     if (t == 0) return r;
     inexact = true;
@@ -101,6 +106,26 @@ struct MpfrOps {
       mpfr_signbit(r.get()) ? mpfr_nextabove(r.get()) : mpfr_nextbelow(r.get());
     }
     return r;
+  }
+  // + − × and neg/abs keep every bit while the exact result fits in kExactBits: rounded at |precision|,
+  // 1 + 2^-298 is 1 at both of Ziv's precisions, so a later cancellation (F_Fresnel's n² + VoH² − 1 at
+  // VoH = 2^-149) gives a wrong float that both runs agree on.
+  static constexpr mpfr_prec_t kExactBits = 2048;
+  // The bits an exact sum needs (0 when it is special: a zero, inf or NaN operand).
+  static mpfr_prec_t sum_bits(const Mpfr& a, const Mpfr& b) {
+    const bool ra = mpfr_regular_p(a.get()), rb = mpfr_regular_p(b.get());
+    if (!ra || !rb) return ra ? mpfr_min_prec(a.get()) : rb ? mpfr_min_prec(b.get()) : 0;
+    const mpfr_exp_t ea = mpfr_get_exp(a.get()), eb = mpfr_get_exp(b.get());
+    const mpfr_exp_t low = std::min(ea - static_cast<mpfr_exp_t>(mpfr_min_prec(a.get())),
+                                    eb - static_cast<mpfr_exp_t>(mpfr_min_prec(b.get())));
+    return static_cast<mpfr_prec_t>(std::max(ea, eb) + 1 - low);  // (+1: the carry)
+  }
+  static mpfr_prec_t product_bits(const Mpfr& a, const Mpfr& b) {
+    return mpfr_min_prec(a.get()) + mpfr_min_prec(b.get());
+  }
+  // The precision of an op that is exact when |bits| fit, else the working precision.
+  mpfr_prec_t exact_or_working(mpfr_prec_t bits) const {
+    return bits > precision && bits <= kExactBits ? bits : precision;
   }
   // The float value of the literal (exact: precision >= 24).
   Mpfr constant(float v) {
@@ -115,12 +140,27 @@ struct MpfrOps {
   Mpfr name(const Mpfr& a, const Mpfr& b) {                                      \
     return op([&](mpfr_ptr r) { return call(r, a.get(), b.get(), MPFR_RNDN); }); \
   }
-  BRDF_MPFR_OP1(neg, mpfr_neg)
-  BRDF_MPFR_OP2(add, mpfr_add)
-  BRDF_MPFR_OP2(sub, mpfr_sub)
-  BRDF_MPFR_OP2(mul, mpfr_mul)
+  Mpfr neg(const Mpfr& a) {
+    return op_at(std::max(precision, mpfr_get_prec(a.get())),
+                 [&](mpfr_ptr r) { return mpfr_neg(r, a.get(), MPFR_RNDN); });
+  }
+  Mpfr abs(const Mpfr& a) {
+    return op_at(std::max(precision, mpfr_get_prec(a.get())),
+                 [&](mpfr_ptr r) { return mpfr_abs(r, a.get(), MPFR_RNDN); });
+  }
+  Mpfr add(const Mpfr& a, const Mpfr& b) {
+    return op_at(exact_or_working(sum_bits(a, b)),
+                 [&](mpfr_ptr r) { return mpfr_add(r, a.get(), b.get(), MPFR_RNDN); });
+  }
+  Mpfr sub(const Mpfr& a, const Mpfr& b) {
+    return op_at(exact_or_working(sum_bits(a, b)),
+                 [&](mpfr_ptr r) { return mpfr_sub(r, a.get(), b.get(), MPFR_RNDN); });
+  }
+  Mpfr mul(const Mpfr& a, const Mpfr& b) {
+    return op_at(exact_or_working(product_bits(a, b)),
+                 [&](mpfr_ptr r) { return mpfr_mul(r, a.get(), b.get(), MPFR_RNDN); });
+  }
   BRDF_MPFR_OP2(div, mpfr_div)
-  BRDF_MPFR_OP1(abs, mpfr_abs)
   BRDF_MPFR_OP1(sqrt, mpfr_sqrt)
   BRDF_MPFR_OP2(pow, mpfr_pow)
   BRDF_MPFR_OP1(exp, mpfr_exp)

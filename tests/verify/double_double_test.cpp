@@ -169,6 +169,30 @@ TEST_CASE("double_double_test: the cancellations double cannot follow") {
   CHECK(std::bit_cast<uint32_t>(f) == 0x80000000u);
 }
 
+TEST_CASE("double_double_test: a sum's radius is its own rounding error, not a share of its size") {
+  DoubleDoubleOps o;
+  // Two doubles sum exactly: 1 − 2^-193 is (1, −2^-193) with no radius, and so is a product of two doubles.
+  const DoubleDouble x = o.sub({1, 0, 0}, {0x1p-193, 0, 0});
+  CHECK(x.hi == 1.0);
+  CHECK(x.lo == -0x1p-193);
+  CHECK(x.r == 0.0);
+  const DoubleDouble p = o.mul({1 + 0x1p-52, 0, 0}, {1 + 0x1p-52, 0, 0});  // 1 + 2^-51 + 2^-104
+  CHECK(p.hi + p.lo == 1 + 0x1p-51);
+  CHECK(p.lo == 0x1p-104);
+  CHECK(p.r == 0.0);
+  // 1 + (−2^-138 + 2^-254) needs 255 bits: it rounds, by at most ulp(2^-138)/2 = 2^-191 (the plain
+  // addition −2^-138 + 2^-254 is its only inexact step), far below 2^-98.
+  const DoubleDouble y = o.add({1, 0, 0}, {-0x1p-138, 0x1p-254, 0});
+  CHECK(y.r > 0.0);
+  CHECK(y.r <= 0x1p-190);
+  // Then 1 − y keeps the 2^-138 that a radius of 2^-98 would have buried.
+  const DoubleDouble d = o.sub({1, 0, 0}, y);
+  float f;
+  REQUIRE(verify::round_double_double(d, f));
+  CHECK(f == 0x1p-138f);
+  CHECK_FALSE(o.bad);
+}
+
 TEST_CASE("double_double_test: what the tier cannot bound marks it bad") {
   auto bad = [](auto f) {
     DoubleDoubleOps o;

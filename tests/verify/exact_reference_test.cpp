@@ -97,6 +97,32 @@ TEST_CASE("exact_reference_test: cancellation that float evaluation gets wrong")
   CHECK(ref3.evaluate(0, a3).value_double[0] == -0x1p-27);
 }
 
+TEST_CASE("exact_reference_test: MPFR keeps the bits that absorption would lose") {
+  // 1 + 2^-298 − 1 is 2^-298 (x = y = 2^-149, z = 1: x·y + z − z); at 128 and 256 bits the sum rounds
+  // to 1, the result would be 0, and both of Ziv's precisions would agree on it.
+  verify::MpfrOps o;
+  o.precision = 128;
+  const verify::Mpfr tiny = o.mul(o.constant(0x1p-149f), o.constant(0x1p-149f));
+  const verify::Mpfr r = o.sub(o.add(o.constant(1.0f), tiny), o.constant(1.0f));
+  CHECK(mpfr_cmp_d(r.get(), 0x1p-298) == 0);
+  CHECK_FALSE(o.inexact);
+  // F_Fresnel at SpecularColor 0 and VoH = 2^-149: n = (1 + 0)/(1 − 0) = 1, g = sqrt(n² + VoH² − 1) =
+  // VoH, so g − VoH = 0 and the whole product is 0. (Float evaluation flushes VoH² to 0: g = 0 gives 1.)
+  const spec::Term* fresnel = nullptr;
+  for (const spec::Term* t : spec::terms_in_profile(spec::Profile::Ue4))
+    if (t->info.name == "F_Fresnel") fresnel = t;
+  REQUIRE(fresnel != nullptr);
+  spec::TracedModule tm = spec::trace_terms({fresnel});
+  verify::ExactReference ref(tm.module);
+  const std::vector<float> args{0.0f, 0.0f, 0.0f, 0x1p-149f};
+  const verify::ExactResult slow = ref.evaluate_mpfr(tm.term_functions[0], args);
+  const verify::ExactResult fast = ref.evaluate(tm.term_functions[0], args);
+  for (int c = 0; c < 3; ++c) {
+    CHECK(bits(slow.value[c]) == 0u);
+    CHECK(bits(fast.value[c]) == 0u);
+  }
+}
+
 TEST_CASE("exact_reference_test: a value next to a rounding boundary goes to MPFR") {
   // (1 + 2^-23)(1 − 2^-24)(1 + 2^-23) = 1 + 3·2^-24 − 2^-70 (expand the product): just below the midpoint
   // between 1 + 2^-23 and 1 + 2^-22, so it rounds down to 0x3f800001. The double product rounds to the
