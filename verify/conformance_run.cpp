@@ -211,8 +211,8 @@ RunResult run_conformance(const VerifyOptions& o) {
     {
       const KernelInputs device_inputs(ctx, in, n, kernels.kernel(0).chunk_elements());
       for (size_t v = 0; v < kernels.kernels.size(); ++v) {
-        if (kernels.module_of[v] != v) {  // the same program as an earlier variant: its results
-          tc.gpu.push_back(tc.gpu[kernels.module_of[v]]);
+        if (kernels.module_of[v] != v) {  // the same program as an earlier variant: its results (below)
+          tc.gpu.emplace_back();
           continue;
         }
         ComputeKernel& kernel = *kernels.kernels[v];
@@ -225,6 +225,18 @@ RunResult run_conformance(const VerifyOptions& o) {
     }
 
     double ahead = prime_next(k, false);  // the next term's kernels, if its programs are ready
+    // Variants whose results are bit for bit an earlier variant's: the same program, or another program
+    // that computed the same floats (pinned GLSL and HLSL, emitted and optimized, often do). Only the
+    // first keeps its batch; gpu_of(v) reads it.
+    const auto& variants = gpu_variants();
+    std::vector<size_t> same_as(variants.size());
+    for (size_t v = 0; v < variants.size(); ++v) {
+      same_as[v] = kernels.module_of[v] != v ? same_as[kernels.module_of[v]] : v;
+      for (size_t u = 0; u < v && same_as[v] == v; ++u)
+        if (same_as[u] == u && same_bits(tc.gpu[u], tc.gpu[v], n)) same_as[v] = u;
+      if (same_as[v] != v) tc.gpu[v] = {};
+    }
+    auto gpu_of = [&](size_t v) -> const Streams& { return tc.gpu[same_as[v]]; };
 
     t = Clock::now();
     tc.cpp = cpp->run(ck, in, n);
@@ -237,10 +249,13 @@ RunResult run_conformance(const VerifyOptions& o) {
     ahead += prime_next(k, true);
 
     t = Clock::now();
-    const auto& variants = gpu_variants();
     std::vector<uint32_t> slack;  // ULPs a variant may be from the C++ and still pass without its interval
-    for (const GpuVariant& v : variants) slack.push_back(check_for(v) == Check::Interval ? 0 : term.info.ulp_budget);
-    const std::vector<char> computed = samples_needing_intervals(tc.gpu, slack, tc.cpp, own, tc.exact, n);
+    std::vector<const Streams*> batches;
+    for (size_t v = 0; v < variants.size(); ++v) {
+      slack.push_back(check_for(variants[v]) == Check::Interval ? 0 : term.info.ulp_budget);
+      batches.push_back(&gpu_of(v));
+    }
+    const std::vector<char> computed = samples_needing_intervals(batches, slack, tc.cpp, own, tc.exact, n);
     tc.allowed = intervals_where(tm.module, tc.fn, in, computed);
     run.times.intervals += since(t);
     run.intervals_computed += static_cast<size_t>(std::count(computed.begin(), computed.end(), 1));
@@ -258,14 +273,14 @@ RunResult run_conformance(const VerifyOptions& o) {
     ScanReference own_ref = ref;  // the C++ is held to the IEEE semantics of its own operations
     own_ref.cpp = &own;
     // Every backend's batch scanned on two threads; reproducers (which run kernels) come after, in order.
-    // A variant whose results are bit for bit an earlier one's under the same check (pinned GLSL and HLSL,
-    // emitted and optimized, often are) shares that scan: the scan is a function of the results alone.
+    // A variant with an earlier one's results (same_as) under the same check shares that scan: the scan is
+    // a function of the results alone.
     std::vector<size_t> scan_of(variants.size());
     std::vector<size_t> todo;
     for (size_t v = 0; v < variants.size(); ++v) {
       scan_of[v] = v;
       for (size_t u = 0; u < v && scan_of[v] == v; ++u)
-        if (scan_of[u] == u && check_for(variants[u]) == check_for(variants[v]) && same_bits(tc.gpu[u], tc.gpu[v], n))
+        if (scan_of[u] == u && check_for(variants[u]) == check_for(variants[v]) && same_as[u] == same_as[v])
           scan_of[v] = u;
       if (scan_of[v] == v) todo.push_back(v);
     }
@@ -279,7 +294,7 @@ RunResult run_conformance(const VerifyOptions& o) {
           if (v == variants.size())
             scans[v] = scan_backend(Check::Ieee, 0, tc.cpp, own_ref, o.max_failures);
           else
-            scans[v] = scan_backend(check_for(variants[v]), term.info.ulp_budget, tc.gpu[v], ref, o.max_failures);
+            scans[v] = scan_backend(check_for(variants[v]), term.info.ulp_budget, gpu_of(v), ref, o.max_failures);
         }
       };
       std::thread helper(worker);
@@ -326,7 +341,7 @@ RunResult run_conformance(const VerifyOptions& o) {
         std::vector<float> cpp_out, exact_out;
         std::vector<FloatInterval> allowed;
         for (size_t v = 0; v < gpu_variants().size(); ++v)
-          for (int c = 0; c < width; ++c) gpu_out[0].push_back(tc.gpu[v][c][i]);
+          for (int c = 0; c < width; ++c) gpu_out[0].push_back(gpu_of(v)[c][i]);
         for (int c = 0; c < width; ++c) cpp_out.push_back(tc.cpp[c][i]), exact_out.push_back(tc.exact[c][i]);
         if (computed[i]) {
           for (int c = 0; c < width; ++c) allowed.push_back(tc.allowed[c][i]);
@@ -395,9 +410,10 @@ RunResult run_conformance(const VerifyOptions& o) {
       if (variants[v].form != Form::Shipped || variants[v].spirv != SpirvVariant::Emitted) continue;
       size_t pinned = v - 2;  // gpu_variants(): pinned/emitted, pinned/optimized, shipped/emitted, ...
       uint64_t worst = 0;
-      for (size_t i = 0; i < n; ++i)
+      const Streams &shipped = gpu_of(v), &pinned_results = gpu_of(pinned);
+      for (size_t i = 0; i < n && same_as[v] != same_as[pinned]; ++i)  // (the same results: 0)
         for (int c = 0; c < width; ++c)
-          if (defined[i]) worst = std::max(worst, ulp_distance(tc.gpu[v][c][i], tc.gpu[pinned][c][i]));
+          if (defined[i]) worst = std::max(worst, ulp_distance(shipped[c][i], pinned_results[c][i]));
       (variants[v].language == ShaderLanguage::Glsl ? tr.rewrite_glsl : tr.rewrite_hlsl) = worst;
     }
     run.times.compare += since(t);

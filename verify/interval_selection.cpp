@@ -27,7 +27,7 @@ std::vector<std::vector<FloatInterval>> intervals(const ir::Module& m, uint32_t 
   return out;
 }
 
-std::vector<char> samples_needing_intervals(const std::vector<Streams>& gpu, const std::vector<uint32_t>& slack,
+std::vector<char> samples_needing_intervals(const std::vector<const Streams*>& gpu, const std::vector<uint32_t>& slack,
                                             const Streams& cpp, const Streams& own, const Streams& exact, size_t n) {
   std::vector<char> need(n, 0);
   for (size_t i = 0; i < n; i += kIntervalStride) need[i] = 1;
@@ -35,9 +35,12 @@ std::vector<char> samples_needing_intervals(const std::vector<Streams>& gpu, con
     for (size_t i = 0; i < n; ++i) need[i] |= std::bit_cast<uint32_t>(cpp[c][i]) != std::bit_cast<uint32_t>(own[c][i]);
   // Branch-free loops over raw pointers (they vectorize): this runs for every result of every variant.
   char* out = need.data();
-  for (size_t v = 0; v < gpu.size(); ++v)
+  for (size_t v = 0; v < gpu.size(); ++v) {
+    bool seen = false;
+    for (size_t u = 0; u < v; ++u) seen = seen || (gpu[u] == gpu[v] && slack[u] == slack[v]);
+    if (seen) continue;
     for (size_t c = 0; c < cpp.size(); ++c) {
-      const float *g = gpu[v][c].data(), *y = cpp[c].data(), *e = exact[c].data();
+      const float *g = (*gpu[v])[c].data(), *y = cpp[c].data(), *e = exact[c].data();
       if (slack[v] != 0) {
         const int64_t allowed = slack[v];
         for (size_t i = 0; i < n; ++i) {
@@ -55,6 +58,7 @@ std::vector<char> samples_needing_intervals(const std::vector<Streams>& gpu, con
         }
       }
     }
+  }
   return need;
 }
 

@@ -24,8 +24,9 @@ inline constexpr size_t kIntervalStride = 64;
 // operations' IEEE value), and every kIntervalStride-th sample. Between the two passes: the interval
 // holds the C++ value (above) and the exact value (interval arithmetic encloses it at every operation,
 // and the interval's ends are floats, so they hold its rounding too), and it is every float between its
-// ends (interval_premise_test checks both for every term).
-std::vector<char> samples_needing_intervals(const std::vector<std::vector<std::vector<float>>>& gpu,
+// ends (interval_premise_test checks both for every term). A batch that appears twice with the same slack
+// (variants with the same results) is read once.
+std::vector<char> samples_needing_intervals(const std::vector<const std::vector<std::vector<float>>*>& gpu,
                                             const std::vector<uint32_t>& slack,
                                             const std::vector<std::vector<float>>& cpp,
                                             const std::vector<std::vector<float>>& own,

@@ -106,7 +106,7 @@ TEST_CASE("interval_premise_test: which samples get an interval") {
   own[0][8] = up1;     // the C++ is not its operations' IEEE value
   exact[0][9] = std::numeric_limits<float>::quiet_NaN();
   gpu[0][0][9] = up1;  // pinned, next to a NaN exact value
-  const std::vector<char> need = verify::samples_needing_intervals(gpu, {0, 2}, cpp, own, exact, n);
+  const std::vector<char> need = verify::samples_needing_intervals({&gpu[0], &gpu[1]}, {0, 2}, cpp, own, exact, n);
   std::vector<size_t> marked;
   for (size_t i = 0; i < n; ++i)
     if (need[i]) marked.push_back(i);
