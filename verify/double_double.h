@@ -94,17 +94,24 @@ struct DoubleDoubleOps {
     return finish(zh, zl, x.r + y.r + err, true);
   }
   T sub(const T& a, const T& b) { return add(a, neg(b)); }
+  // JMP's DWTimesDW1 with TwoSum for its Fast2Sum. Its error, bounded a posteriori: the dropped
+  // x.lo·y.lo, and the roundings of x.hi·y.lo, x.lo·y.hi, their sum and cl1 + that sum (each at most u of
+  // its result, plus 2^-1074 where a result is subnormal); (1, −2^-124)² is off by 2^-248, not 2^-98.
   T mul(const T& x, const T& y) {
     double ch, cl1, zh, zl;
     two_prod(x.hi, y.hi, ch, cl1);
-    const double cl3 = cl1 + (x.hi * y.lo + x.lo * y.hi);
-    fast_two_sum(ch, cl3, zh, zl);
+    const double p1 = x.hi * y.lo, p2 = x.lo * y.hi, s = p1 + p2, cl3 = cl1 + s;
+    two_sum(ch, cl3, zh, zl);
     if (zh == 0) zh = ch, zl = 0;  // a zero operand: IEEE's sign
     const double ax = std::fabs(x.hi) * (1 + 0x1p-50), ay = std::fabs(y.hi) * (1 + 0x1p-50);
-    // Two doubles: TwoProd's (ch, cl1) is their exact product (its error term is normal above kTiny).
-    const bool exact = x.lo == 0 && y.lo == 0;
+    double err = 0;
+    if (x.lo != 0 || y.lo != 0) {  // (two doubles: TwoProd's (ch, cl1) is their exact product)
+      err = std::fabs(x.lo) * std::fabs(y.lo) * (1 + 4 * kU) +
+            kU * (std::fabs(p1) + std::fabs(p2) + std::fabs(s) + std::fabs(cl3)) + 0x1p-1070;
+      err = std::max(err, kTiny * 0x1p-106);  // a radius check() accepts, and larger
+    }
     if (ch != 0 && std::fabs(ch) < kTiny) bad = true;
-    const T out = finish(zh, zl, ax * y.r + ay * x.r + x.r * y.r, exact);
+    const T out = finish(zh, zl, ax * y.r + ay * x.r + x.r * y.r + err, true);
     // An exact zero product takes its sign from both operands: unknown if either may have either sign.
     if (out.hi == 0 && out.r == 0 && !(sign_known(x) && sign_known(y))) bad = true;
     return out;

@@ -169,7 +169,7 @@ TEST_CASE("double_double_test: the cancellations double cannot follow") {
   CHECK(std::bit_cast<uint32_t>(f) == 0x80000000u);
 }
 
-TEST_CASE("double_double_test: a sum's radius is its own rounding error, not a share of its size") {
+TEST_CASE("double_double_test: a sum's or a product's radius comes from its own rounding errors, not its size") {
   DoubleDoubleOps o;
   // Two doubles sum exactly: 1 − 2^-193 is (1, −2^-193) with no radius, and so is a product of two doubles.
   const DoubleDouble x = o.sub({1, 0, 0}, {0x1p-193, 0, 0});
@@ -190,6 +190,15 @@ TEST_CASE("double_double_test: a sum's radius is its own rounding error, not a s
   float f;
   REQUIRE(verify::round_double_double(d, f));
   CHECK(f == 0x1p-138f);
+  // A product's error, bounded from its own terms: (1 − 2^-124)² = 1 − 2^-123 + 2^-248 is (1, −2^-123)
+  // off by the dropped 2^-248 and little more, and 1 − it is 2^-123 to a float.
+  const DoubleDouble q = o.mul({1, -0x1p-124, 0}, {1, -0x1p-124, 0});
+  CHECK(q.hi == 1.0);
+  CHECK(q.lo == -0x1p-123);
+  CHECK(q.r >= 0x1p-248);
+  CHECK(q.r <= 0x1p-170);
+  REQUIRE(verify::round_double_double(o.sub({1, 0, 0}, q), f));
+  CHECK(f == 0x1p-123f);
   CHECK_FALSE(o.bad);
 }
 
