@@ -72,15 +72,17 @@ double round_down_grid(double x, const Format& f) {
 // Smallest value of the format >= x (+inf above max).
 [[gnu::always_inline]] inline double round_up(double x, const Format& f) { return -round_down(-x, f); }
 
-// Pushes a double k ULPs (of double) outward; infinities stay.
+// Pushes a double k ULPs (of double) outward; infinities stay. Away from zero and infinity that is k
+// steps of its bits (the usual case, so it has no loop); else k single steps.
 inline double slop_down(double x, int k) {
+  const uint64_t b = std::bit_cast<uint64_t>(x), magnitude = b & ~(uint64_t{1} << 63);
+  constexpr uint64_t kInfBits = 0x7ff0000000000000ull;
+  if (x > 0 && magnitude < kInfBits && magnitude > static_cast<uint64_t>(k)) return std::bit_cast<double>(b - k);
+  if (x < 0 && magnitude + k < kInfBits) return std::bit_cast<double>(b + k);
   for (int i = 0; i < k && std::isfinite(x); ++i) x = next_double_down(x);
   return x;
 }
-inline double slop_up(double x, int k) {
-  for (int i = 0; i < k && std::isfinite(x); ++i) x = next_double_up(x);
-  return x;
-}
+inline double slop_up(double x, int k) { return -slop_down(-x, k); }
 
 struct Range {
   double lo, hi;
@@ -103,12 +105,12 @@ double lowest_within_ulps(double lo, double hi, double n, const Format& f) {
   if (hi > 0) {
     const double s = std::max(lo, 0.0);
     best = std::min(best, g(s));
-    const double first = s == 0 ? power_of_two(f.emin + 1) : std::ldexp(1.0, exponent_of(s) + 1);
+    const double first = s == 0 ? power_of_two(f.emin + 1) : power_of_two(exponent_of(s) + 1);
     if (first <= hi) best = std::min(best, g(first));
     if (std::isinf(hi)) {
-      if (n * std::ldexp(1.0, -f.p) >= 1) return -kInf;  // g(2^k) falls without bound
+      if (n * power_of_two(-f.p) >= 1) return -kInf;  // g(2^k) falls without bound
     } else {
-      const double last = std::ldexp(1.0, exponent_of(hi));
+      const double last = power_of_two(exponent_of(hi));
       if (last >= s) best = std::min(best, g(last));
       best = std::min(best, g(hi));
     }
@@ -216,12 +218,17 @@ FloatInterval VulkanIntervalOps::sub(const T& a, const T& b) const { return add(
 FloatInterval VulkanIntervalOps::mul(const T& a, const T& b) const {
   if (a.any || b.any) return T::anything();
   if ((contains_zero(a) && has_inf(b)) || (contains_zero(b) && has_inf(a))) return T::anything();  // 0 * inf
-  // Products of two floats are exact in double; the extremes are at the corners.
-  const double p[4] = {double(a.lo) * b.lo, double(a.lo) * b.hi, double(a.hi) * b.lo, double(a.hi) * b.hi};
+  // Products of two floats are exact in double; the extremes are at the corners (for two intervals
+  // above zero, the low and the high ends).
   const Format& f = format_of(*this);
-  return finish({static_cast<float>(round_down(*std::min_element(p, p + 4), f)),
-                 static_cast<float>(round_up(*std::max_element(p, p + 4), f))},
-                *this);
+  double lo, hi;
+  if (a.lo > 0 && b.lo > 0) {
+    lo = double(a.lo) * b.lo, hi = double(a.hi) * b.hi;
+  } else {
+    const double p[4] = {double(a.lo) * b.lo, double(a.lo) * b.hi, double(a.hi) * b.lo, double(a.hi) * b.hi};
+    lo = *std::min_element(p, p + 4), hi = *std::max_element(p, p + 4);
+  }
+  return finish({static_cast<float>(round_down(lo, f)), static_cast<float>(round_up(hi, f))}, *this);
 }
 
 FloatInterval VulkanIntervalOps::div(const T& a, const T& b) const {
@@ -284,14 +291,16 @@ FloatInterval VulkanIntervalOps::abs(const T& a) const {
 FloatInterval VulkanIntervalOps::rsqrt(const T& a) const {
   if (a.any || a.lo <= 0) return T::anything();  // inversesqrt is undefined for x <= 0
   const Format& f = format_of(*this);
-  Range exact = slop({1.0 / std::sqrt(double(a.hi)), 1.0 / std::sqrt(double(a.lo))}, 2);
+  const double at_hi = 1.0 / std::sqrt(double(a.hi)), at_lo = a.lo == a.hi ? at_hi : 1.0 / std::sqrt(double(a.lo));
+  Range exact = slop({at_hi, at_lo}, 2);
   return finish(inward(widen_ulps(exact, 2.0, f), f), *this);
 }
 
 FloatInterval VulkanIntervalOps::sqrt(const T& a) const {
   if (a.any || a.lo <= 0) return T::anything();  // NaN below 0; 1/inversesqrt(0) is undefined
   const T formula = div(constant(1.0f), rsqrt(a));
-  return inherit(formula, slop({std::sqrt(double(a.lo)), std::sqrt(double(a.hi))}, 1), *this);
+  const double at_lo = std::sqrt(double(a.lo)), at_hi = a.lo == a.hi ? at_lo : std::sqrt(double(a.hi));
+  return inherit(formula, slop({at_lo, at_hi}, 1), *this);
 }
 
 FloatInterval VulkanIntervalOps::rcp(const T& a) const { return div(constant(1.0f), a); }
@@ -302,9 +311,10 @@ FloatInterval VulkanIntervalOps::pow(const T& a, const T& b) const {
   if (formula.any) return formula;
   // y*log2(x) is bilinear in (y, log2 x) and log2 is monotone: the exact extremes are at the corners.
   double lo = kInf, hi = -kInf;
-  for (float x : {a.lo, a.hi})
-    for (float y : {b.lo, b.hi}) {
-      const double v = std::pow(double(x), double(y));
+  const int xs = a.lo == a.hi ? 1 : 2, ys = b.lo == b.hi ? 1 : 2;  // (a point end once)
+  for (int i = 0; i < xs; ++i)
+    for (int j = 0; j < ys; ++j) {
+      const double v = std::pow(double(i ? a.hi : a.lo), double(j ? b.hi : b.lo));
       if (std::isnan(v)) return T::anything();
       lo = std::min(lo, v), hi = std::max(hi, v);
     }
@@ -319,7 +329,8 @@ FloatInterval exp_like(const FloatInterval& a, const VulkanIntervalOps& o, Fn fn
   const Format& f = format_of(o);
   const double n = f.exp_base + 2.0 * std::max(std::fabs(double(a.lo)), std::fabs(double(a.hi)));
   if (!std::isfinite(n)) return FloatInterval::anything();  // an infinite operand: unbounded error
-  Range exact = slop({fn(double(a.lo)), fn(double(a.hi))}, 2);
+  const double at_lo = fn(double(a.lo)), at_hi = a.lo == a.hi ? at_lo : fn(double(a.hi));
+  Range exact = slop({at_lo, at_hi}, 2);
   return finish(inward(widen_ulps(exact, n, f), f), o);
 }
 
@@ -330,7 +341,8 @@ FloatInterval log_like(const FloatInterval& a, const VulkanIntervalOps& o, Fn fn
   const Format& f = format_of(o);
   Range acc{kInf, -kInf};
   auto piece = [&](double lo, double hi, bool inside) {
-    Range exact = slop({fn(lo), fn(hi)}, 2);
+    const double at_lo = fn(lo);
+    Range exact = slop({at_lo, lo == hi ? at_lo : fn(hi)}, 2);
     acc = hull(acc, inside ? Range{exact.lo - f.log_abs, exact.hi + f.log_abs} : widen_ulps(exact, 3.0, f));
   };
   if (a.lo < 0.5) piece(a.lo, std::min(double(a.hi), 0.5), false);
