@@ -295,9 +295,10 @@ std::vector<std::vector<float>> ComputeKernel::run(const KernelInputs& inputs) {
 
   timing_ = RunTiming{};
   timing_.device_timing = query_pool_.get() != VK_NULL_HANDLE;
-  std::vector<std::vector<float>> outputs(outputs_, std::vector<float>(n));
+  std::vector<std::vector<float>> outputs(outputs_);
   if (n == 0) return outputs;
-  wait_primed();  // before the descriptor set and the buffers it uses change
+  for (auto& stream : outputs) stream.reserve(n);  // filled chunk by chunk from the mapped buffers
+  wait_primed();                                   // before the descriptor set and the buffers it uses change
   ensure_capacity(std::min(n, chunk_elements_));
   for (size_t c = 0; c < inputs.segments_.size(); ++c) {
     const size_t offset = c * chunk_elements_, count = std::min(chunk_elements_, n - offset);
@@ -308,8 +309,10 @@ std::vector<std::vector<float>> ComputeKernel::run(const KernelInputs& inputs) {
     timing_.dispatch_ms += wall_ms;
     timing_.device_ms += device_ms;
     ++timing_.chunks;
-    for (uint32_t k = 0; k < outputs_; ++k)
-      std::memcpy(outputs[k].data() + offset, outputs_buffers_[k].mapped, count * sizeof(float));
+    for (uint32_t k = 0; k < outputs_; ++k) {
+      const float* mapped = static_cast<const float*>(outputs_buffers_[k].mapped);
+      outputs[k].insert(outputs[k].end(), mapped, mapped + count);
+    }
   }
   return outputs;
 }

@@ -150,7 +150,7 @@ CppBackend::~CppBackend() {
 std::vector<std::vector<float>> CppBackend::run(size_t k, const std::vector<std::vector<float>>& inputs, size_t n) {
   auto [ins, outs] = shapes_.at(k);
   if (inputs.size() != ins) throw std::invalid_argument("C++ backend: wrong number of input streams");
-  std::vector<std::vector<float>> out(outs, std::vector<float>(n));
+  std::vector<std::vector<float>> out(outs);  // filled from the shared memory below, in one pass
   if (n == 0) return out;
   if (shm_ < 0) {  // shared with the driver: inherited (no close-on-exec)
     shm_ = memfd_create("brdfgen-cpp", 0);
@@ -183,7 +183,7 @@ std::vector<std::vector<float>> CppBackend::run(size_t k, const std::vector<std:
     driver_.reset();
     throw CppBackendError(fmt::format("C++ backend driver failed with status {}", status));
   }
-  for (size_t c = 0; c < outs; ++c) std::memcpy(out[c].data(), base + (ins + c) * n, n * sizeof(float));
+  for (size_t c = 0; c < outs; ++c) out[c].assign(base + (ins + c) * n, base + (ins + c + 1) * n);
   return out;
 }
 
