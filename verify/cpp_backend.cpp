@@ -63,7 +63,7 @@ std::string driver_source(const ir::Module& m, const std::vector<uint32_t>& fns)
        "  void* map = MAP_FAILED;\n  size_t mapped = 0, count = 0, bytes = 0;\n  unsigned fn = 0;\n"
        "  while (std::scanf(\"%u %zu %zu\", &fn, &count, &bytes) == 3) {\n"
        "    if (bytes != mapped) {\n      if (map != MAP_FAILED) munmap(map, mapped);\n"
-       "      map = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);\n"
+       "      map = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_POPULATE, fd, 0);\n"
        "      if (map == MAP_FAILED) return 3;\n      mapped = bytes;\n    }\n"
        "    size_t ins = 0;\n    switch (fn) {\n";
   for (size_t k = 0; k < fns.size(); ++k) {
@@ -157,14 +157,20 @@ std::vector<std::vector<float>> CppBackend::run(size_t k, const std::vector<std:
     if (shm_ < 0) throw CppBackendError("C++ backend: cannot create shared memory");
   }
   const size_t bytes = (ins + outs) * n * sizeof(float);
-  if (bytes > capacity_) {  // grows by half at least, so a run re-maps a few times only
-    const size_t page = 4096, want = std::max(bytes, capacity_ + capacity_ / 2);
+  if (bytes > capacity_) {
+    // Room for the widest function at this n and a sixteenth more (the terms' extreme sets differ in
+    // size), so that a run maps once: every new mapping faults each of its pages in again, at about
+    // 10 us a page on a VM. MAP_POPULATE faults them in at once, for about half of that.
+    size_t widest = 0;
+    for (auto [i, o] : shapes_) widest = std::max<size_t>(widest, i + o);
+    const size_t page = 4096,
+                 want = std::max({bytes, capacity_ + capacity_ / 2, widest * (n + n / 16) * sizeof(float)});
     const size_t capacity = (want + page - 1) / page * page;
     if (map_) munmap(map_, capacity_);
     map_ = nullptr;
     if (ftruncate(shm_, static_cast<off_t>(capacity)) != 0)
       throw CppBackendError("C++ backend: cannot grow shared memory");
-    void* m = mmap(nullptr, capacity, PROT_READ | PROT_WRITE, MAP_SHARED, shm_, 0);
+    void* m = mmap(nullptr, capacity, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_POPULATE, shm_, 0);
     if (m == MAP_FAILED) throw CppBackendError("C++ backend: cannot map shared memory");
     map_ = m, capacity_ = capacity;
   }
