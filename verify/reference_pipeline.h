@@ -64,8 +64,10 @@ class ReferencePipeline {
  private:
   static constexpr size_t kChunk = 4096;
   // Terms prepared beyond the one the caller works on: cheap terms finish fast, so one is too few to keep
-  // the background thread busy; each costs its inputs and exact values (about 45 MB at 2^20 samples).
-  static constexpr size_t kAhead = 3;
+  // the background thread busy; each costs its inputs and exact values (about 45 MB at 2^20 samples), and
+  // memory first touched costs a page fault of about 10 us a page on a VM. Three alternating pairs of full
+  // runs, 3 -> 2: wall 17.09/16.91/17.41 -> 16.68/16.73/15.78 s, peak RSS 680-807 -> 632-644 MiB.
+  static constexpr size_t kAhead = 2;
   struct Slot {
     InputSet inputs;
     Values values;
