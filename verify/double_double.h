@@ -5,10 +5,12 @@
 //
 // A value is (hi, lo, r): the exact value lies in [hi + lo − r, hi + lo + r], with |lo| <= ulp(hi)/2.
 // + − × ÷ and sqrt use the double-double algorithms of Joldes, Muller and Popescu (2017), whose relative
-// errors are below 32 u² (u = 2^-53); each adds kRelative·|result| = 2^-98·|result| (eight times that and
-// more) to the radius propagated as in the midpoint-radius tier. exp, log and pow are only as accurate as
-// double (glibc within 1 ulp; 2 ulps allowed), which is enough once their arguments are exact: log of
-// (hi, lo) is log(hi) + log1p(lo/hi), so log(1 − 2^-110) is not 0. Whatever this tier cannot bound (NaN,
+// errors are below 32 u² (u = 2^-53). ÷ and sqrt add kRelative·|result| = 2^-98·|result| (eight times that
+// and more) to the radius propagated as in the midpoint-radius tier; + and × add a bound of their own
+// rounding errors instead (TwoSum's exact errors; the dropped lo·lo and u of each rounded intermediate),
+// which is far smaller where the lo parts are (1 − 2^-193 is exact, 1 + (−2^-138 + 2^-254) off by 2^-191). exp, log and
+// pow are only as accurate as double (glibc within 1 ulp; 2 ulps allowed), which is enough once their arguments are
+// exact: log of (hi, lo) is log(hi) + log1p(lo/hi), so log(1 − 2^-110) is not 0. Whatever this tier cannot bound (NaN,
 // inf, magnitudes outside [2^-800, 2^900], a divisor or root that may be 0, an undecided comparison, a
 // negative base) sets |bad| and goes on to MPFR. Exact zeros keep the IEEE sign of the operation.
 #pragma once
