@@ -417,6 +417,14 @@ RunResult run_conformance(const VerifyOptions& o) {
       (variants[v].language == ShaderLanguage::Glsl ? tr.rewrite_glsl : tr.rewrite_hlsl) = worst;
     }
     run.times.compare += since(t);
+    // Destroying the kernels waits for the queue (ComputeKernel's destructor), so for whatever is left of
+    // the next term's primed compiles: first-dispatch time, which would otherwise show only as "rest".
+    t = Clock::now();
+    kernels.kernels.clear();
+    const double next_compile = since(t);
+    run.times.first_dispatch += next_compile;
+    ahead += next_compile;         // not this term's time,
+    next.seconds += next_compile;  // but the next one's setup
     run.pass = run.pass && tr.pass;
     tr.seconds = since(t_term) - ahead;
     tr.setup_seconds = setup;

@@ -78,7 +78,8 @@ struct TermResult {
 // and only where they can matter (RunResult::intervals_computed). The driver compiles a pipeline at its first
 // dispatch (lavapipe: LLVM): each kernel's one-element first dispatch is submitted a term ahead, as soon as that
 // term's programs are ready, and not waited for (ComputeKernel::prime), so the driver's thread compiles it while
-// this term's C++, intervals and comparisons run; |first_dispatch| is only the wait for what was left of it.
+// this term's C++, intervals and comparisons run; |first_dispatch| is only the wait for what was left of it (at
+// the next term's first dispatch, and when this term's kernels are destroyed, which waits for the queue).
 struct RunTimes {
   double inputs = 0, compile = 0, first_dispatch = 0, dispatch = 0, cpp = 0, reference = 0, intervals = 0, compare = 0,
          total = 0;
