@@ -275,23 +275,24 @@ double ComputeKernel::wait_primed() {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::vector<std::vector<float>> ComputeKernel::run(const std::vector<std::vector<float>>& inputs, size_t n) {
-  if (inputs.size() != inputs_)
-    throw std::invalid_argument(fmt::format("kernel takes {} input streams, got {}", inputs_, inputs.size()));
+void ComputeKernel::check_shape(size_t streams, size_t n) const {
+  if (streams != inputs_)
+    throw std::invalid_argument(fmt::format("kernel takes {} input streams, got {}", inputs_, streams));
   if (n > std::numeric_limits<uint32_t>::max())
     throw std::invalid_argument(fmt::format("n = {} exceeds the 32-bit element index of the kernel interface", n));
+}
+
+std::vector<std::vector<float>> ComputeKernel::run(const std::vector<std::vector<float>>& inputs, size_t n) {
+  check_shape(inputs.size(), n);  // before anything is uploaded
   return run(KernelInputs(context_, inputs, n, chunk_elements_));
 }
 
 std::vector<std::vector<float>> ComputeKernel::run(const KernelInputs& inputs) {
-  if (inputs.streams() != inputs_)
-    throw std::invalid_argument(fmt::format("kernel takes {} input streams, got {}", inputs_, inputs.streams()));
+  check_shape(inputs.streams(), inputs.size());
   if (inputs.chunk_elements() != chunk_elements_)
     throw std::invalid_argument(fmt::format("kernel inputs in chunks of {} elements, the kernel's are {}",
                                             inputs.chunk_elements(), chunk_elements_));
   const size_t n = inputs.size();
-  if (n > std::numeric_limits<uint32_t>::max())
-    throw std::invalid_argument(fmt::format("n = {} exceeds the 32-bit element index of the kernel interface", n));
 
   timing_ = RunTiming{};
   timing_.device_timing = query_pool_.get() != VK_NULL_HANDLE;

@@ -135,6 +135,8 @@ class ComputeKernel {
                                         std::span<const uint32_t> candidates = {});
 
  private:
+  // Throws std::invalid_argument unless |streams| is the input count and n fits the 32-bit index.
+  void check_shape(size_t streams, size_t n) const;
   void ensure_capacity(size_t elements);
   void bind_inputs(const std::vector<HostBuffer>& segment);
   void submit(uint32_t count, uint32_t offset);
