@@ -190,6 +190,11 @@ void ComputeKernel::ensure_capacity(size_t elements) {
   capacity_ = elements;
 }
 
+void ComputeKernel::release_outputs() {
+  outputs_buffers_.clear();  // (the descriptor set is rewritten by ensure_capacity before its next use)
+  capacity_ = 0;
+}
+
 void ComputeKernel::bind_inputs(const std::vector<HostBuffer>& segment) {
   std::vector<VkDescriptorBufferInfo> infos(inputs_);
   std::vector<VkWriteDescriptorSet> writes(inputs_);
@@ -315,6 +320,10 @@ std::vector<std::vector<float>> ComputeKernel::run(const KernelInputs& inputs) {
       outputs[k].insert(outputs[k].end(), mapped, mapped + count);
     }
   }
+  // The output buffers of a large run go back to the allocator now, not when the kernel is destroyed:
+  // the next kernel's run takes the same pages, already faulted in (a page fault is dear on a VM). A
+  // small run (a prime, a reproducer) keeps them.
+  if (capacity_ > kKeptOutputElements) release_outputs();
   return outputs;
 }
 

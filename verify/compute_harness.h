@@ -104,8 +104,9 @@ class ComputeKernel {
 
   // Evaluates n elements; inputs.size() must equal the input count and each stream hold >= n floats.
   // Returns `outputs` streams of n floats. Splits into chunks of chunk_elements(); the output buffers
-  // are allocated for min(n, chunk_elements()) elements and reused by later chunks and runs. The inputs
-  // are copied in for this run alone (KernelInputs).
+  // are allocated for min(n, chunk_elements()) elements and reused by later chunks, and by later runs
+  // when they hold at most 4096 elements (larger ones are freed at the end of the run). The inputs are
+  // copied in for this run alone (KernelInputs).
   // Throws std::invalid_argument on mismatched inputs or n >= 2^32, VulkanError on device failure.
   std::vector<std::vector<float>> run(const std::vector<std::vector<float>>& inputs, size_t n);
   // The same over inputs already in device memory; they must have this kernel's input count and chunks.
@@ -123,6 +124,8 @@ class ComputeKernel {
   // maxComputeWorkGroupCount[0] * workgroup size).
   size_t chunk_elements() const { return chunk_elements_; }
   uint32_t workgroup_size() const { return options_.workgroup_size; }
+  // Elements the output buffers hold now (0: none allocated; see run()).
+  size_t output_capacity() const { return capacity_; }
 
   // Builds the kernel with each candidate workgroup size (empty: {32, 64, 128, 256}) that the device
   // allows (maxComputeWorkGroupSize[0], maxComputeWorkGroupInvocations), runs it once on n
@@ -138,6 +141,8 @@ class ComputeKernel {
   // Throws std::invalid_argument unless |streams| is the input count and n fits the 32-bit index.
   void check_shape(size_t streams, size_t n) const;
   void ensure_capacity(size_t elements);
+  void release_outputs();
+  static constexpr size_t kKeptOutputElements = 4096;  // run() releases larger output buffers after use
   void bind_inputs(const std::vector<HostBuffer>& segment);
   void submit(uint32_t count, uint32_t offset);
   double submit_and_wait(uint32_t count, uint32_t offset, double* device_ms);

@@ -208,10 +208,18 @@ RunResult run_conformance(const VerifyOptions& o) {
     // dispatch. Waiting for it here is the first-dispatch time, apart from the steady-state dispatches.
     // The inputs go to device memory once, for every kernel (all have the run's workgroup size, so the
     // same chunks).
+    // Variants whose results are bit for bit an earlier variant's: the same program, or another program
+    // that computed the same floats (pinned GLSL and HLSL, emitted and optimized, often do). Only the
+    // first keeps its batch (a later one's is dropped as soon as it is compared, so its memory serves the
+    // next); gpu_of(v) reads it.
+    const auto& variants = gpu_variants();
+    std::vector<size_t> same_as(variants.size());
+    tc.gpu.reserve(variants.size());
     {
       const KernelInputs device_inputs(ctx, in, n, kernels.kernel(0).chunk_elements());
       for (size_t v = 0; v < kernels.kernels.size(); ++v) {
-        if (kernels.module_of[v] != v) {  // the same program as an earlier variant: its results (below)
+        if (kernels.module_of[v] != v) {  // the same program as an earlier variant: its results
+          same_as[v] = same_as[kernels.module_of[v]];
           tc.gpu.emplace_back();
           continue;
         }
@@ -221,22 +229,15 @@ RunResult run_conformance(const VerifyOptions& o) {
         setup += waited;
         tc.gpu.push_back(kernel.run(device_inputs));
         run.times.dispatch += kernel.last_timing().dispatch_ms / 1000;
+        same_as[v] = v;
+        for (size_t u = 0; u < v && same_as[v] == v; ++u)
+          if (same_as[u] == u && same_bits(tc.gpu[u], tc.gpu[v], n)) same_as[v] = u;
+        if (same_as[v] != v) tc.gpu[v] = {};
       }
     }
+    auto gpu_of = [&](size_t v) -> const Streams& { return tc.gpu[same_as[v]]; };
 
     double ahead = prime_next(k, false);  // the next term's kernels, if its programs are ready
-    // Variants whose results are bit for bit an earlier variant's: the same program, or another program
-    // that computed the same floats (pinned GLSL and HLSL, emitted and optimized, often do). Only the
-    // first keeps its batch; gpu_of(v) reads it.
-    const auto& variants = gpu_variants();
-    std::vector<size_t> same_as(variants.size());
-    for (size_t v = 0; v < variants.size(); ++v) {
-      same_as[v] = kernels.module_of[v] != v ? same_as[kernels.module_of[v]] : v;
-      for (size_t u = 0; u < v && same_as[v] == v; ++u)
-        if (same_as[u] == u && same_bits(tc.gpu[u], tc.gpu[v], n)) same_as[v] = u;
-      if (same_as[v] != v) tc.gpu[v] = {};
-    }
-    auto gpu_of = [&](size_t v) -> const Streams& { return tc.gpu[same_as[v]]; };
 
     t = Clock::now();
     tc.cpp = cpp->run(ck, in, n);

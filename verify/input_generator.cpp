@@ -384,7 +384,8 @@ InputSet generate_inputs(const spec::TermInfo& term, const InputOptions& options
   const std::vector<std::vector<float>> extremes = extreme_rows(term, offset, options);
   set.random_count = options.random;
   set.n = options.random + extremes.size();
-  set.streams.assign(width, std::vector<float>(set.n));
+  set.streams.resize(width);
+  for (std::vector<float>& stream : set.streams) stream.resize(set.n);  // (not copies of one zeroed stream)
   set.kinds.assign(set.n, SampleKind::Extreme);
 
   const bool geometric = std::any_of(term.params.begin(), term.params.end(), is_geometric);

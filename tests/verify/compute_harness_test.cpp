@@ -246,6 +246,23 @@ TEST_CASE("verify: a primed kernel compiles without the caller waiting and then 
   check_no_validation_messages();
 }
 
+TEST_CASE("verify: a large run frees its output buffers, a small one keeps them, and either runs again") {
+  context().clear_validation_messages();
+  const auto spirv = compile_to_spirv(kExampleGlslKernel, ShaderLanguage::Glsl, "multiply_add");
+  ComputeKernel kernel(context(), spirv, 2, 1);
+  const size_t large = 100000, small = 4096;
+  const std::vector<std::vector<float>> in = {random_floats(large, 9), random_floats(large, 10)};
+  const std::vector<std::vector<float>> few = {random_floats(small, 11), random_floats(small, 12)};
+  CHECK(bit_mismatches(kernel.run(in, large)[0], in[0], in[1]) == 0);
+  CHECK(kernel.output_capacity() == 0);  // back to the allocator for the next kernel
+  CHECK(bit_mismatches(kernel.run(few, small)[0], few[0], few[1]) == 0);
+  CHECK(kernel.output_capacity() == small);  // kept: a reproducer runs the kernel again and again
+  CHECK(bit_mismatches(kernel.run(in, large)[0], in[0], in[1]) == 0);
+  kernel.prime();
+  CHECK(bit_mismatches(kernel.run(few, small)[0], few[0], few[1]) == 0);
+  check_no_validation_messages();
+}
+
 TEST_CASE("verify: the chunk size respects the device limits") {
   const auto spirv = compile_to_spirv(kExampleGlslKernel, ShaderLanguage::Glsl, "multiply_add");
   ComputeKernel kernel(context(), spirv, 2, 1, KernelOptions{256, 0});
