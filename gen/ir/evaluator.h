@@ -31,25 +31,59 @@ class Evaluator {
 
   explicit Evaluator(const Module& m, Ops ops = {}) : module_(m), ops_(ops), plans_(m.size()) {}
 
-  // Evaluates function |fn| of the module on |args| (one Value per parameter).
+  // Evaluates function |fn| of the module on |args| (one Value per parameter). Components past the
+  // result's width are left default.
   V run(uint32_t fn, std::span<const V> args) {
     const Function& f = module_.at(fn);
     internal_check(args.size() == f.params.size()) << f.name << ": wrong argument count";
-    const std::vector<NodeId>& order = plan(fn);
-    // One scratch buffer per call depth, reused across runs (helpers call recursively).
-    if (scratch_.size() <= depth_) scratch_.emplace_back();
-    std::vector<V>& vals = scratch_[depth_];
-    if (vals.size() < f.graph.size()) vals.resize(f.graph.size());
-    ++depth_;
-    for (NodeId id : order) eval_node(f.graph, f.graph.node(id), vals, args, vals[id]);
-    --depth_;
-    return scratch_[depth_][f.result];
+    std::array<const V*, kMaxArgs> refs{};
+    std::vector<const V*> many;  // (a term may take more parameters than a call node can pass)
+    const V* const* arg_refs = refs.data();
+    if (args.size() > refs.size()) {
+      for (const V& a : args) many.push_back(&a);
+      arg_refs = many.data();
+    } else {
+      for (size_t k = 0; k < args.size(); ++k) refs[k] = &args[k];
+    }
+    V out;
+    run_into(fn, arg_refs, out);
+    return out;
   }
 
   Ops& ops() { return ops_; }
   const Module& module() const { return module_; }
 
  private:
+  // The body of run(): |args| points at one Value per parameter, and the result goes into |out|. Values
+  // over many lanes (gen/ir/lanes.h) are large, so nothing is copied that need not be: a parameter or
+  // an operand is read where it lies (through |at|, one pointer per node), and a call passes pointers.
+  void run_into(uint32_t fn, const V* const* args, V& out) {
+    const Function& f = module_.at(fn);
+    const std::vector<NodeId>& order = plan(fn);
+    // One scratch buffer per call depth, reused across runs (helpers call recursively).
+    if (scratch_.size() <= depth_) scratch_.emplace_back(), at_.emplace_back();
+    std::vector<V>& vals = scratch_[depth_];
+    std::vector<const V*>& at = at_[depth_];
+    if (vals.size() < f.graph.size()) vals.resize(f.graph.size()), at.resize(f.graph.size());
+    ++depth_;
+    for (NodeId id : order) {
+      const Node& n = f.graph.node(id);
+      if (n.op == Op::Param) {
+        at[id] = args[n.aux];
+      } else {
+        eval_node(f.graph, n, at, vals[id]);
+        at[id] = &vals[id];
+      }
+    }
+    --depth_;
+    const V& result = *at[f.result];
+    if (f.result_type.is_float()) {
+      for (int i = 0; i < std::min<int>(f.result_type.width, 4); ++i) out.c[i] = result.c[i];
+    } else {
+      out.b = result.b;
+    }
+  }
+
   // The nodes reachable from the result, in topological (creation) order.
   const std::vector<NodeId>& plan(uint32_t fn) {
     std::vector<NodeId>& p = plans_[fn];
@@ -67,9 +101,10 @@ class Evaluator {
 
   // Writes node |n|'s value into |r| (its slot in |vals|, distinct from every operand's): in place, since a
   // value over many lanes (gen/ir/lanes.h) is large to copy. Components past the node's width are stale.
-  void eval_node(const Graph& g, const Node& n, const std::vector<V>& vals, std::span<const V> args, V& r) {
+  // (Param nodes are not evaluated: run_into points at the argument.)
+  void eval_node(const Graph& g, const Node& n, const std::vector<const V*>& at, V& r) {
     const int w = std::min<int>(n.type.width, 4);  // (the bound tells GCC's -Wstringop-overflow too)
-    auto arg = [&](int k) -> const V& { return vals[n.args[k]]; };
+    auto arg = [&](int k) -> const V& { return *at[n.args[k]]; };
     // Component i of operand k, broadcasting a scalar operand.
     auto comp = [&](int k, int i) -> const T& {
       const Node& a = g.node(n.args[k]);
@@ -86,7 +121,7 @@ class Evaluator {
     };
     Ops& o = ops_;
     switch (n.op) {
-      case Op::Param: r = args[n.aux]; return;
+      case Op::Param: internal_check(false) << "a parameter is not evaluated"; return;
       case Op::Const:
         if (n.type.is_float())
           r.c[0] = o.constant(n.value);
@@ -142,10 +177,11 @@ class Evaluator {
         for (int i = 0; i < w; ++i) r.c[i] = arg(i).c[0];
         return;
       case Op::Call: {
-        std::array<V, kMaxArgs> call_args;
-        const int nargs = std::min<int>(n.nargs, kMaxArgs);
-        for (int k = 0; k < nargs; ++k) call_args[k] = arg(k);
-        r = run(n.aux, std::span<const V>(call_args.data(), static_cast<size_t>(nargs)));
+        internal_check(n.nargs == static_cast<int>(module_.at(n.aux).params.size()))
+            << module_.at(n.aux).name << ": wrong argument count";
+        std::array<const V*, kMaxArgs> call_args{};
+        for (int k = 0; k < std::min<int>(n.nargs, kMaxArgs); ++k) call_args[k] = &arg(k);
+        run_into(n.aux, call_args.data(), r);
         return;
       }
     }
@@ -172,7 +208,8 @@ class Evaluator {
   const Module& module_;
   Ops ops_;
   std::vector<std::vector<NodeId>> plans_;
-  std::deque<std::vector<V>> scratch_;  // deque: references stay valid as calls nest deeper
+  std::deque<std::vector<V>> scratch_;    // deque: references stay valid as calls nest deeper
+  std::deque<std::vector<const V*>> at_;  // per depth: where each node's value lies
   size_t depth_ = 0;
 };
 
