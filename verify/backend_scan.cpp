@@ -60,70 +60,91 @@ void derive_bounds(const std::vector<std::vector<FloatInterval>>& allowed, const
 }
 
 namespace {
-// The pass of scan_backend for one check (a template parameter: the switch leaves the loop).
+// The checks of scan_backend for one check (a template parameter: the switch leaves the loop), over the
+// samples with an interval (the others pass: backend_scan.h).
 template <Check kCheck>
-ScanResult scan_with(uint32_t budget, const std::vector<std::vector<float>>& got, const ScanReference& ref,
-                     size_t max_failures) {
-  ScanResult r;
-  UlpStats to_cpp, to_exact;
+void checks_with(uint32_t budget, const std::vector<std::vector<float>>& got, const ScanReference& ref,
+                 size_t max_failures, ScanResult& r) {
   const size_t width = got.size();
-  // Raw pointers per component, read once: the loop below runs for every result of every backend.
-  std::array<const float*, 4> g{}, cpp{}, exact{};
+  // Raw pointers per component, read once: the loops below run for every result of every backend.
+  std::array<const float*, 4> g{}, cpp{};
   std::array<const FloatInterval*, 4> allowed{};
   std::array<const uint64_t*, 4> bound{};
   for (size_t c = 0; c < width; ++c) {
-    g[c] = got[c].data(), cpp[c] = (*ref.cpp)[c].data(), exact[c] = (*ref.exact)[c].data();
+    g[c] = got[c].data(), cpp[c] = (*ref.cpp)[c].data();
     allowed[c] = (*ref.allowed)[c].data(), bound[c] = (*ref.bound)[c].data();
   }
   const char* defined_of = ref.defined->data();
   const char* computed_of = ref.computed ? ref.computed->data() : nullptr;
-  uint64_t worst = 0, bound_ulp = 0, beyond = 0, defined_count = 0;
-  size_t worst_index = SIZE_MAX;
+  uint64_t bound_ulp = 0, beyond = 0;
   for (size_t i = 0; i < ref.n; ++i) {
+    if (computed_of && !computed_of[i]) continue;
     bool fails = false;
     const bool defined = defined_of[i] != 0;
-    const bool computed = !computed_of || computed_of[i];
-    defined_count += defined;
     for (size_t c = 0; c < width; ++c) {
       const float x = g[c][i], y = cpp[c][i];
-      if (computed) {  // (without an interval the bound is 0 and every check passes: see backend_scan.h)
-        const uint64_t b = bound[c][i];
-        fails = fails || component_fails(kCheck, budget, x, y, allowed[c][i], b);
-        if (defined) {
-          bound_ulp = std::max(bound_ulp, b);
-          const uint64_t d = ulp_distance(x, y);
-          if (kCheck == Check::Budget && d > b) beyond = std::max(beyond, d - b);
-        }
+      const uint64_t b = bound[c][i];
+      fails = fails || component_fails(kCheck, budget, x, y, allowed[c][i], b);
+      if (defined) {
+        bound_ulp = std::max(bound_ulp, b);
+        const uint64_t d = ulp_distance(x, y);
+        if (kCheck == Check::Budget && d > b) beyond = std::max(beyond, d - b);
       }
-      if (!defined) continue;
-      const uint64_t d_cpp = ulp_distance(x, y), d_exact = ulp_distance(x, exact[c][i]);
-      to_cpp.add(d_cpp);
-      to_exact.add(d_exact);
-      if (d_exact > worst || worst_index == SIZE_MAX) worst = d_exact, worst_index = i;
     }
     if (fails) {
       ++r.failures;
       if (r.failing.size() < max_failures) r.failing.push_back(i);
     }
   }
-  r.defined = defined_count;
-  r.worst_to_exact = worst, r.worst_index = worst_index;
   r.bound_ulp = bound_ulp, r.beyond_bound = beyond;
-  r.to_cpp = to_cpp.summary();
-  r.to_exact = to_exact.summary();
-  return r;
 }
 }  // namespace
 
-ScanResult scan_backend(Check check, uint32_t budget, const std::vector<std::vector<float>>& got,
-                        const ScanReference& ref, size_t max_failures) {
+void scan_checks(Check check, uint32_t budget, const std::vector<std::vector<float>>& got, const ScanReference& ref,
+                 size_t max_failures, ScanResult& r) {
   if (got.size() > 4) throw std::invalid_argument("scan_backend: more than 4 result components");
+  r.failures = 0, r.failing.clear();
   switch (check) {
-    case Check::Interval: return scan_with<Check::Interval>(budget, got, ref, max_failures);
-    case Check::Budget: return scan_with<Check::Budget>(budget, got, ref, max_failures);
-    case Check::Ieee: return scan_with<Check::Ieee>(budget, got, ref, max_failures);
+    case Check::Interval: return checks_with<Check::Interval>(budget, got, ref, max_failures, r);
+    case Check::Budget: return checks_with<Check::Budget>(budget, got, ref, max_failures, r);
+    case Check::Ieee: return checks_with<Check::Ieee>(budget, got, ref, max_failures, r);
   }
   throw std::invalid_argument("scan_backend: unknown check");
+}
+
+void scan_statistics(const std::vector<std::vector<float>>& got, const ScanReference& ref, ScanResult& r) {
+  if (got.size() > 4) throw std::invalid_argument("scan_backend: more than 4 result components");
+  UlpStats to_cpp, to_exact;
+  const size_t width = got.size();
+  std::array<const float*, 4> g{}, cpp{}, exact{};
+  for (size_t c = 0; c < width; ++c)
+    g[c] = got[c].data(), cpp[c] = (*ref.cpp)[c].data(), exact[c] = (*ref.exact)[c].data();
+  const char* defined_of = ref.defined->data();
+  uint64_t worst = 0, defined_count = 0;
+  size_t worst_index = SIZE_MAX;
+  for (size_t i = 0; i < ref.n; ++i) {
+    if (!defined_of[i]) continue;
+    ++defined_count;
+    for (size_t c = 0; c < width; ++c) {
+      const float x = g[c][i];
+      const uint64_t d_cpp = ulp_distance(x, cpp[c][i]), d_exact = ulp_distance(x, exact[c][i]);
+      to_cpp.add(d_cpp);
+      to_exact.add(d_exact);
+      if (d_exact > worst || worst_index == SIZE_MAX) worst = d_exact, worst_index = i;
+    }
+  }
+  r.defined = defined_count;
+  r.worst_to_exact = worst, r.worst_index = worst_index;
+  r.to_cpp = to_cpp.summary();
+  r.to_exact = to_exact.summary();
+}
+
+ScanResult scan_backend(Check check, uint32_t budget, const std::vector<std::vector<float>>& got,
+                        const ScanReference& ref, size_t max_failures) {
+  ScanResult r;
+  scan_checks(check, budget, got, ref, max_failures, r);
+  scan_statistics(got, ref, r);
+  return r;
 }
 
 }  // namespace brdf::verify

@@ -63,4 +63,12 @@ void derive_bounds(const std::vector<std::vector<FloatInterval>>& allowed, const
 ScanResult scan_backend(Check check, uint32_t budget, const std::vector<std::vector<float>>& got,
                         const ScanReference& ref, size_t max_failures);
 
+// The two halves of scan_backend, for a batch that is judged under more than one check or whose
+// statistics are known otherwise (a batch equal to the C++ bit for bit has the C++'s distances to the
+// exact value and none to the C++). scan_checks sets failures, failing, bound_ulp and beyond_bound;
+// scan_statistics sets defined, to_cpp, to_exact, worst_to_exact and worst_index.
+void scan_checks(Check check, uint32_t budget, const std::vector<std::vector<float>>& got, const ScanReference& ref,
+                 size_t max_failures, ScanResult& r);
+void scan_statistics(const std::vector<std::vector<float>>& got, const ScanReference& ref, ScanResult& r);
+
 }  // namespace brdf::verify

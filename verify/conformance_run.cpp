@@ -274,8 +274,10 @@ RunResult run_conformance(const VerifyOptions& o) {
     ScanReference own_ref = ref;  // the C++ is held to the IEEE semantics of its own operations
     own_ref.cpp = &own;
     // Every backend's batch scanned on two threads; reproducers (which run kernels) come after, in order.
-    // A variant with an earlier one's results (same_as) under the same check shares that scan: the scan is
-    // a function of the results alone.
+    // The checks of a variant with an earlier one's results (same_as) under the same check are that
+    // variant's (scan_of): they are a function of the results alone. The statistics are one pass per
+    // distinct batch whatever its checks, and none for a batch equal to the C++ bit for bit: its
+    // distances to the exact value are the C++'s, and to the C++ all 0.
     std::vector<size_t> scan_of(variants.size());
     std::vector<size_t> todo;
     for (size_t v = 0; v < variants.size(); ++v) {
@@ -285,25 +287,44 @@ RunResult run_conformance(const VerifyOptions& o) {
           scan_of[v] = u;
       if (scan_of[v] == v) todo.push_back(v);
     }
-    todo.push_back(variants.size());  // the C++
-    std::vector<ScanResult> scans(variants.size() + 1);
+    std::vector<char> like_cpp(variants.size(), 0);  // per distinct batch
+    const size_t cpp_scan = variants.size();
+    struct Job {
+      size_t v;
+      bool statistics;  // else the checks
+    };
+    std::vector<Job> jobs{{cpp_scan, true}};  // the C++: both
+    for (size_t v = 0; v < variants.size(); ++v)
+      if (same_as[v] == v && !(like_cpp[v] = same_bits(tc.gpu[v], tc.cpp, n))) jobs.push_back({v, true});
+    for (size_t v : todo) jobs.push_back({v, false});
+    std::vector<ScanResult> scans(variants.size() + 1), statistics(variants.size());
     {
       std::atomic<size_t> next{0};
       auto worker = [&] {
-        for (size_t j; (j = next++) < todo.size();) {
-          const size_t v = todo[j];
-          if (v == variants.size())
+        for (size_t j; (j = next++) < jobs.size();) {
+          const auto [v, stats] = jobs[j];
+          if (v == cpp_scan)
             scans[v] = scan_backend(Check::Ieee, 0, tc.cpp, own_ref, o.max_failures);
+          else if (stats)
+            scan_statistics(gpu_of(v), ref, statistics[v]);
           else
-            scans[v] = scan_backend(check_for(variants[v]), term.info.ulp_budget, gpu_of(v), ref, o.max_failures);
+            scan_checks(check_for(variants[v]), term.info.ulp_budget, gpu_of(v), ref, o.max_failures, scans[v]);
         }
       };
       std::thread helper(worker);
       worker();
       helper.join();
     }
-    for (size_t v = 0; v < variants.size(); ++v)
+    for (size_t v = 0; v < variants.size(); ++v) {
       if (scan_of[v] != v) scans[v] = scans[scan_of[v]];
+      ScanResult& r = scans[v];
+      const ScanResult& from = like_cpp[same_as[v]] ? scans[cpp_scan] : statistics[same_as[v]];
+      r.defined = from.defined;
+      r.to_exact = from.to_exact;
+      r.worst_to_exact = from.worst_to_exact, r.worst_index = from.worst_index;
+      r.to_cpp = from.to_cpp;
+      if (like_cpp[same_as[v]]) r.to_cpp = UlpSummary{.count = from.to_exact.count};  // every distance 0
+    }
     auto judge = [&](BackendResult& b, const ScanResult& scan, const BatchPredicate* shrink_pred) {
       b.samples = n;
       b.defined = scan.defined;

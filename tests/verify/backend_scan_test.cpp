@@ -69,3 +69,28 @@ TEST_CASE("backend_scan_test: the ieee check fails every result that is not bit 
   CHECK_FALSE(sample_fails(Check::Interval, 0, std::vector<float>{-0.0f}, std::vector<float>{0.0f},
                            std::vector<FloatInterval>{FloatInterval::point(0.0f)}));
 }
+
+TEST_CASE("backend_scan_test: a batch equal to the C++ has the C++'s statistics to the exact value, none to the C++") {
+  // The premise of conformance_run's shared statistics: such a batch needs no statistics pass of its own.
+  Batch b;
+  b.exact = {{1.0f, std::nextafter(2.0f, 0.0f), 3.0f, 4.5f}};
+  const ScanReference ref = b.ref();
+  std::vector<std::vector<float>> own{{1.0f, 2.0f, 3.0f, std::nextafter(4.0f, 5.0f)}};  // the IEEE values
+  ScanReference own_ref = ref;
+  own_ref.cpp = &own;
+  ScanResult gpu, cpp;
+  scan_statistics(b.cpp, ref, gpu);      // a GPU batch bit for bit the C++
+  scan_statistics(b.cpp, own_ref, cpp);  // the C++ held to its IEEE values
+  CHECK(gpu.to_exact.max == cpp.to_exact.max);
+  CHECK(gpu.to_exact.max == 1048576);  // 4 against 4.5: 2^20 ULPs of [4, 8)
+  CHECK(gpu.to_exact.mean == cpp.to_exact.mean);
+  CHECK(gpu.worst_index == cpp.worst_index);
+  CHECK(gpu.defined == cpp.defined);
+  CHECK(gpu.to_cpp.max == 0);
+  CHECK(gpu.to_cpp.count == cpp.to_exact.count);
+  CHECK(cpp.to_cpp.max == 1);  // (the C++'s own distances differ: it is held to |own|)
+  ScanResult checks;
+  scan_checks(Check::Interval, 0, b.got, ref, 3, checks);
+  CHECK(checks.failing == std::vector<size_t>{1});
+  CHECK(checks.defined == 0);  // (not set by the checks)
+}
