@@ -46,7 +46,8 @@ bool sample_fails(Check check, uint32_t budget, std::span<const float> got, std:
 void derive_bounds(const std::vector<std::vector<FloatInterval>>& allowed, const std::vector<std::vector<float>>& cpp,
                    size_t n, std::vector<std::vector<uint64_t>>& bound, std::vector<char>& defined,
                    const std::vector<char>* computed, const std::vector<std::vector<float>>* exact) {
-  bound.assign(cpp.size(), std::vector<uint64_t>(n));
+  bound.resize(cpp.size());
+  for (std::vector<uint64_t>& b : bound) b.assign(n, 0);  // (in place, not copies of one zeroed vector)
   defined.assign(n, 1);
   for (size_t c = 0; c < cpp.size(); ++c)
     for (size_t i = 0; i < n; ++i) {

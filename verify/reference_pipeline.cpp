@@ -48,8 +48,9 @@ void ReferencePipeline::background() {
     auto slot = std::make_unique<Slot>();
     slot->inputs = generate_inputs(*terms_[k].info, terms_[k].inputs);
     const size_t width = module_.at(terms_[k].fn).result_type.width;
-    slot->values.exact.assign(width, std::vector<float>(slot->inputs.n));
-    slot->values.ieee.assign(width, std::vector<float>(slot->inputs.n));
+    slot->values.exact.resize(width), slot->values.ieee.resize(width);  // (zeroed in place, not copied)
+    for (size_t c = 0; c < width; ++c)
+      slot->values.exact[c].resize(slot->inputs.n), slot->values.ieee[c].resize(slot->inputs.n);
     add_seconds(inputs_seconds_, since(t));
     {
       std::lock_guard lock(mutex_);
