@@ -66,8 +66,11 @@ class ReferencePipeline {
   // Terms prepared beyond the one the caller works on: cheap terms finish fast, so one is too few to keep
   // the background thread busy; each costs its inputs and exact values (about 45 MB at 2^20 samples), and
   // memory first touched costs a page fault of about 10 us a page on a VM. Three alternating pairs of full
-  // runs, 3 -> 2: wall 17.09/16.91/17.41 -> 16.68/16.73/15.78 s, peak RSS 680-807 -> 632-644 MiB.
-  static constexpr size_t kAhead = 2;
+  // runs, 3 -> 2 (2026-12-16): wall 17.09/16.91/17.41 -> 16.68/16.73/15.78 s, peak RSS 680-807 -> 632-644
+  // MiB. Once the caller's own phases had become faster, the background thread was more often the one
+  // waited for, and 2 -> 3 paid again (2026-12-18, five pairs): 17.04/15.64/16.07/13.88/13.94 ->
+  // 16.34/15.54/14.46/14.16/13.93 s, peak RSS 488-557 -> 518-584 MiB.
+  static constexpr size_t kAhead = 3;
   struct Slot {
     InputSet inputs;
     Values values;
