@@ -183,7 +183,8 @@ RunResult run_conformance(const VerifyOptions& o) {
     const size_t ck = slot[k];  // in the pipeline and the compiled C++
     TermContext tc{&term, &tm.module, tm.term_functions[k], {}, {}, {}, {}};
     const auto t_term = Clock::now();
-    double setup = 0;  // this term's shader compilation and first dispatches
+    double setup = 0;    // this term's shader compilation and first dispatches
+    double carried = 0;  //   of which done during the previous term (made and primed there, see prime_next)
 
     t = Clock::now();
     const InputSet& term_inputs = pipeline.inputs(ck);
@@ -197,7 +198,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     if (next.slot == ck) {  // made and primed during the previous term
       if (next.error) std::rethrow_exception(next.error);
       kernels = std::move(*next.kernels);
-      setup += next.seconds;
+      setup += next.seconds, carried = next.seconds;
       next = {};
     } else {
       kernels = prime(make_gpu_kernels(ctx, pipeline.programs(ck), run.workgroup_size));
@@ -448,7 +449,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     ahead += next_compile;         // not this term's time,
     next.seconds += next_compile;  // but the next one's setup
     run.pass = run.pass && tr.pass;
-    tr.seconds = since(t_term) - ahead;
+    tr.seconds = since(t_term) - ahead + carried;  // (so that seconds - setup_seconds is its steady state)
     tr.setup_seconds = setup;
     if (caching) o.cache->store(keys[k], o.profile, tr);
     run.terms.push_back(std::move(tr));

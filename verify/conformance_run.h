@@ -63,7 +63,9 @@ struct TermResult {
   uint64_t rewrite_glsl = 0;  // max ULPs between as shipped and pinned GLSL (emitted SPIR-V), same device
   uint64_t rewrite_hlsl = 0;
   bool pass = true;
-  double seconds = 0;        // wall time of this term, input generation to the last comparison
+  double seconds = 0;        // wall time of this term, input generation to the last comparison, plus the
+                             // making and priming of its kernels during the previous term (not the
+                             // previous term's seconds), less that of the next term's during this one
   double setup_seconds = 0;  // of which shader compilation and the wait for the driver's compile at first
                              // dispatch (primed while the previous term ran: see RunTimes)
   std::string reused_from;   // the profile of the earlier run this result was taken from (VerifyOptions::cache)
