@@ -36,17 +36,10 @@ class Evaluator {
   V run(uint32_t fn, std::span<const V> args) {
     const Function& f = module_.at(fn);
     internal_check(args.size() == f.params.size()) << f.name << ": wrong argument count";
-    std::array<const V*, kMaxArgs> refs{};
-    std::vector<const V*> many;  // (a term may take more parameters than a call node can pass)
-    const V* const* arg_refs = refs.data();
-    if (args.size() > refs.size()) {
-      for (const V& a : args) many.push_back(&a);
-      arg_refs = many.data();
-    } else {
-      for (size_t k = 0; k < args.size(); ++k) refs[k] = &args[k];
-    }
+    top_args_.clear();
+    for (const V& a : args) top_args_.push_back(&a);
     V out;
-    run_into(fn, arg_refs, out);
+    run_into(fn, top_args_.data(), out);
     return out;
   }
 
@@ -210,6 +203,7 @@ class Evaluator {
   std::vector<std::vector<NodeId>> plans_;
   std::deque<std::vector<V>> scratch_;    // deque: references stay valid as calls nest deeper
   std::deque<std::vector<const V*>> at_;  // per depth: where each node's value lies
+  std::vector<const V*> top_args_;        // run()'s arguments (reused: no allocation per run)
   size_t depth_ = 0;
 };
 
