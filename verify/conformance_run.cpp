@@ -295,8 +295,11 @@ RunResult run_conformance(const VerifyOptions& o) {
       bool statistics;  // else the checks
     };
     std::vector<Job> jobs{{cpp_scan, true}};  // the C++: both
-    for (size_t v = 0; v < variants.size(); ++v)
-      if (same_as[v] == v && !(like_cpp[v] = same_bits(tc.gpu[v], tc.cpp, n))) jobs.push_back({v, true});
+    for (size_t v = 0; v < variants.size(); ++v) {
+      if (same_as[v] != v) continue;
+      like_cpp[v] = same_bits(tc.gpu[v], tc.cpp, n);
+      if (!like_cpp[v]) jobs.push_back({v, true});
+    }
     for (size_t v : todo) jobs.push_back({v, false});
     std::vector<ScanResult> scans(variants.size() + 1), statistics(variants.size());
     {
@@ -319,12 +322,12 @@ RunResult run_conformance(const VerifyOptions& o) {
     for (size_t v = 0; v < variants.size(); ++v) {
       if (scan_of[v] != v) scans[v] = scans[scan_of[v]];
       ScanResult& r = scans[v];
-      const ScanResult& from = like_cpp[same_as[v]] ? scans[cpp_scan] : statistics[same_as[v]];
+      const bool cpp_bits = like_cpp[same_as[v]];
+      const ScanResult& from = cpp_bits ? scans[cpp_scan] : statistics[same_as[v]];
       r.defined = from.defined;
       r.to_exact = from.to_exact;
       r.worst_to_exact = from.worst_to_exact, r.worst_index = from.worst_index;
-      r.to_cpp = from.to_cpp;
-      if (like_cpp[same_as[v]]) r.to_cpp = UlpSummary{.count = from.to_exact.count};  // every distance 0
+      r.to_cpp = cpp_bits ? UlpSummary{.count = from.to_exact.count} : from.to_cpp;  // (every distance 0)
     }
     auto judge = [&](BackendResult& b, const ScanResult& scan, const BatchPredicate* shrink_pred) {
       b.samples = n;
