@@ -15,6 +15,7 @@
 #include "spec/registry.h"
 #include "verify/exact_reference.h"
 #include "verify/input_generator.h"
+#include "verify/interval_lanes.h"
 #include "verify/vulkan_interval.h"
 
 int main(int argc, char** argv) {

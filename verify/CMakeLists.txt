@@ -19,11 +19,11 @@ target_link_libraries(brdfgen_verify PUBLIC brdfgen_ir)
 target_sources(brdfgen_verify PRIVATE process.cpp cpp_backend.cpp)
 target_compile_definitions(brdfgen_verify PRIVATE BRDFGEN_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 # Acceptance intervals, the exact reference and input generation.
-target_sources(brdfgen_verify PRIVATE vulkan_interval.cpp exact_reference.cpp input_generator.cpp)
+target_sources(brdfgen_verify PRIVATE vulkan_interval.cpp interval_lanes.cpp exact_reference.cpp input_generator.cpp)
 # The midpoint-radius lane loops (midpoint_radius.h, instantiated here) vectorize only when GCC may
 # if-convert floating-point comparisons and inline sqrt: no traps and no errno. Neither changes a result
 # (the process never unmasks FP traps nor reads errno); contraction stays off (see the top level).
-set_source_files_properties(exact_reference.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
+set_source_files_properties(exact_reference.cpp interval_lanes.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
 target_link_libraries(brdfgen_verify PUBLIC brdfgen_spec MPFR::MPFR)
 # The conformance run: GPU variants, comparison, shrinking, orchestration and reports.
 target_sources(brdfgen_verify PRIVATE gpu_backend.cpp ulp_stats.cpp backend_scan.cpp interval_selection.cpp reference_pipeline.cpp run_cache.cpp conformance_run.cpp reproducer.cpp report.cpp)

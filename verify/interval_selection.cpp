@@ -4,6 +4,7 @@
 #include <bit>
 #include <thread>
 
+#include "verify/interval_lanes.h"
 #include "verify/ulp.h"
 
 namespace brdf::verify {

@@ -10,7 +10,6 @@
 #include <limits>
 
 #include "gen/ir/diagnostics.h"
-#include "gen/ir/lanes.h"
 #include "verify/ulp.h"
 
 namespace brdf::verify {
@@ -385,23 +384,6 @@ FloatInterval VulkanIntervalOps::lerp(const T& a, const T& b, const T& t) const 
         lo = std::min(lo, v - err), hi = std::max(hi, v + err);
       }
   return inherit(formula, {lo, hi}, *this);
-}
-
-void evaluate_intervals(const ir::Module& m, uint32_t fn, const VulkanIntervalOps& ops,
-                        const std::vector<std::vector<float>>& inputs, size_t begin, size_t end,
-                        std::vector<std::vector<FloatInterval>>& out) {
-  const int w = m.at(fn).result_type.width;
-  for (int c = 0; c < w; ++c)
-    if (out.size() != static_cast<size_t>(w) || out[c].size() < end)
-      internal_check(false) << "evaluate_intervals: an output stream is shorter than " << end;
-  for (const auto& s : inputs)
-    if (s.size() < end) internal_check(false) << "evaluate_intervals: an input stream is shorter than " << end;
-  ir::Evaluator<ir::Lanes<VulkanIntervalOps, 32>> ev(m, ir::Lanes<VulkanIntervalOps, 32>(ops));
-  ir::run_streams(
-      ev, fn, inputs, begin, end, [](const VulkanIntervalOps& o, float x) { return input_interval(x, o); },
-      [&](size_t i, size_t lane, const auto& r) {
-        for (int c = 0; c < w; ++c) out[c][i] = r.c[c][lane];
-      });
 }
 
 }  // namespace brdf::verify

@@ -101,12 +101,4 @@ struct VulkanIntervalOps {
 // include 0 when subnormal and flushing is allowed; a NaN input gives any.
 FloatInterval input_interval(float x, const VulkanIntervalOps& ops);
 
-// The acceptance interval of every result component of function |fn| for elements [begin, end) of
-// structure-of-arrays float inputs (one stream per parameter component), written into |out|, which
-// already holds one stream per result component of at least |end| elements (disjoint ranges may be
-// filled concurrently). The graph is interpreted once per 32 samples (gen/ir/lanes.h).
-void evaluate_intervals(const ir::Module& m, uint32_t fn, const VulkanIntervalOps& ops,
-                        const std::vector<std::vector<float>>& inputs, size_t begin, size_t end,
-                        std::vector<std::vector<FloatInterval>>& out);
-
 }  // namespace brdf::verify

@@ -12,6 +12,7 @@
 #include "tests/support/test_support.h"
 #include "verify/exact_reference.h"
 #include "verify/input_generator.h"
+#include "verify/interval_lanes.h"
 #include "verify/vulkan_interval.h"
 
 using namespace brdf;

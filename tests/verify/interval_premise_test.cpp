@@ -14,6 +14,7 @@
 #include "verify/backend_scan.h"
 #include "verify/exact_reference.h"
 #include "verify/input_generator.h"
+#include "verify/interval_lanes.h"
 #include "verify/interval_selection.h"
 #include "verify/vulkan_interval.h"
 
