@@ -10,9 +10,13 @@
 // rounding errors instead (TwoSum's exact errors; the dropped lo·lo and u of each rounded intermediate),
 // which is far smaller where the lo parts are (1 − 2^-193 is exact, 1 + (−2^-138 + 2^-254) off by 2^-191). exp, log and
 // pow are only as accurate as double (glibc within 1 ulp; 2 ulps allowed), which is enough once their arguments are
-// exact: log of (hi, lo) is log(hi) + log1p(lo/hi), so log(1 − 2^-110) is not 0. Whatever this tier cannot bound (NaN,
-// inf, magnitudes outside [2^-800, 2^900], a divisor or root that may be 0, an undecided comparison, a
-// negative base) sets |bad| and goes on to MPFR. Exact zeros keep the IEEE sign of the operation.
+// exact: log of (hi, lo) is log(hi) + log1p(lo/hi), so log(1 − 2^-110) is not 0. A result of + − × ÷ or sqrt
+// below 2^-800 in magnitude becomes (0, 0, 2^-800 + its radius): an enclosure of it, not of its sign, so it
+// decides only where it is negligible (Gotanda's 39·a2·a2 + 1 at a bit-pattern roughness of 2^-120;
+// before, such samples all went to MPFR). Whatever this tier cannot bound (NaN, inf, magnitudes above
+// 2^900, a divisor or root that may be 0, the log or the sign of such an enclosure, an undecided
+// comparison, a negative base) sets |bad| and goes on to MPFR. Exact zeros keep the IEEE sign of the
+// operation.
 #pragma once
 #include <algorithm>
 #include <bit>
@@ -66,9 +70,12 @@ struct DoubleDoubleOps {
         v.lo != v.lo)
       bad = true;
   }
-  // |result| with its rounding bound and the propagated radius |spread| added.
+  // |result| with its rounding bound and the propagated radius |spread| added; below kTiny, 0 with a radius
+  // that holds it (|hi + lo| < kTiny·(1 + 2^-52); kSlack covers the sum's rounding), so that no error term
+  // below needs to stay normal. A radius that underflowed on the way is caught by check().
   T finish(double hi, double lo, double spread, bool exact) {
     T v{hi, lo, ((exact ? 0.0 : kRelative * std::fabs(hi)) + spread) * kSlack};
+    if (hi != 0 && std::fabs(hi) < kTiny) v = {0, 0, (kTiny + v.r) * kSlack};
     check(v);
     return v;
   }
@@ -112,7 +119,9 @@ struct DoubleDoubleOps {
             kU * (std::fabs(p1) + std::fabs(p2) + std::fabs(s) + std::fabs(cl3)) + 0x1p-1070;
       err = std::max(err, kTiny * 0x1p-106);  // a radius check() accepts, and larger
     }
-    if (ch != 0 && std::fabs(ch) < kTiny) bad = true;
+    // A product below kTiny (TwoProd's error may be inexact there): 0 with a radius of twice that, which
+    // holds |ch| and every rounding of it and of the radius terms.
+    if (ch != 0 && std::fabs(ch) < kTiny) return finish(0, 0, 2 * kTiny + ax * y.r + ay * x.r + x.r * y.r, true);
     const T out = finish(zh, zl, ax * y.r + ay * x.r + x.r * y.r + err, true);
     // An exact zero product takes its sign from both operands: unknown if either may have either sign.
     if (out.hi == 0 && out.r == 0 && !(sign_known(x) && sign_known(y))) bad = true;

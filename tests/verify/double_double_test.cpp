@@ -208,15 +208,14 @@ TEST_CASE("double_double_test: what the tier cannot bound marks it bad") {
     f(o);
     return o.bad;
   };
-  CHECK(bad([](DoubleDoubleOps& o) { o.sqrt({0.5, 0, 1.0}); }));                      // the interval reaches below 0
-  CHECK(bad([](DoubleDoubleOps& o) { o.div({1, 0, 0}, {1, 0, 2}); }));                // a divisor that may be 0
-  CHECK(bad([](DoubleDoubleOps& o) { o.div({1, 0, 0}, {0, 0, 0}); }));                // a pole
-  CHECK(bad([](DoubleDoubleOps& o) { o.log({1, 0, 1.5}); }));                         // log of a value that may be <= 0
-  CHECK(bad([](DoubleDoubleOps& o) { o.pow({-2, 0, 0}, {3, 0, 0}); }));               // a negative base
-  CHECK(bad([](DoubleDoubleOps& o) { o.exp({800, 0, 0}); }));                         // beyond the range
-  CHECK(bad([](DoubleDoubleOps& o) { o.mul({0x1p-500, 0, 0}, {0x1p-500, 0, 0}); }));  // below it
-  CHECK(bad([](DoubleDoubleOps& o) { o.min({1, 0, 0.1}, {1.05, 0, 0.1}); }));         // an undecided comparison
-  CHECK(bad([](DoubleDoubleOps& o) { o.mul({0, 0, 0}, {0, 0, 1e-30}); }));            // 0 · (±tiny): the sign
+  CHECK(bad([](DoubleDoubleOps& o) { o.sqrt({0.5, 0, 1.0}); }));               // the interval reaches below 0
+  CHECK(bad([](DoubleDoubleOps& o) { o.div({1, 0, 0}, {1, 0, 2}); }));         // a divisor that may be 0
+  CHECK(bad([](DoubleDoubleOps& o) { o.div({1, 0, 0}, {0, 0, 0}); }));         // a pole
+  CHECK(bad([](DoubleDoubleOps& o) { o.log({1, 0, 1.5}); }));                  // log of a value that may be <= 0
+  CHECK(bad([](DoubleDoubleOps& o) { o.pow({-2, 0, 0}, {3, 0, 0}); }));        // a negative base
+  CHECK(bad([](DoubleDoubleOps& o) { o.exp({800, 0, 0}); }));                  // beyond the range
+  CHECK(bad([](DoubleDoubleOps& o) { o.min({1, 0, 0.1}, {1.05, 0, 0.1}); }));  // an undecided comparison
+  CHECK(bad([](DoubleDoubleOps& o) { o.mul({0, 0, 0}, {0, 0, 1e-30}); }));     // 0 · (±tiny): the sign
   CHECK_FALSE(bad([](DoubleDoubleOps& o) { o.mul({-0.0, 0, 0}, {2, 0, 0.1}); }));
   CHECK_FALSE(bad([](DoubleDoubleOps& o) { o.min({1, 0, 0.01}, {1.05, 0, 0.01}); }));
   CHECK_FALSE(bad([](DoubleDoubleOps& o) { o.sqrt({2, 0, 1}); }));
@@ -225,6 +224,43 @@ TEST_CASE("double_double_test: what the tier cannot bound marks it bad") {
   CHECK_FALSE(verify::round_double_double({1 + 0x1p-24, 0, 0x1p-90}, f));
   CHECK(verify::round_double_double({1 + 0x1p-24 + 0x1p-48, 0x1p-80, 0x1p-90}, f));
   CHECK(f == 1.0f + 0x1p-23f);
+}
+
+TEST_CASE(
+    "double_double_test: a value below the range becomes an enclosure of zero, which decides only where it is "
+    "negligible") {
+  DoubleDoubleOps o;
+  float f;
+  // 2^-500 · 2^-500 = 2^-1000 (the product path) and 2^-700 / 2^200 = 2^-900 (the rounding of any other
+  // op): both are held as 0 with a radius of at least 2^-800, which encloses them but not their sign.
+  for (const DoubleDouble tiny :
+       {o.mul({0x1p-500, 0, 0}, {0x1p-500, 0, 0}), o.div({0x1p-700, 0, 0}, {0x1p200, 0, 0})}) {
+    CHECK_FALSE(o.bad);
+    CHECK(tiny.hi == 0);
+    CHECK(tiny.lo == 0);
+    CHECK(tiny.r >= 0x1p-800);
+    CHECK(tiny.r <= 0x1p-798);
+    CHECK_FALSE(verify::round_double_double(tiny, f));  // ±0: the sign is not known
+    // 1 + tiny, 1 - tiny: 1 (the enclosure is far inside one float); e^tiny: 1.
+    REQUIRE(verify::round_double_double(o.add({1, 0, 0}, tiny), f));
+    CHECK(f == 1.0f);
+    REQUIRE(verify::round_double_double(o.sub({1, 0, 0}, tiny), f));
+    CHECK(f == 1.0f);
+    REQUIRE(verify::round_double_double(o.exp(tiny), f));
+    CHECK(f == 1.0f);
+    CHECK_FALSE(o.bad);
+    // What needs its sign or a positive value cannot use it.
+    for (auto op : {+[](DoubleDoubleOps&d, const DoubleDouble&t) { d.sqrt(t); },
+                    +[](DoubleDoubleOps&d, const DoubleDouble&t) { d.log(t); },
+                    +[](DoubleDoubleOps&d, const DoubleDouble&t) {
+                      d.div({1, 0, 0}, t);
+                    },
+                    +[](DoubleDoubleOps&d, const DoubleDouble&t) { d.mul(t, t); }}) {
+      DoubleDoubleOps d;
+      op(d, tiny);
+      CHECK(d.bad);
+    }
+  }
 }
 
 TEST_CASE("double_double_test: on the cancellation-heavy terms' inputs every sample it decides is MPFR's value") {
