@@ -33,7 +33,9 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 using Streams = std::vector<std::vector<float>>;
 
-// Per-term input seed: independent of the term's position, so shards see the same inputs as a full run.
+// Per-term input seed: a function of the run's seed and of what the inputs are drawn from (input_key),
+// not of the term's position, so shards see the same inputs as a full run, and terms of the same
+// parameters (D_GGX, D_Blinn, ...) the same inputs, which the pipeline then generates once.
 uint64_t term_seed(uint64_t seed, const std::string& key) {
   uint64_t h = 1469598103934665603ull ^ seed;
   for (char c : key) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
@@ -127,7 +129,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     fresh_functions.push_back(tm.term_functions[k]);
     InputOptions io;
     io.random = o.samples;
-    io.seed = term_seed(o.seed, terms[k]->info.key());
+    io.seed = term_seed(o.seed, input_key(terms[k]->info));
     const spec::Term* term = terms[k];
     prepared.push_back({&term->info, tm.term_functions[k], io,
                         [term, &o] { return compile_gpu_programs(*term, o.profile, o.mutate_source); }});

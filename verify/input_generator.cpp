@@ -2,6 +2,8 @@
 // bit-pattern and geometrically consistent samples, then an extreme set combined one-at-a-time and in pairs.
 #include "verify/input_generator.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -373,6 +375,14 @@ std::vector<std::string> stream_names(const spec::TermInfo& term) {
   for (const ParamInfo& p : term.params)
     for (int c = 0; c < p.type.width; ++c) names.push_back(p.type.width == 1 ? p.name : p.name + kComponent[c]);
   return names;
+}
+
+std::string input_key(const spec::TermInfo& term) {
+  std::string key;
+  for (const ParamInfo& p : term.params)
+    key += fmt::format("{} {} {} {} {:a} {:a};", p.name, ir::to_string(p.type), static_cast<int>(p.semantic),
+                       static_cast<int>(p.domain.kind), p.domain.lo, p.domain.hi);
+  return key;
 }
 
 InputSet generate_inputs(const spec::TermInfo& term, const InputOptions& options) {

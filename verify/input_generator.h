@@ -39,6 +39,11 @@ struct InputSet {
 // "Roughness", "H.x", "H.y", "H.z", ...: one name per stream, in parameter order.
 std::vector<std::string> stream_names(const spec::TermInfo& term);
 
+// Everything of |term| that generate_inputs reads: each parameter's name, width, semantic and domain.
+// Terms with the same key get the same inputs for the same options (D_GGX and D_Blinn, say), which a
+// conformance run generates once.
+std::string input_key(const spec::TermInfo& term);
+
 // The random samples and the extreme set of |term|. Sample i of the random part depends only on
 // (seed, i), so a longer run extends a shorter one. Only IEEE-exact operations (+ - * / sqrt, no libm
 // transcendental) are used, so the streams are the same on every conforming platform.

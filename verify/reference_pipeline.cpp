@@ -2,6 +2,7 @@
 // caller.
 #include "verify/reference_pipeline.h"
 
+#include <fmt/format.h>
 #include <mpfr.h>
 
 #include <algorithm>
@@ -17,8 +18,29 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 }  // namespace
 
+namespace {
+std::string input_key_of(const PipelineTerm& t) {
+  return fmt::format("{}|{} {} {}", input_key(*t.info), t.inputs.seed, t.inputs.random, t.inputs.max_extremes);
+}
+std::vector<std::string> input_keys(const std::vector<PipelineTerm>& terms) {
+  std::vector<std::string> keys;
+  for (const PipelineTerm& t : terms) keys.push_back(input_key_of(t));
+  return keys;
+}
+std::vector<size_t> last_with_key(const std::vector<std::string>& keys) {
+  std::vector<size_t> last(keys.size());
+  std::map<std::string, size_t> at;
+  for (size_t k = keys.size(); k-- > 0;) last[k] = at.try_emplace(keys[k], k).first->second;
+  return last;
+}
+}  // namespace
+
 ReferencePipeline::ReferencePipeline(const ir::Module& module, std::vector<PipelineTerm> terms)
-    : module_(module), terms_(std::move(terms)), thread_([this] { background(); }) {}
+    : module_(module),
+      terms_(std::move(terms)),
+      input_keys_(input_keys(terms_)),
+      last_with_key_(last_with_key(input_keys_)),
+      thread_([this] { background(); }) {}
 
 ReferencePipeline::~ReferencePipeline() {
   {
@@ -46,11 +68,17 @@ void ReferencePipeline::background() {
     }
     const auto t = Clock::now();
     auto slot = std::make_unique<Slot>();
-    slot->inputs = generate_inputs(*terms_[k].info, terms_[k].inputs);
-    const size_t width = module_.at(terms_[k].fn).result_type.width;
+    const std::string& key = input_keys_[k];
+    if (auto shared = shared_inputs_.find(key); shared != shared_inputs_.end()) {
+      slot->inputs = shared->second;
+    } else {
+      slot->inputs = std::make_shared<const InputSet>(generate_inputs(*terms_[k].info, terms_[k].inputs));
+      if (last_with_key_[k] != k) shared_inputs_.emplace(key, slot->inputs);
+    }
+    if (last_with_key_[k] == k) shared_inputs_.erase(key);
+    const size_t n = slot->inputs->n, width = module_.at(terms_[k].fn).result_type.width;
     slot->values.exact.resize(width), slot->values.ieee.resize(width);  // (zeroed in place, not copied)
-    for (size_t c = 0; c < width; ++c)
-      slot->values.exact[c].resize(slot->inputs.n), slot->values.ieee[c].resize(slot->inputs.n);
+    for (size_t c = 0; c < width; ++c) slot->values.exact[c].resize(n), slot->values.ieee[c].resize(n);
     add_seconds(inputs_seconds_, since(t));
     {
       std::lock_guard lock(mutex_);
@@ -73,12 +101,13 @@ void ReferencePipeline::work_on(size_t k) {
     ++slot->workers;  // release() frees the slot only once no thread is left in here
   }
   const auto t = Clock::now();
-  const size_t n = slot->inputs.n;
+  const InputSet& inputs = *slot->inputs;
+  const size_t n = inputs.n;
   ExactReference ref(module_);
   for (size_t b; (b = slot->next.fetch_add(kChunk)) < n;) {
     const size_t e = std::min(n, b + kChunk);
-    ref.evaluate_range(terms_[k].fn, slot->inputs.streams, b, e, slot->values.exact, nullptr);
-    ir::evaluate_float_range(module_, terms_[k].fn, slot->inputs.streams, b, e, slot->values.ieee);
+    ref.evaluate_range(terms_[k].fn, inputs.streams, b, e, slot->values.exact, nullptr);
+    ir::evaluate_float_range(module_, terms_[k].fn, inputs.streams, b, e, slot->values.ieee);
     {
       std::lock_guard lock(mutex_);
       slot->done += e - b;
@@ -142,7 +171,7 @@ bool ReferencePipeline::programs_ready(size_t k) {
 const InputSet& ReferencePipeline::inputs(size_t k) {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [&] { return k < slots_.size(); });
-  return slots_[k]->inputs;
+  return *slots_[k]->inputs;
 }
 
 ReferencePipeline::Values ReferencePipeline::values(size_t k) {
@@ -150,7 +179,7 @@ ReferencePipeline::Values ReferencePipeline::values(size_t k) {
   work_on(k);
   std::unique_lock lock(mutex_);
   Slot& slot = *slots_[k];
-  changed_.wait(lock, [&] { return slot.done == slot.inputs.n; });
+  changed_.wait(lock, [&] { return slot.done == slot.inputs->n; });
   return std::move(slot.values);
 }
 

@@ -1,5 +1,6 @@
 // verify/reference_pipeline.h — the CPU work of a conformance run that does not depend on any backend:
-// each term's inputs, exact values and IEEE float values, prepared on a background thread up to kAhead terms ahead of
+// each term's inputs (once for all terms of one input key), exact values and IEEE float values, prepared on
+// a background thread up to kAhead terms ahead of
 // the caller. While the caller compiles and dispatches term k's shaders (single-threaded glslang, then the driver's
 // LLVM at the first dispatch), the background thread finishes term k's exact values and goes on to the next terms'
 // inputs and exact values, so neither core waits.
@@ -8,8 +9,10 @@
 #include <condition_variable>
 #include <exception>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -72,7 +75,7 @@ class ReferencePipeline {
   // 16.34/15.54/14.46/14.16/13.93 s, peak RSS 488-557 -> 518-584 MiB.
   static constexpr size_t kAhead = 3;
   struct Slot {
-    InputSet inputs;
+    std::shared_ptr<const InputSet> inputs;  // shared by the terms of one input key (see shared_inputs_)
     Values values;
     GpuPrograms programs;
     std::exception_ptr programs_error;
@@ -90,6 +93,11 @@ class ReferencePipeline {
 
   const ir::Module& module_;
   std::vector<PipelineTerm> terms_;
+  // Terms with the same input key (input_key and the options) have the same inputs, generated once: the
+  // background thread keeps them here from the first such term to the last.
+  std::vector<std::string> input_keys_;
+  std::vector<size_t> last_with_key_;                                     // per term: the last term of its input key
+  std::map<std::string, std::shared_ptr<const InputSet>> shared_inputs_;  // (background thread only)
   std::vector<std::unique_ptr<Slot>> slots_;
   std::mutex mutex_;
   std::condition_variable changed_;
