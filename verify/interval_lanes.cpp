@@ -71,6 +71,14 @@ inline void store(T& r, size_t i, float lo, float hi, bool any) {
 
 inline bool is_inf(float x) { return std::fabs(x) == kInf; }
 
+// |f| (a scalar op) lane by lane.
+template <class F>
+T each(const T& a, const T& b, F f) {
+  T r;
+  for (size_t i = 0; i < N; ++i) IntervalLanes::set(r, i, f(IntervalLanes::get(a, i), IntervalLanes::get(b, i)));
+  return r;
+}
+
 }  // namespace
 
 // The scalar op, lane by lane.
@@ -145,11 +153,7 @@ T IntervalLanes::neg(const T& a) const {
 }
 
 T IntervalLanes::add(const T& a, const T& b) const {
-  if (scalar.fp16) {
-    T r;
-    for (size_t i = 0; i < N; ++i) set(r, i, scalar.add(get(a, i), get(b, i)));
-    return r;
-  }
+  if (scalar.fp16) return each(a, b, [&](const FloatInterval& x, const FloatInterval& y) { return scalar.add(x, y); });
   T r;
   const bool flush = scalar.allow_denorm_flush;
   for (size_t i = 0; i < N; ++i) {
@@ -163,11 +167,7 @@ T IntervalLanes::add(const T& a, const T& b) const {
 T IntervalLanes::sub(const T& a, const T& b) const { return add(a, neg(b)); }
 
 T IntervalLanes::mul(const T& a, const T& b) const {
-  if (scalar.fp16) {
-    T r;
-    for (size_t i = 0; i < N; ++i) set(r, i, scalar.mul(get(a, i), get(b, i)));
-    return r;
-  }
+  if (scalar.fp16) return each(a, b, [&](const FloatInterval& x, const FloatInterval& y) { return scalar.mul(x, y); });
   T r;
   const bool flush = scalar.allow_denorm_flush;
   for (size_t i = 0; i < N; ++i) {
