@@ -32,15 +32,22 @@ constexpr Format kF16{10, -14, 65504.0, 0x1p-14, 0x1p-14, 0x1p14, 1.0, 0x1p-7};
 
 const Format& format_of(const VulkanIntervalOps& o) { return o.fp16 ? kF16 : kF32; }
 
-// The exponent of |x| (ilogb), read off the bits for normal doubles.
+// The exponent of |x| (ilogb), read off the bits for finite doubles, subnormals included; a zero gives
+// FP_ILOGB0 as ilogb does, without its domain-error path. Zero and subnormal ends are common here: a
+// result that underflowed, a clamp at 0, a zero end pushed one double outward.
 inline int exponent_of(double x) {
-  const int e = static_cast<int>((std::bit_cast<uint64_t>(x) >> 52) & 0x7ff);
-  return e != 0 && e != 0x7ff ? e - 1023 : std::ilogb(x);
+  const uint64_t b = std::bit_cast<uint64_t>(x);
+  const int e = static_cast<int>((b >> 52) & 0x7ff);
+  if (e != 0 && e != 0x7ff) return e - 1023;
+  if (x == 0) return FP_ILOGB0;
+  if (e == 0) return 63 - std::countl_zero(b & ((uint64_t{1} << 52) - 1)) - 1074;  // m·2^-1074
+  return std::ilogb(x);  // inf, NaN
 }
-// 2^e (bits for a normal double exponent, ldexp beyond).
+// 2^e (bits for a normal or subnormal double, ldexp beyond).
 inline double power_of_two(int e) {
-  if (e < -1022 || e > 1023) return std::ldexp(1.0, e);
-  return std::bit_cast<double>(static_cast<uint64_t>(e + 1023) << 52);
+  if (e >= -1022 && e <= 1023) return std::bit_cast<double>(static_cast<uint64_t>(e + 1023) << 52);
+  if (e >= -1074 && e < -1022) return std::bit_cast<double>(uint64_t{1} << (e + 1074));
+  return std::ldexp(1.0, e);
 }
 
 // One float step down; -inf and NaN stay (double steps: next_double_up / next_double_down, verify/ulp.h).
