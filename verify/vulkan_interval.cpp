@@ -40,8 +40,9 @@ inline int exponent_of(double x) {
   const int e = static_cast<int>((b >> 52) & 0x7ff);
   if (e != 0 && e != 0x7ff) return e - 1023;
   if (x == 0) return FP_ILOGB0;
-  if (e == 0) return 63 - std::countl_zero(b & ((uint64_t{1} << 52) - 1)) - 1074;  // m·2^-1074
-  return std::ilogb(x);  // inf, NaN
+  // A subnormal is m·2^-1074; inf and NaN go to ilogb.
+  if (e == 0) return 63 - std::countl_zero(b & ((uint64_t{1} << 52) - 1)) - 1074;
+  return std::ilogb(x);
 }
 // 2^e (bits for a normal or subnormal double, ldexp beyond).
 inline double power_of_two(int e) {
