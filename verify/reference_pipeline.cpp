@@ -16,9 +16,7 @@ namespace brdf::verify {
 namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-}  // namespace
 
-namespace {
 std::string input_key_of(const PipelineTerm& t) {
   return fmt::format("{}|{} {} {}", input_key(*t.info), t.inputs.seed, t.inputs.random, t.inputs.max_extremes);
 }
