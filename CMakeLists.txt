@@ -62,7 +62,7 @@ add_subdirectory(gen)
 add_subdirectory(spec)
 add_subdirectory(emit)
 add_subdirectory(verify)
-add_subdirectory(gen/cli)
+add_subdirectory(cli)
 
 include(CTest)
 if(BUILD_TESTING)

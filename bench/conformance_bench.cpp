@@ -12,10 +12,10 @@
 #include <cstdlib>
 
 #include "spec/registry.h"
-#include "verify/conformance_run.h"
-#include "verify/memory_reuse.h"
-#include "verify/report.h"
-#include "verify/run_cache.h"
+#include "verify/report/report.h"
+#include "verify/run/conformance_run.h"
+#include "verify/run/memory_reuse.h"
+#include "verify/run/run_cache.h"
 
 int main(int argc, char** argv) {
   using namespace brdf;

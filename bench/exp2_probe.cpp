@@ -10,10 +10,10 @@
 #include <cmath>
 #include <cstdint>
 
-#include "verify/compute_harness.h"
-#include "verify/kernel_source.h"
-#include "verify/shader_compiler.h"
-#include "verify/vulkan_context.h"
+#include "verify/backends/kernel_source.h"
+#include "verify/device/compute_harness.h"
+#include "verify/device/shader_compiler.h"
+#include "verify/device/vulkan_context.h"
 
 int main() {
   using namespace brdf;

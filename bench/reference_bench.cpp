@@ -13,10 +13,10 @@
 
 #include "gen/ir/float_evaluator.h"
 #include "spec/registry.h"
-#include "verify/exact_reference.h"
-#include "verify/input_generator.h"
-#include "verify/interval_lanes.h"
-#include "verify/vulkan_interval.h"
+#include "verify/numbers/exact_reference.h"
+#include "verify/numbers/interval_lanes.h"
+#include "verify/numbers/vulkan_interval.h"
+#include "verify/run/input_generator.h"
 
 int main(int argc, char** argv) {
   using namespace brdf;

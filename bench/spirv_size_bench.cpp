@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "verify/shader_compiler.h"
+#include "verify/device/shader_compiler.h"
 
 namespace {
 

@@ -1,6 +1,9 @@
 # emit/CMakeLists.txt — the printer core and one small file per target.
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/cpp_prelude.h BRDFGEN_CPP_PRELUDE)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS cpp_prelude.h)
+# The C++ target's float semantics (gen/ir/float_semantics.h, which the IR's float evaluator includes) are
+# copied into every emitted header from this generated string.
+set(BRDFGEN_FLOAT_SEMANTICS ${PROJECT_SOURCE_DIR}/gen/ir/float_semantics.h)
+file(READ ${BRDFGEN_FLOAT_SEMANTICS} BRDFGEN_CPP_PRELUDE)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BRDFGEN_FLOAT_SEMANTICS})
 configure_file(cpp_prelude_text.h.in ${PROJECT_BINARY_DIR}/generated/emit/cpp_prelude_text.h @ONLY)
 configure_file(${PROJECT_SOURCE_DIR}/gen/version.h.in ${PROJECT_BINARY_DIR}/generated/gen/version.h @ONLY)
 add_library(brdfgen_emit STATIC

@@ -1,4 +1,4 @@
-// emit/cpp_emitter.cpp — C++ spellings, the prelude copied from emit/cpp_prelude.h, the header frame.
+// emit/cpp_emitter.cpp — C++ spellings, the prelude copied from gen/ir/float_semantics.h, the header frame.
 #include "emit/cpp_emitter.h"
 
 #include "emit/banner.h"

@@ -1,5 +1,5 @@
 // emit/cpp_emitter.h — C++: one header-only file in namespace brdf, standard library only, results
-// defined for -ffp-contract=off. Its vector types and intrinsics are emit/cpp_prelude.h, copied in.
+// defined for -ffp-contract=off. Its vector types and intrinsics are gen/ir/float_semantics.h, copied in.
 #pragma once
 #include "emit/c_like_emitter.h"
 

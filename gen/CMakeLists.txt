@@ -1,4 +1,4 @@
-# gen/CMakeLists.txt — the IR, its evaluators and the passes (the CLI is in gen/cli).
+# gen/CMakeLists.txt — the IR, its evaluators and float semantics, and the passes: the lowest layer.
 add_library(brdfgen_ir STATIC
   ir/op.cpp ir/graph.cpp ir/module.cpp ir/mutator.cpp ir/printer.cpp ir/float_evaluator.cpp
   passes/pass.cpp passes/const_fold_pass.cpp passes/cse_pass.cpp passes/dce_pass.cpp

@@ -7,5 +7,5 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset default >/dev/null
 cmake --build --preset default -j "$(nproc)" --target brdfgen
-build/gen/cli/brdfgen emit --target hlsl,glsl,cpp -o out/
-build/gen/cli/brdfgen verify
+build/cli/brdfgen emit --target hlsl,glsl,cpp -o out/
+build/cli/brdfgen verify

@@ -1,7 +1,7 @@
 // gen/ir/float_evaluator.cpp — FloatOps routed to the C++ target's prelude (one definition of its semantics).
 #include "gen/ir/float_evaluator.h"
 
-#include "emit/cpp_prelude.h"
+#include "gen/ir/float_semantics.h"
 #include "gen/ir/lanes.h"
 
 namespace brdf::ir {

@@ -1,4 +1,4 @@
-// gen/ir/float_evaluator.h — the IR evaluated with the C++ target's float semantics (emit/cpp_prelude.h),
+// gen/ir/float_evaluator.h — the IR evaluated with the C++ target's float semantics (gen/ir/float_semantics.h),
 // so it agrees bit for bit with the compiled emitted C++; and in double, for a quick wide reference.
 #pragma once
 #include <span>

@@ -4,7 +4,7 @@
 #include <bit>
 #include <optional>
 
-#include "emit/cpp_prelude.h"
+#include "gen/ir/float_semantics.h"
 #include "gen/ir/mutator.h"
 
 namespace brdf::passes {

@@ -7,8 +7,8 @@
 #include "emit/emit.h"
 #include "spec/registry.h"
 #include "tests/support/test_support.h"
-#include "verify/kernel_source.h"
-#include "verify/shader_compiler.h"
+#include "verify/backends/kernel_source.h"
+#include "verify/device/shader_compiler.h"
 
 using namespace brdf;
 

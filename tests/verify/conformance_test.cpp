@@ -6,8 +6,8 @@
 #include <cstdlib>
 
 #include "spec/registry.h"
-#include "verify/conformance_run.h"
-#include "verify/report.h"
+#include "verify/report/report.h"
+#include "verify/run/conformance_run.h"
 
 using namespace brdf;
 

@@ -6,8 +6,8 @@
 
 #include "gen/ir/float_evaluator.h"
 #include "spec/registry.h"
-#include "verify/conformance_run.h"
-#include "verify/exact_reference.h"
+#include "verify/numbers/exact_reference.h"
+#include "verify/run/conformance_run.h"
 
 using namespace brdf;
 

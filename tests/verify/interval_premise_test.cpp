@@ -11,12 +11,12 @@
 
 #include "gen/ir/float_evaluator.h"
 #include "spec/registry.h"
-#include "verify/backend_scan.h"
-#include "verify/exact_reference.h"
-#include "verify/input_generator.h"
-#include "verify/interval_lanes.h"
-#include "verify/interval_selection.h"
-#include "verify/vulkan_interval.h"
+#include "verify/numbers/exact_reference.h"
+#include "verify/numbers/interval_lanes.h"
+#include "verify/numbers/vulkan_interval.h"
+#include "verify/run/backend_scan.h"
+#include "verify/run/input_generator.h"
+#include "verify/run/interval_selection.h"
 
 using namespace brdf;
 

@@ -9,10 +9,10 @@
 #include "gen/passes/dependency_closure.h"
 #include "spec/registry.h"
 #include "tests/support/test_support.h"
-#include "verify/compute_harness.h"
-#include "verify/cpp_backend.h"
-#include "verify/kernel_source.h"
-#include "verify/shader_compiler.h"
+#include "verify/backends/cpp_backend.h"
+#include "verify/backends/kernel_source.h"
+#include "verify/device/compute_harness.h"
+#include "verify/device/shader_compiler.h"
 
 using namespace brdf;
 

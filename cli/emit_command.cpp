@@ -1,0 +1,76 @@
+// cli/emit_command.cpp — option checking, output naming and atomic writing for `brdfgen emit`.
+#include "cli/emit_command.h"
+
+#include <fmt/format.h>
+#include <filesystem>
+
+#include "cli/exit_status.h"
+#include "cli/output_files.h"
+#include "cli/term_selection.h"
+#include "emit/emit.h"
+
+namespace brdf::cli {
+
+CLI::App* add_emit_command(CLI::App& app, EmitArgs& a) {
+  CLI::App* cmd = app.add_subcommand("emit", "Emit BRDF terms as HLSL (.ush), GLSL and/or C++");
+  cmd->add_option("--target", a.targets, "hlsl, glsl, cpp, or a comma list of them")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--api", a.api, "API profile: ue4 (Unreal 4.19 signatures) or ue5 (4.27 / 5.x)")
+      ->capture_default_str();
+  cmd->add_option("--frame", a.frame,
+                  "HLSL frame: unreal (use Common.ush's helpers and PI) or standalone (own prelude)")
+      ->capture_default_str();
+  cmd->add_option("--terms", a.terms, "comma list of term names (default: every term of the profile)")->delimiter(',');
+  cmd->add_option("-o,--output", a.output,
+                  "output file; a directory (brdf.ush, brdf.glsl, brdf.h inside) when it is one, ends in '/', "
+                  "or several targets are given; default: stdout");
+  cmd->add_flag("--precise", a.precise, "mark every arithmetic result precise (HLSL, GLSL)");
+  return cmd;
+}
+
+int run_emit(const EmitArgs& a) {
+  emit::EmitOptions base;
+  auto profile = emit::parse_profile(a.api);
+  if (!profile) throw CliError{kBadInput, fmt::format("unknown --api '{}' (expected ue4 or ue5)", a.api)};
+  auto frame = emit::parse_frame(a.frame);
+  if (!frame) throw CliError{kBadInput, fmt::format("unknown --frame '{}' (expected unreal or standalone)", a.frame)};
+  std::vector<emit::Target> targets;
+  for (const std::string& t : a.targets) {
+    auto target = emit::parse_target(t);
+    if (!target) throw CliError{kBadInput, fmt::format("unknown --target '{}' (expected hlsl, glsl or cpp)", t)};
+    targets.push_back(*target);
+  }
+  base.profile = *profile;
+  base.frame = *frame;
+  base.precise = a.precise;
+  std::vector<const spec::Term*> terms = select_terms(*profile, a.terms);
+
+  namespace fs = std::filesystem;
+  bool to_dir = targets.size() > 1 || (!a.output.empty() && (a.output.back() == '/' || fs::is_directory(a.output)));
+  if (a.output.empty() && targets.size() > 1) throw CliError{kBadInput, "several --target values need -o DIRECTORY"};
+  if (to_dir) {
+    std::error_code ec;
+    fs::create_directories(a.output, ec);
+    if (ec) throw CliError{kOutputError, fmt::format("cannot create directory {}: {}", a.output, ec.message())};
+  }
+  std::vector<OutputFile> files;
+  for (emit::Target t : targets) {
+    emit::EmitOptions o = base;
+    o.target = t;
+    std::string text = emit::emit_terms(terms, o);
+    std::string path =
+        to_dir ? (fs::path(a.output) / fmt::format("brdf.{}", emit::file_extension(t))).string() : a.output;
+    files.push_back({path, std::move(text)});
+  }
+  if (a.output.empty()) {
+    fmt::print("{}", files[0].contents);
+    return kOk;
+  }
+  write_files_atomically(files);
+  for (const OutputFile& f : files)
+    fmt::print("wrote {} ({} terms, {} bytes)\n", f.path, terms.size(), f.contents.size());
+  return kOk;
+}
+
+}  // namespace brdf::cli

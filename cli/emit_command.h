@@ -1,0 +1,23 @@
+// cli/emit_command.h — `brdfgen emit`: print terms as HLSL, GLSL and/or C++.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace brdf::cli {
+
+struct EmitArgs {
+  std::vector<std::string> targets{"hlsl"};
+  std::string api = "ue4";
+  std::string frame = "unreal";
+  std::vector<std::string> terms;
+  std::string output;  // empty: stdout (one target only)
+  bool precise = false;
+};
+
+// Registers the subcommand; |args| receives its options.
+CLI::App* add_emit_command(CLI::App& app, EmitArgs& args);
+// Runs it: returns the exit status or throws CliError.
+int run_emit(const EmitArgs& args);
+
+}  // namespace brdf::cli

@@ -1,0 +1,15 @@
+// cli/list_command.h — `brdfgen list`: every term with its family, signature, profiles and citation.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace brdf::cli {
+
+struct ListArgs {
+  std::string api;  // empty: both profiles
+};
+
+CLI::App* add_list_command(CLI::App& app, ListArgs& args);
+int run_list(const ListArgs& args);
+
+}  // namespace brdf::cli

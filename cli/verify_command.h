@@ -1,0 +1,24 @@
+// cli/verify_command.h — `brdfgen verify`: the cross-backend conformance run on a Vulkan device.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace brdf::cli {
+
+struct VerifyArgs {
+  std::vector<std::string> terms;
+  std::string api = "ue4";
+  size_t samples = size_t{1} << 16;
+  uint64_t seed = 1;
+  std::string device;  // empty: lavapipe
+  bool list_devices = false;
+  std::string shard;  // "I/N"
+  std::string json, junit;
+  bool validation = false;
+};
+
+CLI::App* add_verify_command(CLI::App& app, VerifyArgs& args);
+int run_verify(const VerifyArgs& args);
+
+}  // namespace brdf::cli

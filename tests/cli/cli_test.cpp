@@ -1,0 +1,178 @@
+// tests/cli/cli_test.cpp — the brdfgen command line as a user meets it: one-line errors with their
+// documented exit statuses, no partial or damaged files, --help and --version.
+#include <doctest/doctest.h>
+#include <unistd.h>
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "tests/support/test_support.h"
+#include "verify/backends/process.h"
+
+using namespace brdf;
+namespace fs = std::filesystem;
+
+namespace {
+verify::ProcessResult brdfgen(std::vector<std::string> args) {
+  args.insert(args.begin(), BRDFGEN_CLI_PATH);
+  return verify::run_process(args);
+}
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::string t = (fs::temp_directory_path() / "brdfgen-cli-XXXXXX").string();
+    path = mkdtemp(t.data());
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+}  // namespace
+
+TEST_CASE("cli_test: an unknown term names the closest terms, exits 2 and writes nothing") {
+  TempDir dir;
+  auto r = brdfgen({"emit", "--target", "hlsl", "--terms", "D_GGXX", "-o", (dir.path / "x.ush").string()});
+  CHECK(r.status == 2);
+  CHECK(lines(r.output) == 1);
+  CHECK(r.output == "brdfgen: error: unknown term 'D_GGXX'; closest: D_GGX, D_InvGGX, D_Blinn\n");
+  CHECK(fs::is_empty(dir.path));
+}
+
+TEST_CASE("cli_test: a term of the other profile says which profile has it") {
+  auto r = brdfgen({"emit", "--terms", "Vis_SmithJoint"});
+  CHECK(r.status == 2);
+  CHECK(r.output == "brdfgen: error: term 'Vis_SmithJoint' is not in the ue4 profile (it is in ue5: use --api ue5)\n");
+}
+
+TEST_CASE("cli_test: unknown target, profile and frame are one-line errors with status 2") {
+  auto t = brdfgen({"emit", "--target", "metal"});
+  CHECK(t.status == 2);
+  CHECK(t.output == "brdfgen: error: unknown --target 'metal' (expected hlsl, glsl or cpp)\n");
+  auto p = brdfgen({"emit", "--api", "ue3"});
+  CHECK(p.status == 2);
+  CHECK(p.output == "brdfgen: error: unknown --api 'ue3' (expected ue4 or ue5)\n");
+  auto f = brdfgen({"emit", "--frame", "godot"});
+  CHECK(f.status == 2);
+  CHECK(f.output == "brdfgen: error: unknown --frame 'godot' (expected unreal or standalone)\n");
+  auto o = brdfgen({"emit", "--no-such-option"});
+  CHECK(o.status == 2);
+  CHECK(lines(o.output) == 1);
+  CHECK(o.output.find("--no-such-option") != std::string::npos);
+}
+
+TEST_CASE("cli_test: an unwritable output exits 4, leaves no partial file and keeps what was there") {
+  TempDir dir;
+  fs::path missing = dir.path / "no" / "such" / "dir" / "brdf.ush";
+  auto r = brdfgen({"emit", "-o", missing.string()});
+  CHECK(r.status == 4);
+  CHECK(lines(r.output) == 1);
+  CHECK(r.output.find("cannot write " + missing.string()) != std::string::npos);
+
+  // A read-only directory: the existing file there must be untouched and no temp file left behind.
+  fs::path ro = dir.path / "ro";
+  fs::create_directory(ro);
+  std::ofstream(ro / "brdf.ush") << "precious";
+  fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
+  bool root = ::geteuid() == 0;  // root ignores directory permissions: check with a file in the way instead
+  if (!root) {
+    auto w = brdfgen({"emit", "-o", (ro / "brdf.ush").string()});
+    CHECK(w.status == 4);
+  }
+  fs::permissions(ro, fs::perms::owner_all);
+  // A directory where the file should go cannot be replaced by a file: rename fails, nothing changes.
+  fs::create_directory(dir.path / "taken.ush");
+  std::ofstream(dir.path / "taken.ush" / "keep") << "keep";
+  auto d = brdfgen({"emit", "--target", "hlsl,glsl", "-o", (dir.path / "taken.ush" / "keep").string()});
+  CHECK(d.status == 4);
+  CHECK(test::read_file((dir.path / "taken.ush" / "keep").string()) == "keep");
+  CHECK(test::read_file((ro / "brdf.ush").string()) == "precious");
+  for (auto& e : fs::recursive_directory_iterator(dir.path))
+    CHECK_MESSAGE(e.path().string().find(".tmp-brdfgen-") == std::string::npos, e.path().string());
+}
+
+TEST_CASE("cli_test: emit of several targets into a directory reports each file") {
+  TempDir dir;
+  auto r = brdfgen({"emit", "--target", "hlsl,glsl,cpp", "-o", dir.path.string()});
+  CHECK(r.status == 0);
+  for (const char* f : {"brdf.ush", "brdf.glsl", "brdf.h"}) {
+    CHECK(fs::exists(dir.path / f));
+    CHECK(r.output.find((dir.path / f).string()) != std::string::npos);
+  }
+  CHECK(test::read_file((dir.path / "brdf.ush").string()) ==
+        test::read_file(test::source_path("tests/golden/ue4_unreal.ush")));
+}
+
+TEST_CASE("cli_test: --help on every subcommand, --version, list") {
+  auto v = brdfgen({"--version"});
+  CHECK(v.status == 0);
+  CHECK(v.output == "brdfgen " BRDFGEN_VERSION_STRING "\n");
+  for (const char* sub : {"emit", "list"}) {
+    auto h = brdfgen({sub, "--help"});
+    CHECK(h.status == 0);
+    CHECK(h.output.find("Usage") != std::string::npos);
+  }
+  auto e = brdfgen({"emit", "--help"});
+  CHECK(e.output.find("--precise") != std::string::npos);
+  auto l = brdfgen({"list"});
+  CHECK(l.status == 0);
+  CHECK(l.output.find("float D_GGX(float Roughness, float NoH)") != std::string::npos);
+  CHECK(l.output.find("float D_GGX(float a2, float NoH)") != std::string::npos);
+  auto none = brdfgen({});
+  CHECK(none.status == 2);
+}
+
+TEST_CASE("cli_test: verify writes JSON and JUnit, and exits 0 when every check passes") {
+  TempDir dir;
+  std::string json = (dir.path / "r.json").string(), junit = (dir.path / "r.xml").string();
+  auto r = brdfgen({"verify", "--terms", "D_GGX", "--samples", "256", "--json", json, "--junit", junit});
+  CHECK(r.status == 0);
+  CHECK(r.output.find("1 terms: 1 passed, 0 failed") != std::string::npos);
+  std::string j = test::read_file(json);
+  CHECK(j.find("\"term\": \"D_GGX(float,float)\"") != std::string::npos);
+  std::string x = test::read_file(junit);
+  CHECK(x.find("tests=\"9\" failures=\"0\"") != std::string::npos);
+  CHECK(x.find("<testcase classname=\"D_GGX(float,float)\" name=\"glsl/pinned/emitted\"/>") != std::string::npos);
+}
+
+TEST_CASE("cli_test: verify --api ue4,ue5 runs both profiles, verifies a shared term once, one JSON and JUnit") {
+  TempDir dir;
+  std::string json = (dir.path / "r.json").string(), junit = (dir.path / "r.xml").string();
+  auto r = brdfgen(
+      {"verify", "--api", "ue4,ue5", "--terms", "Vis_Kelemen", "--samples", "256", "--json", json, "--junit", junit});
+  CHECK(r.status == 0);
+  CHECK(r.output.find("profile ue4") != std::string::npos);
+  CHECK(r.output.find("profile ue5") != std::string::npos);
+  CHECK(r.output.find("the ue4 run's result (the same code, not run again)") != std::string::npos);
+  std::string j = test::read_file(json);
+  CHECK(j.rfind("{\n  \"runs\": [", 0) == 0);
+  CHECK(j.find("\"profile\": \"ue4\"") < j.find("\"profile\": \"ue5\""));
+  CHECK(j.find("\"reused_from\": \"ue4\"") != std::string::npos);
+  std::string x = test::read_file(junit);
+  CHECK(x.find("<testsuites>") != std::string::npos);
+  CHECK(x.find("<testsuite name=\"brdfgen verify ue4\" tests=\"9\" failures=\"0\">") != std::string::npos);
+  CHECK(x.find("<testsuite name=\"brdfgen verify ue5\" tests=\"9\" failures=\"0\">") != std::string::npos);
+  auto twice = brdfgen({"verify", "--api", "ue4,ue4"});
+  CHECK(twice.status == 2);
+  CHECK(twice.output == "brdfgen: error: --api names 'ue4' twice\n");
+  auto unknown = brdfgen({"verify", "--api", "ue4,ue6"});
+  CHECK(unknown.status == 2);
+  CHECK(unknown.output == "brdfgen: error: unknown --api 'ue6' (expected ue4 or ue5)\n");
+}
+
+TEST_CASE("cli_test: verify's environment and usage errors are one line with their statuses") {
+  auto shard = brdfgen({"verify", "--shard", "3/2"});
+  CHECK(shard.status == 2);
+  CHECK(shard.output == "brdfgen: error: bad --shard '3/2' (expected I/N with 0 <= I < N)\n");
+  auto device = brdfgen({"verify", "--terms", "D_GGX", "--samples", "16", "--device", "No Such GPU"});
+  CHECK(device.status == 3);
+  CHECK(lines(device.output) == 1);
+  CHECK(device.output.find("No Such GPU") != std::string::npos);
+  auto none = verify::run_process({"env", "VK_ICD_FILENAMES=/nonexistent.json", "VK_DRIVER_FILES=/nonexistent.json",
+                                   BRDFGEN_CLI_PATH, "verify", "--terms", "D_GGX", "--samples", "16"});
+  CHECK(none.status == 3);
+  CHECK(lines(none.output) == 1);
+  CHECK(none.output.find("no Vulkan driver found") != std::string::npos);
+  auto list = brdfgen({"verify", "--list-devices"});
+  CHECK(list.status == 0);
+  CHECK(list.output.find("llvmpipe") != std::string::npos);
+}

@@ -1,0 +1,196 @@
+// verify/backends/cpp_backend.cpp — driver generation, compilation and batch runs of the emitted C++.
+#include "verify/backends/cpp_backend.h"
+
+#include <fmt/format.h>
+#include <sys/mman.h>
+#include <unistd.h>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+
+#include "verify/backends/kernel_source.h"
+#include "verify/backends/process.h"
+
+#ifndef BRDFGEN_CXX_COMPILER
+#define BRDFGEN_CXX_COMPILER "c++"
+#endif
+
+namespace brdf::verify {
+namespace fs = std::filesystem;
+
+std::string default_cxx_compiler() {
+  if (const char* env = std::getenv("BRDFGEN_CXX"); env && *env) return env;
+  if (fs::exists(BRDFGEN_CXX_COMPILER)) return BRDFGEN_CXX_COMPILER;
+  return "c++";
+}
+
+namespace {
+
+// The driver: `driver FD` maps the shared memory file FD and answers requests "FN N BYTES" on stdin, one
+// per line: FN's N-element input streams (floats, SoA) are at the start of the first BYTES of FD, its
+// output streams follow them; it replies "ok" on stdout. It stays up for the whole run, so a term costs
+// no process start and no file copies.
+std::string driver_source(const ir::Module& m, const std::vector<uint32_t>& fns) {
+  std::string s =
+      "#include \"brdf.h\"\n#include <sys/mman.h>\n#include <cstdio>\n#include <cstdlib>\n\n"
+      "static const float* in;\nstatic float* out;\nstatic size_t n;\n"
+      "static float I(size_t stream, size_t i) { return in[stream * n + i]; }\n\n";
+  for (size_t k = 0; k < fns.size(); ++k) {
+    const ir::Function& f = m.at(fns[k]);
+    std::string args;
+    uint32_t stream = 0;
+    for (size_t p = 0; p < f.params.size(); ++p) {
+      int w = f.params[p].type.width;
+      std::string a = w == 1 ? fmt::format("I({}, i)", stream) : fmt::format("brdf::float{}(", w);
+      if (w > 1) {
+        for (int c = 0; c < w; ++c) a += fmt::format("{}I({}, i)", c ? ", " : "", stream + c);
+        a += ")";
+      }
+      stream += w;
+      args += (p ? ", " : "") + a;
+    }
+    int w = f.result_type.width;
+    s += fmt::format("static void run{}() {{\n  for (size_t i = 0; i < n; ++i) {{\n    auto r = brdf::{}({});\n", k,
+                     f.name, args);
+    if (w == 1) s += "    out[i] = r;\n";
+    for (int c = 0; c < w && w > 1; ++c) s += fmt::format("    out[{} * n + i] = r.{};\n", c, "xyzw"[c]);
+    s += "  }\n}\n";
+  }
+  s += "\nint main(int argc, char** argv) {\n  if (argc != 2) return 2;\n  const int fd = std::atoi(argv[1]);\n"
+       "  void* map = MAP_FAILED;\n  size_t mapped = 0, count = 0, bytes = 0;\n  unsigned fn = 0;\n"
+       "  while (std::scanf(\"%u %zu %zu\", &fn, &count, &bytes) == 3) {\n"
+       "    if (bytes != mapped) {\n      if (map != MAP_FAILED) munmap(map, mapped);\n"
+       "      map = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_POPULATE, fd, 0);\n"
+       "      if (map == MAP_FAILED) return 3;\n      mapped = bytes;\n    }\n"
+       "    size_t ins = 0;\n    switch (fn) {\n";
+  for (size_t k = 0; k < fns.size(); ++k) {
+    KernelShape sh = kernel_shape(m.at(fns[k]));
+    s += fmt::format("      case {}: ins = {}; break;\n", k, sh.inputs);
+  }
+  s += "      default: return 2;\n    }\n    n = count;\n    in = static_cast<const float*>(map);\n"
+       "    out = static_cast<float*>(map) + ins * n;\n    switch (fn) {\n";
+  for (size_t k = 0; k < fns.size(); ++k) s += fmt::format("      case {}: run{}(); break;\n", k, k);
+  s += "    }\n    std::printf(\"ok\\n\");\n    std::fflush(stdout);\n  }\n  return 0;\n}\n";
+  return s;
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream f(p, std::ios::binary);
+  f << text;
+  if (!f) throw CppBackendError(fmt::format("cannot write {}", p.string()));
+}
+
+}  // namespace
+
+CppBackend::CppBackend(const std::string& header_text, const ir::Module& module, const std::vector<uint32_t>& functions,
+                       CppBackendOptions options) {
+  try {
+    build(header_text, module, functions, options);
+  } catch (...) {  // the destructor does not run for a constructor that throws
+    if (own_dir_) {
+      std::error_code ec;
+      fs::remove_all(dir_, ec);
+    }
+    throw;
+  }
+}
+
+void CppBackend::build(const std::string& header_text, const ir::Module& module, const std::vector<uint32_t>& functions,
+                       const CppBackendOptions& options) {
+  dir_ = options.work_dir;
+  if (dir_.empty()) {
+    std::string tmpl = (fs::temp_directory_path() / "brdfgen-cpp-XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) throw CppBackendError("cannot create a temporary directory for the C++ backend");
+    dir_ = tmpl;
+    own_dir_ = true;
+  }
+  fs::create_directories(dir_);
+  write_text(dir_ / "brdf.h", header_text);
+  write_text(dir_ / "driver.cpp", driver_source(module, functions));
+  for (uint32_t fn : functions) {
+    KernelShape sh = kernel_shape(module.at(fn));
+    shapes_.emplace_back(sh.inputs, sh.outputs);
+  }
+  exe_ = dir_ / "driver";
+  std::vector<std::string> argv{options.compiler.empty() ? default_cxx_compiler() : options.compiler};
+  argv.insert(argv.end(), options.flags.begin(), options.flags.end());
+  argv.insert(argv.end(), {(dir_ / "driver.cpp").string(), "-o", exe_.string()});
+  auto t0 = std::chrono::steady_clock::now();
+  ProcessResult r = run_process(argv);
+  compile_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (r.status != 0) {
+    std::string first = r.output.substr(0, r.output.find('\n'));
+    for (size_t at = 0; at < r.output.size();) {
+      size_t end = r.output.find('\n', at);
+      std::string line = r.output.substr(at, end == std::string::npos ? std::string::npos : end - at);
+      if (line.find("error") != std::string::npos) {
+        first = line;
+        break;
+      }
+      if (end == std::string::npos) break;
+      at = end + 1;
+    }
+    throw CppBackendError(fmt::format("emitted C++ does not compile ({}): {}", argv[0], first));
+  }
+}
+
+CppBackend::~CppBackend() {
+  driver_.reset();  // closes its input; it exits
+  if (map_) munmap(map_, capacity_);
+  if (shm_ >= 0) close(shm_);
+  if (own_dir_) {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+}
+
+std::vector<std::vector<float>> CppBackend::run(size_t k, const std::vector<std::vector<float>>& inputs, size_t n) {
+  auto [ins, outs] = shapes_.at(k);
+  if (inputs.size() != ins) throw std::invalid_argument("C++ backend: wrong number of input streams");
+  std::vector<std::vector<float>> out(outs);  // filled from the shared memory below, in one pass
+  if (n == 0) return out;
+  if (shm_ < 0) {  // shared with the driver: inherited (no close-on-exec)
+    shm_ = memfd_create("brdfgen-cpp", 0);
+    if (shm_ < 0) throw CppBackendError("C++ backend: cannot create shared memory");
+  }
+  const size_t bytes = (ins + outs) * n * sizeof(float);
+  if (bytes > capacity_) {
+    // Room for the widest function at this n and a sixteenth more (the terms' extreme sets differ in
+    // size), so that a run maps once: every new mapping faults each of its pages in again, at about
+    // 10 us a page on a VM. MAP_POPULATE faults them in at once, for about half of that.
+    size_t widest = 0;
+    for (auto [i, o] : shapes_) widest = std::max<size_t>(widest, i + o);
+    const size_t page = 4096,
+                 want = std::max({bytes, capacity_ + capacity_ / 2, widest * (n + n / 16) * sizeof(float)});
+    const size_t capacity = (want + page - 1) / page * page;
+    if (map_) munmap(map_, capacity_);
+    map_ = nullptr;
+    if (ftruncate(shm_, static_cast<off_t>(capacity)) != 0)
+      throw CppBackendError("C++ backend: cannot grow shared memory");
+    void* m = mmap(nullptr, capacity, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_POPULATE, shm_, 0);
+    if (m == MAP_FAILED) throw CppBackendError("C++ backend: cannot map shared memory");
+    map_ = m, capacity_ = capacity;
+  }
+  float* base = static_cast<float*>(map_);
+  for (size_t s = 0; s < ins; ++s) std::memcpy(base + s * n, inputs[s].data(), n * sizeof(float));
+  if (!driver_) {
+    try {
+      driver_ = std::make_unique<ChildProcess>(std::vector<std::string>{exe_.string(), std::to_string(shm_)});
+    } catch (const std::runtime_error& e) {
+      throw CppBackendError(fmt::format("C++ backend: {}", e.what()));
+    }
+  }
+  std::string reply;
+  if (!driver_->send(fmt::format("{} {} {}", k, n, capacity_)) || !driver_->receive(reply) || reply != "ok") {
+    const int status = driver_->wait();
+    driver_.reset();
+    throw CppBackendError(fmt::format("C++ backend driver failed with status {}", status));
+  }
+  for (size_t c = 0; c < outs; ++c) out[c].assign(base + (ins + c) * n, base + (ins + c + 1) * n);
+  return out;
+}
+
+}  // namespace brdf::verify

@@ -1,0 +1,61 @@
+// verify/backends/gpu_backend.h — one term on the GPU in every variant the verifier compares: GLSL and HLSL, each
+// pinned (--precise) and as shipped, each as emitted and after the SPIR-V performance passes.
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "spec/term.h"
+#include "verify/device/compute_harness.h"
+#include "verify/device/shader_compiler.h"
+
+namespace brdf::verify {
+
+enum class Form { Pinned, Shipped };
+enum class SpirvVariant { Emitted, Optimized };
+
+struct GpuVariant {
+  ShaderLanguage language;
+  Form form;
+  SpirvVariant spirv;
+  std::string name() const;  // "glsl/pinned/emitted"
+};
+// The eight variants, in report order.
+const std::vector<GpuVariant>& gpu_variants();
+
+// Rewrites an emitted library before it is wrapped (fault injection in tests); identity by default.
+using SourceMutator = std::function<std::string(const spec::TermInfo&, ShaderLanguage, Form, std::string)>;
+
+// One kernel per distinct program. A variant whose SPIR-V equals an earlier variant's once debug
+// instructions are removed (without_debug_instructions) runs that variant's kernel: the same program
+// gives the same results, so it is dispatched once. With HLSL this is common: glslang's legalization is
+// spirv-opt already, and the performance passes often change nothing more.
+struct GpuKernels {
+  std::vector<std::unique_ptr<ComputeKernel>> kernels;  // parallel to gpu_variants(); null where shared
+  std::vector<size_t> module_of;                        // per variant: the variant whose kernel it runs
+  double compile_seconds = 0;                           // emit + glslang + validation + spirv-opt + pipelines
+
+  ComputeKernel& kernel(size_t variant) { return *kernels[module_of[variant]]; }
+};
+
+// The part of build_gpu_kernels that needs no device, so another thread may do it: every variant's
+// validated SPIR-V (glslang runs once per language and form; the optimized variant is spirv-opt of the
+// emitted one) and which earlier variant's program each one is.
+struct GpuPrograms {
+  std::vector<std::vector<uint32_t>> spirv;  // parallel to gpu_variants(); empty where shared
+  std::vector<size_t> module_of;
+  uint32_t inputs = 0, outputs = 0;  // the kernels' stream counts
+  double seconds = 0;                // emit + glslang + validation + spirv-opt
+};
+// Throws CompileError naming the term, the backend and the line.
+GpuPrograms compile_gpu_programs(const spec::Term& term, spec::Profile profile, const SourceMutator& mutate);
+// The kernels of compiled programs (lavapipe compiles each at its first dispatch).
+GpuKernels make_gpu_kernels(VulkanContext& ctx, GpuPrograms programs, uint32_t workgroup_size);
+
+// Both: emits |term| (and its helpers) for each variant, compiles and validates it, and builds its
+// kernels. Throws CompileError naming the term, the backend and the line.
+GpuKernels build_gpu_kernels(VulkanContext& ctx, const spec::Term& term, spec::Profile profile,
+                             const SourceMutator& mutate, uint32_t workgroup_size);
+
+}  // namespace brdf::verify

@@ -1,0 +1,71 @@
+// verify/backends/kernel_source.cpp — GLSL and HLSL compute wrappers for one function.
+#include "verify/backends/kernel_source.h"
+
+#include <fmt/format.h>
+
+namespace brdf::verify {
+
+KernelShape kernel_shape(const ir::Function& f) {
+  KernelShape s;
+  for (const ir::Parameter& p : f.params) s.inputs += p.type.width;
+  s.outputs = f.result_type.width;
+  return s;
+}
+
+namespace {
+
+// "F(vec3(in0[i], in1[i], in2[i]), in3[i])" and the stores of each result component.
+std::string call_and_store(const ir::Function& f, std::string_view vec_prefix) {
+  std::string args;
+  uint32_t stream = 0;
+  for (size_t k = 0; k < f.params.size(); ++k) {
+    int w = f.params[k].type.width;
+    std::string a;
+    if (w == 1) {
+      a = fmt::format("in{}[i]", stream++);
+    } else {
+      a = fmt::format("{}{}(", vec_prefix, w);
+      for (int c = 0; c < w; ++c) a += fmt::format("{}in{}[i]", c ? ", " : "", stream++);
+      a += ")";
+    }
+    args += (k ? ", " : "") + a;
+  }
+  int w = f.result_type.width;
+  std::string type = w == 1 ? "float" : fmt::format("{}{}", vec_prefix, w);
+  std::string s = fmt::format("\t{} r = {}({});\n", type, f.name, args);
+  for (int c = 0; c < w; ++c) s += fmt::format("\tout{}[i] = r{};\n", c, w == 1 ? "" : std::string(".") + "xyzw"[c]);
+  return s;
+}
+
+}  // namespace
+
+std::string glsl_kernel(std::string_view library, const ir::Function& f) {
+  KernelShape shape = kernel_shape(f);
+  std::string s = "#version 450\n";
+  s += library;
+  s += "\nlayout(local_size_x_id = 0) in;\n";
+  for (uint32_t k = 0; k < shape.inputs; ++k)
+    s += fmt::format("layout(set = 0, binding = {}, std430) readonly buffer In{} {{ float in{}[]; }};\n", k, k, k);
+  for (uint32_t k = 0; k < shape.outputs; ++k)
+    s += fmt::format("layout(set = 0, binding = {}, std430) writeonly buffer Out{} {{ float out{}[]; }};\n",
+                     shape.inputs + k, k, k);
+  s += "layout(push_constant, std430) uniform Params { uint count; uint offset; } params;\n";
+  s += "void main()\n{\n\tuint i = gl_GlobalInvocationID.x;\n\tif (i >= params.count) return;\n";
+  return s + call_and_store(f, "vec") + "}\n";
+}
+
+std::string hlsl_kernel(std::string_view library, const ir::Function& f) {
+  KernelShape shape = kernel_shape(f);
+  std::string s(library);
+  s += "\n";
+  for (uint32_t k = 0; k < shape.inputs; ++k)
+    s += fmt::format("[[vk::binding({}, 0)]] StructuredBuffer<float> in{};\n", k, k);
+  for (uint32_t k = 0; k < shape.outputs; ++k)
+    s += fmt::format("[[vk::binding({}, 0)]] RWStructuredBuffer<float> out{};\n", shape.inputs + k, k);
+  s += "struct Params { uint count; uint offset; };\n[[vk::push_constant]] ConstantBuffer<Params> params;\n";
+  s += "[numthreads(64, 1, 1)]\nvoid main(uint3 id : SV_DispatchThreadID)\n{\n\tuint i = id.x;\n\tif (i >= "
+       "params.count) return;\n";
+  return s + call_and_store(f, "float") + "}\n";
+}
+
+}  // namespace brdf::verify

@@ -1,0 +1,24 @@
+// verify/backends/kernel_source.h — wraps one emitted function in a compute shader over structure-of-arrays
+// float buffers, in the interface verify/device/compute_harness.h documents: each parameter component is one
+// input stream (a float3 takes three), each result component one output stream.
+#pragma once
+#include <string>
+#include <string_view>
+
+#include "gen/ir/module.h"
+
+namespace brdf::verify {
+
+struct KernelShape {
+  uint32_t inputs = 0;   // float streams in
+  uint32_t outputs = 0;  // float streams out
+};
+KernelShape kernel_shape(const ir::Function& f);
+
+// A GLSL 450 compute shader: #version, then |library| (an emitted GLSL include), then main() calling |f|.
+std::string glsl_kernel(std::string_view library, const ir::Function& f);
+// An HLSL compute shader for glslang's HLSL front end: |library| (an emitted .ush, after any fixture the
+// caller prepends), then main() calling |f|.
+std::string hlsl_kernel(std::string_view library, const ir::Function& f);
+
+}  // namespace brdf::verify

@@ -1,0 +1,45 @@
+// verify/numbers/ulp_stats.h — a distribution of ULP distances: max, 99.9th percentile, mean, and bits of error.
+// Kept as a histogram (exact below 4096 ULPs, 1/64-octave buckets above), so millions of samples cost
+// a few kilobytes; a percentile above 4096 is the upper edge of its bucket (at most 1.6 % high).
+#pragma once
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace brdf::verify {
+
+struct UlpSummary {
+  size_t count = 0;
+  uint64_t max = 0;
+  uint64_t p999 = 0;  // the 99.9th percentile (nearest rank)
+  double mean = 0;    // over distances, each capped at 2^32 (a NaN against a number counts as 2^32)
+  double max_bits = 0;
+};
+
+class UlpStats {
+ public:
+  // Inline: a conformance run adds two distances per result of every backend.
+  void add(uint64_t ulps) {
+    ++counts_[ulps < kExact ? static_cast<size_t>(ulps) : bucket(ulps)];
+    ++count_;
+    max_ = ulps > max_ ? ulps : max_;
+    sum_ += ulps < (uint64_t{1} << 32) ? ulps : uint64_t{1} << 32;
+  }
+  UlpSummary summary() const;
+
+ private:
+  static constexpr uint64_t kExact = 4096;
+  static constexpr int kSub = 64;  // buckets per octave above kExact
+  static size_t bucket(uint64_t u);
+  static uint64_t bucket_top(size_t b);
+
+  // 32-bit counts (a batch is far below 2^32 samples): a type the 64-bit totals cannot alias, so the
+  // compiler keeps those in registers across the histogram's increments.
+  std::array<uint32_t, kExact + 64 * kSub> counts_{};
+  size_t count_ = 0;
+  uint64_t max_ = 0;
+  uint64_t sum_ = 0;  // of capped distances: exact below 2^32 additions (an integer, not a float, so the
+                      // additions form no floating-point dependency chain)
+};
+
+}  // namespace brdf::verify

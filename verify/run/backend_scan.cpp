@@ -1,0 +1,151 @@
+// verify/run/backend_scan.cpp — the checks and one pass over a batch collecting their statistics.
+#include "verify/run/backend_scan.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <stdexcept>
+
+#include "verify/numbers/ulp.h"
+
+namespace brdf::verify {
+
+std::string_view to_string(Check c) {
+  switch (c) {
+    case Check::Interval: return "interval";
+    case Check::Budget: return "budget";
+    case Check::Ieee: return "ieee";
+  }
+  return "?";
+}
+
+uint64_t derived_bound(const FloatInterval& iv, float cpp) {
+  return iv.any ? 0 : std::max(ulp_distance(cpp, iv.lo), ulp_distance(cpp, iv.hi));
+}
+
+namespace {
+bool component_fails(Check check, uint32_t budget, float got, float cpp, const FloatInterval& allowed, uint64_t bound) {
+  if (allowed.any) return false;
+  switch (check) {
+    case Check::Interval: return !allowed.contains(got);
+    case Check::Budget: return ulp_distance(got, cpp) > budget + bound;
+    case Check::Ieee: return std::bit_cast<uint32_t>(got) != std::bit_cast<uint32_t>(cpp);
+  }
+  return true;
+}
+}  // namespace
+
+bool sample_fails(Check check, uint32_t budget, std::span<const float> got, std::span<const float> cpp,
+                  std::span<const FloatInterval> allowed) {
+  for (size_t c = 0; c < got.size(); ++c)
+    if (component_fails(check, budget, got[c], cpp[c], allowed[c], derived_bound(allowed[c], cpp[c]))) return true;
+  return false;
+}
+
+void derive_bounds(const std::vector<std::vector<FloatInterval>>& allowed, const std::vector<std::vector<float>>& cpp,
+                   size_t n, std::vector<std::vector<uint64_t>>& bound, std::vector<char>& defined,
+                   const std::vector<char>* computed, const std::vector<std::vector<float>>* exact) {
+  bound.resize(cpp.size());
+  for (std::vector<uint64_t>& b : bound) b.assign(n, 0);  // (in place, not copies of one zeroed vector)
+  defined.assign(n, 1);
+  for (size_t c = 0; c < cpp.size(); ++c)
+    for (size_t i = 0; i < n; ++i) {
+      if (computed && !(*computed)[i]) {
+        if (std::isnan(cpp[c][i]) || std::isnan((*exact)[c][i])) defined[i] = 0;
+        continue;
+      }
+      bound[c][i] = derived_bound(allowed[c][i], cpp[c][i]);
+      if (allowed[c][i].any) defined[i] = 0;
+    }
+}
+
+namespace {
+// The checks of scan_backend for one check (a template parameter: the switch leaves the loop), over the
+// samples with an interval (the others pass: backend_scan.h).
+template <Check kCheck>
+void checks_with(uint32_t budget, const std::vector<std::vector<float>>& got, const ScanReference& ref,
+                 size_t max_failures, ScanResult& r) {
+  const size_t width = got.size();
+  // Raw pointers per component, read once: the loops below run for every result of every backend.
+  std::array<const float*, 4> g{}, cpp{};
+  std::array<const FloatInterval*, 4> allowed{};
+  std::array<const uint64_t*, 4> bound{};
+  for (size_t c = 0; c < width; ++c) {
+    g[c] = got[c].data(), cpp[c] = (*ref.cpp)[c].data();
+    allowed[c] = (*ref.allowed)[c].data(), bound[c] = (*ref.bound)[c].data();
+  }
+  const char* defined_of = ref.defined->data();
+  const char* computed_of = ref.computed ? ref.computed->data() : nullptr;
+  uint64_t bound_ulp = 0, beyond = 0;
+  for (size_t i = 0; i < ref.n; ++i) {
+    if (computed_of && !computed_of[i]) continue;
+    bool fails = false;
+    const bool defined = defined_of[i] != 0;
+    for (size_t c = 0; c < width; ++c) {
+      const float x = g[c][i], y = cpp[c][i];
+      const uint64_t b = bound[c][i];
+      fails = fails || component_fails(kCheck, budget, x, y, allowed[c][i], b);
+      if (defined) {
+        bound_ulp = std::max(bound_ulp, b);
+        const uint64_t d = ulp_distance(x, y);
+        if (kCheck == Check::Budget && d > b) beyond = std::max(beyond, d - b);
+      }
+    }
+    if (fails) {
+      ++r.failures;
+      if (r.failing.size() < max_failures) r.failing.push_back(i);
+    }
+  }
+  r.bound_ulp = bound_ulp, r.beyond_bound = beyond;
+}
+}  // namespace
+
+void scan_checks(Check check, uint32_t budget, const std::vector<std::vector<float>>& got, const ScanReference& ref,
+                 size_t max_failures, ScanResult& r) {
+  if (got.size() > 4) throw std::invalid_argument("scan_backend: more than 4 result components");
+  r.failures = 0, r.failing.clear();
+  switch (check) {
+    case Check::Interval: return checks_with<Check::Interval>(budget, got, ref, max_failures, r);
+    case Check::Budget: return checks_with<Check::Budget>(budget, got, ref, max_failures, r);
+    case Check::Ieee: return checks_with<Check::Ieee>(budget, got, ref, max_failures, r);
+  }
+  throw std::invalid_argument("scan_backend: unknown check");
+}
+
+void scan_statistics(const std::vector<std::vector<float>>& got, const ScanReference& ref, ScanResult& r) {
+  if (got.size() > 4) throw std::invalid_argument("scan_backend: more than 4 result components");
+  UlpStats to_cpp, to_exact;
+  const size_t width = got.size();
+  std::array<const float*, 4> g{}, cpp{}, exact{};
+  for (size_t c = 0; c < width; ++c)
+    g[c] = got[c].data(), cpp[c] = (*ref.cpp)[c].data(), exact[c] = (*ref.exact)[c].data();
+  const char* defined_of = ref.defined->data();
+  uint64_t worst = 0, defined_count = 0;
+  size_t worst_index = SIZE_MAX;
+  for (size_t i = 0; i < ref.n; ++i) {
+    if (!defined_of[i]) continue;
+    ++defined_count;
+    for (size_t c = 0; c < width; ++c) {
+      const float x = g[c][i];
+      const uint64_t d_cpp = ulp_distance(x, cpp[c][i]), d_exact = ulp_distance(x, exact[c][i]);
+      to_cpp.add(d_cpp);
+      to_exact.add(d_exact);
+      if (d_exact > worst || worst_index == SIZE_MAX) worst = d_exact, worst_index = i;
+    }
+  }
+  r.defined = defined_count;
+  r.worst_to_exact = worst, r.worst_index = worst_index;
+  r.to_cpp = to_cpp.summary();
+  r.to_exact = to_exact.summary();
+}
+
+ScanResult scan_backend(Check check, uint32_t budget, const std::vector<std::vector<float>>& got,
+                        const ScanReference& ref, size_t max_failures) {
+  ScanResult r;
+  scan_checks(check, budget, got, ref, max_failures, r);
+  scan_statistics(got, ref, r);
+  return r;
+}
+
+}  // namespace brdf::verify

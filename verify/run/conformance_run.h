@@ -1,0 +1,110 @@
+// verify/run/conformance_run.h — the conformance run behind `brdfgen verify`: for every term, generate inputs,
+// run every GPU variant and the compiled C++, compute the exact value and the Vulkan acceptance interval,
+// compare, and collect statistics, failures (with shrunk reproducers) and where the time went.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "spec/term.h"
+#include "verify/backends/gpu_backend.h"
+#include "verify/device/vulkan_context.h"
+#include "verify/numbers/ulp_stats.h"
+
+namespace brdf::verify {
+
+class RunCache;
+
+struct VerifyOptions {
+  spec::Profile profile = spec::Profile::Ue4;
+  std::vector<const spec::Term*> terms;  // in order; empty: none
+  size_t samples = size_t{1} << 16;      // random inputs per term (the extreme set comes on top)
+  uint64_t seed = 1;
+  DeviceSelector device;
+  bool validation = false;                    // Khronos validation layer; its messages fail the run
+  uint32_t shard_index = 0, shard_count = 1;  // this run checks the terms with (position % count) == index
+  size_t max_failures = 3;                    // reproducers kept per backend
+  bool shrink = true;
+  SourceMutator mutate_source;  // fault injection (tests); never cached
+  // Shared by the runs of one process (one per profile): a term whose emitted code, inputs, options and
+  // device equal an earlier run's takes that run's result instead of running again (verify/run/run_cache.h).
+  RunCache* cache = nullptr;
+  std::function<void(const std::string&)> progress;  // one short line per step, or null
+};
+
+// One backend of one term: a GPU variant ("glsl/pinned/emitted") or "cpp".
+struct BackendResult {
+  std::string backend;
+  std::string check;   // "interval" (pinned), "budget" (as shipped), "ieee" (C++)
+  size_t samples = 0;  // compared
+  size_t defined = 0;  // of which the result is defined: a bounded interval, or where no interval was
+                       // needed (RunResult::intervals_computed), an exact and a C++ value that are not NaN
+  size_t failures = 0;
+  UlpSummary to_cpp;          // over defined samples
+  UlpSummary to_exact;        // over defined samples
+  uint64_t bound_ulp = 0;     // the largest derived bound: how far from the C++ the Vulkan rules allow, in ULPs
+                              // (over the samples whose interval was evaluated)
+  uint32_t budget = 0;        // as shipped: the term's ULP budget on top of the derived bound
+  uint64_t beyond_bound = 0;  // as shipped: the most ULPs a result went past the derived bound (over the
+                              // samples with an interval; the others were within the budget)
+  std::vector<std::string> reproducers;
+  std::string worst_to_exact;  // the defined sample farthest from the exact value, as a reproducer line
+  // A GPU variant whose SPIR-V is an earlier variant's program (GpuKernels): that variant, whose dispatch
+  // gave both results. Empty when it ran its own.
+  std::string same_program_as;
+  bool pass = true;
+};
+
+struct TermResult {
+  std::string key;     // "D_GGX(float,float)"
+  size_t samples = 0;  // random + extreme
+  size_t extremes = 0;
+  std::vector<BackendResult> backends;
+  uint64_t rewrite_glsl = 0;  // max ULPs between as shipped and pinned GLSL (emitted SPIR-V), same device
+  uint64_t rewrite_hlsl = 0;
+  bool pass = true;
+  double seconds = 0;        // wall time of this term, input generation to the last comparison, plus the
+                             // making and priming of its kernels during the previous term (not the
+                             // previous term's seconds), less that of the next term's during this one
+  double setup_seconds = 0;  // of which shader compilation and the wait for the driver's compile at first
+                             // dispatch (primed while the previous term ran: see RunTimes)
+  std::string reused_from;   // the profile of the earlier run this result was taken from (VerifyOptions::cache)
+};
+
+// Wall seconds per phase. Inputs, exact values and the IR's IEEE float values (which the C++ is held to)
+// come from a background thread a few terms ahead (verify/run/reference_pipeline.h): |inputs| and |reference|
+// are only the waits for them, |inputs_busy| and |reference_busy| the thread-seconds they took in all
+// (overlapping compile and dispatch). The same thread compiles the terms' shader programs when it gets
+// to them first (|compile_busy|); |compile| is the caller's wait for them and its pipeline creation. |cpp| runs the
+// compiled C++ (a separate process). |intervals| is the Vulkan acceptance intervals, evaluated after the backends ran
+// and only where they can matter (RunResult::intervals_computed). The driver compiles a pipeline at its first
+// dispatch (lavapipe: LLVM): each kernel's one-element first dispatch is submitted a term ahead, as soon as that
+// term's programs are ready, and not waited for (ComputeKernel::prime), so the driver's thread compiles it while
+// this term's C++, intervals and comparisons run; |first_dispatch| is only the wait for what was left of it (at
+// the next term's first dispatch, and when this term's kernels are destroyed, which waits for the queue).
+struct RunTimes {
+  double inputs = 0, compile = 0, first_dispatch = 0, dispatch = 0, cpp = 0, reference = 0, intervals = 0, compare = 0,
+         total = 0;
+  double reference_busy = 0, inputs_busy = 0, compile_busy = 0;
+};
+
+struct RunResult {
+  std::string device;
+  uint32_t workgroup_size = 0;  // measured at the start of the run (ComputeKernel::choose_workgroup_size)
+  spec::Profile profile = spec::Profile::Ue4;
+  uint64_t seed = 0;
+  size_t samples = 0;
+  std::vector<TermResult> terms;
+  std::vector<std::string> validation_messages;
+  RunTimes times;
+  // Samples whose acceptance interval was evaluated: every 64th, and every one where a pinned GPU result
+  // is not bit for bit the C++ value, an as-shipped one is farther than the budget from it, or the C++ is
+  // not its operations' IEEE value. Elsewhere the checks pass without it (see backend_scan.h).
+  size_t intervals_computed = 0;
+  bool pass = true;
+};
+
+// Throws VulkanUnavailable (no device), CompileError (a term does not compile) or CppBackendError.
+RunResult run_conformance(const VerifyOptions& options);
+
+}  // namespace brdf::verify

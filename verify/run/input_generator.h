@@ -1,0 +1,52 @@
+// verify/run/input_generator.h — the verifier's inputs for one term: seeded random samples (uniform,
+// log-uniform toward 0, float bit patterns, geometrically consistent configurations) and an extreme set
+// combined across parameters, as one float stream per parameter component.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "spec/term.h"
+
+namespace brdf::verify {
+
+struct InputOptions {
+  size_t random = 1 << 16;     // random samples
+  uint64_t seed = 1;           // everything below is a function of the seed (and the term's metadata)
+  size_t max_extremes = 4096;  // upper bound on the extreme set's rows
+};
+
+// How a sample was drawn. Random samples follow a fixed 20-slot pattern (sample i gets slot i % 20):
+//   term with Geometric/UnitVector parameters: Uniform 25%, LogUniform 20%, BitPattern 15%, Geometric 40%;
+//   term without:                              Uniform 40%, LogUniform 35%, BitPattern 25%.
+// Within a Uniform / LogUniform / BitPattern sample every parameter component is drawn that way over its
+// domain (unit vectors: components over [-1,1], then normalized). Within a Geometric sample every
+// geometric parameter is computed from one configuration N, V, L, H, X, Y, and each other parameter is
+// drawn Uniform or LogUniform (50/50).
+enum class SampleKind : uint8_t { Uniform, LogUniform, BitPattern, Geometric, Extreme };
+std::string_view to_string(SampleKind k);
+
+struct InputSet {
+  std::vector<std::vector<float>> streams;  // one per parameter component, each of length n
+  size_t n = 0;
+  size_t random_count = 0;                // [0, random_count) random, [random_count, n) the extreme set
+  std::vector<std::string> stream_names;  // "Roughness", "H.x", ...
+  std::vector<SampleKind> kinds;          // per sample (length n)
+};
+
+// "Roughness", "H.x", "H.y", "H.z", ...: one name per stream, in parameter order.
+std::vector<std::string> stream_names(const spec::TermInfo& term);
+
+// Everything of |term| that generate_inputs reads: each parameter's name, width, semantic and domain.
+// Terms with the same key get the same inputs for the same options (D_GGX and D_Blinn, say), which a
+// conformance run generates once.
+std::string input_key(const spec::TermInfo& term);
+
+// The random samples and the extreme set of |term|. Sample i of the random part depends only on
+// (seed, i), so a longer run extends a shorter one. Only IEEE-exact operations (+ - * / sqrt, no libm
+// transcendental) are used, so the streams are the same on every conforming platform.
+InputSet generate_inputs(const spec::TermInfo& term, const InputOptions& options);
+
+}  // namespace brdf::verify
