@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <filesystem>
 
+#include "cli/choices.h"
 #include "cli/exit_status.h"
 #include "cli/output_files.h"
 #include "cli/term_selection.h"
@@ -15,11 +16,14 @@ CLI::App* add_emit_command(CLI::App& app, EmitArgs& a) {
   CLI::App* cmd = app.add_subcommand("emit", "Emit BRDF terms as HLSL (.ush), GLSL and/or C++");
   cmd->add_option("--target", a.targets, "hlsl, glsl, cpp, or a comma list of them")
       ->delimiter(',')
+      ->check(one_of(emit::parse_target, "hlsl, glsl or cpp"))
       ->capture_default_str();
   cmd->add_option("--api", a.api, "API profile: ue4 (Unreal 4.19 signatures) or ue5 (4.27 / 5.x)")
+      ->check(one_of(emit::parse_profile, "ue4 or ue5"))
       ->capture_default_str();
   cmd->add_option("--frame", a.frame,
                   "HLSL frame: unreal (use Common.ush's helpers and PI) or standalone (own prelude)")
+      ->check(one_of(emit::parse_frame, "unreal or standalone"))
       ->capture_default_str();
   cmd->add_option("--terms", a.terms, "comma list of term names (default: every term of the profile)")->delimiter(',');
   cmd->add_option("-o,--output", a.output,
@@ -31,20 +35,14 @@ CLI::App* add_emit_command(CLI::App& app, EmitArgs& a) {
 
 int run_emit(const EmitArgs& a) {
   emit::EmitOptions base;
-  auto profile = emit::parse_profile(a.api);
-  if (!profile) throw CliError{kBadInput, fmt::format("unknown --api '{}' (expected ue4 or ue5)", a.api)};
-  auto frame = emit::parse_frame(a.frame);
-  if (!frame) throw CliError{kBadInput, fmt::format("unknown --frame '{}' (expected unreal or standalone)", a.frame)};
+  // (every name was checked by its option's validator)
+  const spec::Profile profile = *emit::parse_profile(a.api);
   std::vector<emit::Target> targets;
-  for (const std::string& t : a.targets) {
-    auto target = emit::parse_target(t);
-    if (!target) throw CliError{kBadInput, fmt::format("unknown --target '{}' (expected hlsl, glsl or cpp)", t)};
-    targets.push_back(*target);
-  }
-  base.profile = *profile;
-  base.frame = *frame;
+  for (const std::string& t : a.targets) targets.push_back(*emit::parse_target(t));
+  base.profile = profile;
+  base.frame = *emit::parse_frame(a.frame);
   base.precise = a.precise;
-  std::vector<const spec::Term*> terms = select_terms(*profile, a.terms);
+  std::vector<const spec::Term*> terms = select_terms(profile, a.terms);
 
   namespace fs = std::filesystem;
   bool to_dir = targets.size() > 1 || (!a.output.empty() && (a.output.back() == '/' || fs::is_directory(a.output)));

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/choices.h"
 #include "cli/exit_status.h"
 #include "emit/emit_options.h"
 #include "spec/registry.h"
@@ -11,15 +12,15 @@ namespace brdf::cli {
 
 CLI::App* add_list_command(CLI::App& app, ListArgs& a) {
   CLI::App* cmd = app.add_subcommand("list", "List every term: family, signature, API profiles, citation");
-  cmd->add_option("--api", a.api, "only the terms of this profile (ue4 or ue5)");
+  cmd->add_option("--api", a.api, "only the terms of this profile (ue4 or ue5)")
+      ->check(one_of(emit::parse_profile, "ue4 or ue5"));
   return cmd;
 }
 
 int run_list(const ListArgs& a) {
   std::optional<spec::Profile> only;
   if (!a.api.empty()) {
-    only = emit::parse_profile(a.api);
-    if (!only) throw CliError{kBadInput, fmt::format("unknown --api '{}' (expected ue4 or ue5)", a.api)};
+    only = emit::parse_profile(a.api);  // (checked by the option's validator)
   }
   fmt::print("{:<12} {:<8} {:<96} {}\n", "family", "profile", "signature", "citation");
   for (const spec::Term& t : spec::all_terms()) {

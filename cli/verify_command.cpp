@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "cli/choices.h"
 #include "cli/exit_status.h"
 #include "cli/output_files.h"
 #include "cli/term_selection.h"
@@ -27,6 +28,8 @@ CLI::App* add_verify_command(CLI::App& app, VerifyArgs& a) {
   cmd->add_option("--api", a.api,
                   "API profile: ue4 or ue5, or a comma list (ue4,ue5): one run each in one process; a term the "
                   "same in both is verified once")
+      ->delimiter(',')
+      ->check(one_of(emit::parse_profile, "ue4 or ue5"))
       ->capture_default_str();
   cmd->add_option("--samples", a.samples, "random inputs per term (the extreme set comes on top)")
       ->capture_default_str();
@@ -62,16 +65,11 @@ int run_verify(const VerifyArgs& a) {
     return kOk;
   }
   std::vector<spec::Profile> profiles;
-  for (size_t at = 0;;) {
-    const size_t comma = a.api.find(',', at);
-    const std::string name = a.api.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
-    auto profile = emit::parse_profile(name);
-    if (!profile) throw CliError{kBadInput, fmt::format("unknown --api '{}' (expected ue4 or ue5)", name)};
-    if (std::find(profiles.begin(), profiles.end(), *profile) != profiles.end())
+  for (const std::string& name : a.api) {  // (each name was checked by the option's validator)
+    const spec::Profile profile = *emit::parse_profile(name);
+    if (std::find(profiles.begin(), profiles.end(), profile) != profiles.end())
       throw CliError{kBadInput, fmt::format("--api names '{}' twice", name)};
-    profiles.push_back(*profile);
-    if (comma == std::string::npos) break;
-    at = comma + 1;
+    profiles.push_back(profile);
   }
   if (a.samples == 0) throw CliError{kBadInput, "--samples must be at least 1"};
   verify::VerifyOptions o;

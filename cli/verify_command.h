@@ -8,7 +8,7 @@ namespace brdf::cli {
 
 struct VerifyArgs {
   std::vector<std::string> terms;
-  std::string api = "ue4";
+  std::vector<std::string> api{"ue4"};
   size_t samples = size_t{1} << 16;
   uint64_t seed = 1;
   std::string device;  // empty: lavapipe

@@ -47,13 +47,15 @@ TEST_CASE("cli_test: a term of the other profile says which profile has it") {
 TEST_CASE("cli_test: unknown target, profile and frame are one-line errors with status 2") {
   auto t = brdfgen({"emit", "--target", "metal"});
   CHECK(t.status == 2);
-  CHECK(t.output == "brdfgen: error: unknown --target 'metal' (expected hlsl, glsl or cpp)\n");
+  CHECK(t.output ==
+        "brdfgen: error: --target: unknown value 'metal' (expected hlsl, glsl or cpp) (see brdfgen --help)\n");
   auto p = brdfgen({"emit", "--api", "ue3"});
   CHECK(p.status == 2);
-  CHECK(p.output == "brdfgen: error: unknown --api 'ue3' (expected ue4 or ue5)\n");
+  CHECK(p.output == "brdfgen: error: --api: unknown value 'ue3' (expected ue4 or ue5) (see brdfgen --help)\n");
   auto f = brdfgen({"emit", "--frame", "godot"});
   CHECK(f.status == 2);
-  CHECK(f.output == "brdfgen: error: unknown --frame 'godot' (expected unreal or standalone)\n");
+  CHECK(f.output ==
+        "brdfgen: error: --frame: unknown value 'godot' (expected unreal or standalone) (see brdfgen --help)\n");
   auto o = brdfgen({"emit", "--no-such-option"});
   CHECK(o.status == 2);
   CHECK(lines(o.output) == 1);
@@ -156,7 +158,7 @@ TEST_CASE("cli_test: verify --api ue4,ue5 runs both profiles, verifies a shared 
   CHECK(twice.output == "brdfgen: error: --api names 'ue4' twice\n");
   auto unknown = brdfgen({"verify", "--api", "ue4,ue6"});
   CHECK(unknown.status == 2);
-  CHECK(unknown.output == "brdfgen: error: unknown --api 'ue6' (expected ue4 or ue5)\n");
+  CHECK(unknown.output == "brdfgen: error: --api: unknown value 'ue6' (expected ue4 or ue5) (see brdfgen --help)\n");
 }
 
 TEST_CASE("cli_test: verify's environment and usage errors are one line with their statuses") {
