@@ -40,11 +40,22 @@ CLI::App* add_verify_command(CLI::App& app, VerifyArgs& a) {
   cmd->add_option("--shard", a.shard, "I/N: check only the terms with position % N == I (for N machines)");
   cmd->add_option("--json", a.json, "write the results as JSON to FILE");
   cmd->add_option("--junit", a.junit, "write the results as JUnit XML to FILE (one testcase per term x backend)");
+  cmd->add_flag("--details", a.details,
+                "a row per backend (glsl|hlsl x pinned|shipped x emitted|optimized, cpp) instead of one line per term");
   cmd->add_flag("--validation", a.validation, "enable the Khronos validation layer; any message fails the run");
   return cmd;
 }
 
 namespace {
+// On a terminal: "[=========>          ] 12/24 D_GGX(float,float)", rewritten in place on stderr.
+void progress_bar(size_t done, size_t total, const std::string& step) {
+  constexpr size_t kWidth = 30;
+  const size_t filled = total ? std::min(kWidth, done * kWidth / total) : 0;
+  std::string bar(filled, '=');
+  if (filled < kWidth) bar += '>', bar += std::string(kWidth - filled - 1, ' ');
+  fmt::print(stderr, "\r\033[K[{}] {}/{} {}", bar, done, total, step);
+}
+
 std::pair<uint32_t, uint32_t> parse_shard(const std::string& s) {
   unsigned i = 0, n = 0;
   char slash = 0, extra = 0;
@@ -78,7 +89,7 @@ int run_verify(const VerifyArgs& a) {
   o.device = verify::DeviceSelector::parse(a.device);
   o.validation = a.validation;
   if (!a.shard.empty()) std::tie(o.shard_index, o.shard_count) = parse_shard(a.shard);
-  if (isatty(2)) o.progress = [](const std::string& s) { fmt::print(stderr, "\r\033[K{}", s); };
+  if (isatty(2)) o.progress = progress_bar;
   std::vector<std::vector<const spec::Term*>> selected;  // every profile's terms first: a bad name fails early
   for (spec::Profile p : profiles) selected.push_back(select_terms(p, a.terms));
   verify::reuse_freed_memory();
@@ -98,7 +109,7 @@ int run_verify(const VerifyArgs& a) {
       throw CliError{kEnvironment, e.what()};
     }
     if (o.progress) fmt::print(stderr, "\r\033[K");
-    fmt::print("{}{}", verify::format_table(runs.back()), verify::format_times(runs.back()));
+    fmt::print("{}{}", verify::format_table(runs.back(), a.details), verify::format_times(runs.back()));
   }
   std::vector<OutputFile> files;
   if (!a.json.empty()) files.push_back({a.json, verify::to_json(runs).dump(2) + "\n"});

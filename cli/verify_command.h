@@ -16,6 +16,7 @@ struct VerifyArgs {
   std::string shard;  // "I/N"
   std::string json, junit;
   bool validation = false;
+  bool details = false;  // a row per backend
 };
 
 CLI::App* add_verify_command(CLI::App& app, VerifyArgs& args);

@@ -75,14 +75,16 @@ TEST_CASE("conformance_test: a variant whose SPIR-V is an earlier variant's prog
   CHECK(shared.same_program_as == "hlsl/pinned/emitted");
   CHECK(own.same_program_as.empty());
   CHECK(backend(0, "glsl/pinned/optimized").same_program_as.empty());
-  CHECK(shared.to_exact.max == own.to_exact.max);
-  CHECK(shared.to_cpp.mean == own.to_cpp.mean);
+  for (size_t c = 0; c < verify::kInputClasses; ++c) {
+    CHECK(shared.to_exact[c].max == own.to_exact[c].max);
+    CHECK(shared.to_cpp[c].mean == own.to_cpp[c].mean);
+  }
   for (const verify::BackendResult& b : r.terms[1].backends) CHECK(b.same_program_as.empty());
   const nlohmann::json j = verify::to_json(r);
   CHECK(j["terms"][0]["backends"][5]["backend"] == "hlsl/pinned/optimized");
   CHECK(j["terms"][0]["backends"][5]["same_program_as"] == "hlsl/pinned/emitted");
   CHECK_FALSE(j["terms"][0]["backends"][4].contains("same_program_as"));
-  CHECK(verify::format_table(r).find(
+  CHECK(verify::format_table(r, true).find(
             "the same SPIR-V program, run once: hlsl/pinned/optimized = hlsl/pinned/emitted") != std::string::npos);
 }
 
@@ -97,4 +99,36 @@ TEST_CASE("conformance_test: --shard splits the terms between machines") {
   REQUIRE(r.terms.size() == 2);
   CHECK(r.terms[0].key == o.terms[1]->info.key());
   CHECK(r.terms[1].key == o.terms[3]->info.key());
+}
+
+TEST_CASE("conformance_test: the default table is one line per term, statistics split by input class") {
+  verify::VerifyOptions o;
+  o.terms = spec::find_terms(spec::Profile::Ue4, "D_GGX");
+  const std::vector<const spec::Term*> more = spec::find_terms(spec::Profile::Ue4, "Vis_Kelemen");
+  o.terms.insert(o.terms.end(), more.begin(), more.end());
+  o.samples = 4096;
+  verify::RunResult r = verify::run_conformance(o);
+  REQUIRE(r.terms.size() == 2);
+  const std::string table = verify::format_table(r);
+  // A header line, a column line, one line per term, the in-domain worst-error lines, the closing line.
+  CHECK(table.find("D_GGX(float,float)") != std::string::npos);
+  CHECK(table.find("glsl/pinned/optimized") == std::string::npos);  // no row per backend
+  CHECK(verify::format_table(r, true).find("glsl/pinned/optimized") != std::string::npos);
+  for (const verify::TermResult& t : r.terms) {
+    CAPTURE(t.key);
+    // Every random sample of these terms lies in its domain; the extreme set is the other class.
+    CHECK(t.classes[0] == 4096);
+    CHECK(t.classes[1] == t.extremes);
+    for (const verify::BackendResult& b : t.backends) {
+      CHECK(b.defined[0] + b.defined[1] <= t.samples);
+      CHECK(b.to_exact[0].count == b.defined[0] * 1);  // (scalar results: one distance per sample)
+      CHECK(b.failures == b.failures_by_class[0] + b.failures_by_class[1]);
+    }
+  }
+  const nlohmann::json j = verify::to_json(r);
+  const nlohmann::json& b0 = j["terms"][0]["backends"][0];
+  CHECK(j["terms"][0]["classes"]["in_domain"] == 4096);
+  CHECK(b0["in_domain"]["defined"] == r.terms[0].backends[0].defined[0]);
+  CHECK(b0["extreme"]["to_exact"]["max_ulp"] == r.terms[0].backends[0].to_exact[1].max);
+  CHECK_FALSE(b0.contains("to_exact"));  // (only per class)
 }

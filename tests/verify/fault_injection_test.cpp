@@ -7,6 +7,7 @@
 #include "gen/ir/float_evaluator.h"
 #include "spec/registry.h"
 #include "verify/numbers/exact_reference.h"
+#include "verify/report/report.h"
 #include "verify/run/conformance_run.h"
 
 using namespace brdf;
@@ -91,6 +92,17 @@ TEST_CASE("fault_injection_test: a changed constant, a swapped operand and a dro
       CHECK(std::bit_cast<uint32_t>(exact[0][0]) == std::bit_cast<uint32_t>(field(line, "exact")));
       CHECK(std::bit_cast<uint32_t>(field(line, b.backend)) != std::bit_cast<uint32_t>(cpp[0]));
       CHECK(b.reproducers[1].rfind("  shrunk:", 0) == 0);
+      // The text's line names only the backends that disagree with the C++ (the broken GLSL, never the
+      // HLSL, which agrees on this sample), the JSON's every backend.
+      REQUIRE(b.brief_reproducers.size() == b.reproducers.size());
+      const std::string& brief = b.brief_reproducers[0];
+      CHECK(brief.find(" " + b.backend + "=") != std::string::npos);
+      CHECK(line.find(" hlsl/pinned/emitted=") != std::string::npos);
+      if (std::bit_cast<uint32_t>(field(line, "hlsl/pinned/emitted")) == std::bit_cast<uint32_t>(cpp[0]))
+        CHECK(brief.find("hlsl/pinned/emitted") == std::string::npos);
+      CHECK(brief.size() < line.size());
+      CHECK(verify::format_table(r).find(brief) != std::string::npos);
+      CHECK(verify::format_table(r).find(line) == std::string::npos);
     }
   }
 }

@@ -81,7 +81,7 @@ TEST_CASE("interval_premise_test: a sample without an interval passes every chec
   verify::ScanReference ref{3, &cpp, &exact, &allowed, &bound, &defined, &computed};
   const verify::ScanResult r = verify::scan_backend(verify::Check::Interval, 0, got, ref, 3);
   CHECK(r.failing == std::vector<size_t>{0});
-  CHECK(r.defined == 2);
+  CHECK(r.defined[0] == 2);
   CHECK(r.bound_ulp == 4194304);
   // With every interval present, the empty default intervals of samples 1 and 2 refuse their results.
   verify::ScanReference all = ref;

@@ -8,6 +8,23 @@
 
 namespace brdf::verify {
 
+// The two classes every statistic is split by: the random samples inside each parameter's declared
+// domain (what a renderer passes), and the rest (the extreme set: domain ends, denormals, signed zeros,
+// NaN, inf, and any random sample outside the domain).
+enum class InputClass : uint8_t { InDomain, Extreme };
+inline constexpr size_t kInputClasses = 2;
+inline constexpr const char* kInputClassNames[kInputClasses] = {"in_domain", "extreme"};
+template <class T>
+using ByClass = std::array<T, kInputClasses>;  // indexed by InputClass
+template <class T>
+T& of(ByClass<T>& a, InputClass c) {
+  return a[static_cast<size_t>(c)];
+}
+template <class T>
+const T& of(const ByClass<T>& a, InputClass c) {
+  return a[static_cast<size_t>(c)];
+}
+
 struct UlpSummary {
   size_t count = 0;
   uint64_t max = 0;

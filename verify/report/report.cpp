@@ -2,6 +2,7 @@
 #include "verify/report/report.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 
 namespace brdf::verify {
 
@@ -27,20 +28,42 @@ nlohmann::json summary_json(const UlpSummary& s) {
 }
 }  // namespace
 
-std::string format_table(const RunResult& r) {
+namespace {
+constexpr size_t kInDomain = static_cast<size_t>(InputClass::InDomain);
+constexpr size_t kExtreme = static_cast<size_t>(InputClass::Extreme);
+
+// The backend a term's one line shows: the one with the most failures, else the one farthest from the
+// exact value over in-domain samples (the first in report order on a tie).
+const BackendResult* worst_backend(const TermResult& t) {
+  const BackendResult* worst = nullptr;
+  for (const BackendResult& b : t.backends) {
+    if (!worst || b.failures > worst->failures ||
+        (b.failures == worst->failures && b.to_exact[kInDomain].max > worst->to_exact[kInDomain].max))
+      worst = &b;
+  }
+  return worst;
+}
+
+std::string header(const RunResult& r) {
+  return fmt::format("brdfgen verify: profile {}, device {}, seed {}, {} random samples per term, workgroup size {}\n",
+                     spec::to_string(r.profile), r.device, r.seed, r.samples, r.workgroup_size);
+}
+
+// Every backend's row (--details): today's columns over in-domain samples, then the extreme set's.
+std::string backend_rows(const RunResult& r) {
   std::string s =
-      fmt::format("brdfgen verify: profile {}, device {}, seed {}, {} random samples per term, workgroup size {}\n",
-                  spec::to_string(r.profile), r.device, r.seed, r.samples, r.workgroup_size);
-  s += fmt::format("{:<44} {:<24} {:>6} {:>9} {:>9} {:>9} {:>9} {:>8} {:>9}\n", "term", "backend", "result", "fails",
-                   "max→C++", "p99.9", "max→exact", "bits", "bound");
+      fmt::format("{:<44} {:<24} {:>6} {:>9} {:>9} {:>9} {:>9} {:>8} {:>11} {:>9} {:>9}\n", "term", "backend", "result",
+                  "fails", "max→C++", "p99.9", "max→exact", "bits", "bound", "ext fails", "ext bits");
   for (const TermResult& t : r.terms) {
     for (const BackendResult& b : t.backends) {
       std::string bound = b.check == "ieee"     ? "ieee"
                           : b.check == "budget" ? fmt::format("{}+{}", ulps(b.bound_ulp), b.budget)
                                                 : ulps(b.bound_ulp);
-      s += fmt::format("{:<44} {:<24} {:>6} {:>9} {:>9} {:>9} {:>9} {:>8.1f} {:>9}\n", t.key, b.backend,
-                       b.pass ? "pass" : "FAIL", b.failures, ulps(b.to_cpp.max), ulps(b.to_cpp.p999),
-                       ulps(b.to_exact.max), b.to_exact.max_bits, bound);
+      const UlpSummary &to_cpp = b.to_cpp[kInDomain], &to_exact = b.to_exact[kInDomain];
+      s += fmt::format("{:<44} {:<24} {:>6} {:>9} {:>9} {:>9} {:>9} {:>8.1f} {:>11} {:>9} {:>9.1f}\n", t.key, b.backend,
+                       b.pass ? "pass" : "FAIL", b.failures_by_class[kInDomain], ulps(to_cpp.max), ulps(to_cpp.p999),
+                       ulps(to_exact.max), to_exact.max_bits, bound, b.failures_by_class[kExtreme],
+                       b.to_exact[kExtreme].max_bits);
     }
     std::string shared;  // variants that ran an earlier variant's program
     for (const BackendResult& b : t.backends)
@@ -49,21 +72,50 @@ std::string format_table(const RunResult& r) {
                               b.same_program_as);
     s += fmt::format(
         "{:<44} rewriting moved as-shipped from pinned by ≤ {} ULP (GLSL), ≤ {} ULP (HLSL); {} samples ({} "
-        "extreme){}{}\n",
-        t.key, ulps(t.rewrite_glsl), ulps(t.rewrite_hlsl), t.samples, t.extremes, shared,
+        "in the domain, {} extreme){}{}\n",
+        t.key, ulps(t.rewrite_glsl), ulps(t.rewrite_hlsl), t.samples, t.classes[kInDomain], t.classes[kExtreme], shared,
         t.reused_from.empty() ? std::string()
                               : fmt::format("; the {} run's result (the same code, not run again)", t.reused_from));
   }
+  return s;
+}
+
+// One line per term: the verdict, the worst backend and its error over in-domain samples, and the
+// extreme set's failing results (over every backend).
+std::string term_lines(const RunResult& r) {
+  size_t w_key = 4;
+  for (const TermResult& t : r.terms) w_key = std::max(w_key, t.key.size());
+  std::string s =
+      fmt::format("{:<{}} {:>6}  {:<24} {:>9} {:>10} {:>6}   {}\n", "term", w_key, "result", "worst backend", "max→C++",
+                  "max→exact", "bits", "extreme set (failing results / samples)");
+  for (const TermResult& t : r.terms) {
+    const BackendResult* w = worst_backend(t);
+    size_t extreme_failures = 0;
+    for (const BackendResult& b : t.backends) extreme_failures += b.failures_by_class[kExtreme];
+    s += fmt::format(
+        "{:<{}} {:>6}  {:<24} {:>9} {:>10} {:>6.1f}   {} / {}{}\n", t.key, w_key, t.pass ? "pass" : "FAIL",
+        w ? w->backend : "-", w ? ulps(w->to_cpp[kInDomain].max) : "-", w ? ulps(w->to_exact[kInDomain].max) : "-",
+        w ? w->to_exact[kInDomain].max_bits : 0.0, extreme_failures, t.classes[kExtreme],
+        t.reused_from.empty() ? std::string()
+                              : fmt::format("; the {} run's result (the same code, not run again)", t.reused_from));
+  }
+  return s;
+}
+}  // namespace
+
+std::string format_table(const RunResult& r, bool details) {
+  std::string s = header(r) + (details ? backend_rows(r) : term_lines(r));
   for (const TermResult& t : r.terms)
     for (const BackendResult& b : t.backends)
-      for (const std::string& line : b.reproducers) s += line + "\n";
-  bool header = false;
+      for (const std::string& line : b.brief_reproducers) s += line + "\n";
+  bool header_done = false;
   for (const TermResult& t : r.terms)
     for (const BackendResult& b : t.backends)
-      if (b.backend == "cpp" && !b.worst_to_exact.empty()) {
-        if (!header) s += "largest error of the float evaluation against the exact value, per term:\n";
-        header = true;
-        s += "  " + b.worst_to_exact + "\n";
+      if (b.backend == "cpp" && !b.brief_worst_to_exact.empty()) {
+        if (!header_done)
+          s += "largest error of the float evaluation against the exact value over in-domain samples:\n";
+        header_done = true;
+        s += "  " + b.brief_worst_to_exact + "\n";
       }
   for (const std::string& m : r.validation_messages) s += "validation: " + m + "\n";
   size_t failed = 0;
@@ -96,24 +148,28 @@ nlohmann::json to_json(const RunResult& r) {
     nlohmann::json jt{{"term", t.key},
                       {"samples", t.samples},
                       {"extremes", t.extremes},
+                      {"classes", {{kInputClassNames[0], t.classes[0]}, {kInputClassNames[1], t.classes[1]}}},
                       {"pass", t.pass},
                       {"rewrite_ulp", {{"glsl", t.rewrite_glsl}, {"hlsl", t.rewrite_hlsl}}}};
     if (!t.reused_from.empty()) jt["reused_from"] = t.reused_from;
     jt["backends"] = nlohmann::json::array();
     for (const BackendResult& b : t.backends) {
-      jt["backends"].push_back({{"backend", b.backend},
-                                {"check", b.check},
-                                {"pass", b.pass},
-                                {"samples", b.samples},
-                                {"defined", b.defined},
-                                {"failures", b.failures},
-                                {"to_cpp", summary_json(b.to_cpp)},
-                                {"to_exact", summary_json(b.to_exact)},
-                                {"bound_ulp", b.bound_ulp},
-                                {"budget_ulp", b.budget},
-                                {"beyond_bound_ulp", b.beyond_bound},
-                                {"reproducers", b.reproducers},
-                                {"worst_to_exact", b.worst_to_exact}});
+      nlohmann::json jb{{"backend", b.backend},
+                        {"check", b.check},
+                        {"pass", b.pass},
+                        {"samples", b.samples},
+                        {"failures", b.failures},
+                        {"bound_ulp", b.bound_ulp},
+                        {"budget_ulp", b.budget},
+                        {"beyond_bound_ulp", b.beyond_bound},
+                        {"reproducers", b.reproducers}};
+      for (size_t c = 0; c < kInputClasses; ++c)
+        jb[kInputClassNames[c]] = {{"defined", b.defined[c]},
+                                   {"failures", b.failures_by_class[c]},
+                                   {"to_cpp", summary_json(b.to_cpp[c])},
+                                   {"to_exact", summary_json(b.to_exact[c])},
+                                   {"worst_to_exact", b.worst_to_exact[c]}};
+      jt["backends"].push_back(std::move(jb));
       if (!b.same_program_as.empty()) jt["backends"].back()["same_program_as"] = b.same_program_as;
     }
     j["terms"].push_back(std::move(jt));

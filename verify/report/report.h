@@ -9,7 +9,10 @@
 
 namespace brdf::verify {
 
-std::string format_table(const RunResult& r);
+// One line per term by default: the verdict, the worst backend and its error over in-domain samples, and
+// the extreme set's failing results; |details|: a row per backend. Then the reproducers (naming only the
+// backends that disagree with the C++; the JSON names every backend).
+std::string format_table(const RunResult& r, bool details = false);
 std::string format_times(const RunResult& r);  // where the time went
 nlohmann::json to_json(const RunResult& r);
 std::string to_junit(const RunResult& r);

@@ -77,6 +77,7 @@ void checks_with(uint32_t budget, const std::vector<std::vector<float>>& got, co
   }
   const char* defined_of = ref.defined->data();
   const char* computed_of = ref.computed ? ref.computed->data() : nullptr;
+  const InputClass* class_of = ref.classes ? ref.classes->data() : nullptr;
   uint64_t bound_ulp = 0, beyond = 0;
   for (size_t i = 0; i < ref.n; ++i) {
     if (computed_of && !computed_of[i]) continue;
@@ -94,6 +95,7 @@ void checks_with(uint32_t budget, const std::vector<std::vector<float>>& got, co
     }
     if (fails) {
       ++r.failures;
+      ++of(r.failures_by_class, class_of ? class_of[i] : InputClass::InDomain);
       if (r.failing.size() < max_failures) r.failing.push_back(i);
     }
   }
@@ -104,7 +106,7 @@ void checks_with(uint32_t budget, const std::vector<std::vector<float>>& got, co
 void scan_checks(Check check, uint32_t budget, const std::vector<std::vector<float>>& got, const ScanReference& ref,
                  size_t max_failures, ScanResult& r) {
   if (got.size() > 4) throw std::invalid_argument("scan_backend: more than 4 result components");
-  r.failures = 0, r.failing.clear();
+  r.failures = 0, r.failing.clear(), r.failures_by_class = {};
   switch (check) {
     case Check::Interval: return checks_with<Check::Interval>(budget, got, ref, max_failures, r);
     case Check::Budget: return checks_with<Check::Budget>(budget, got, ref, max_failures, r);
@@ -115,29 +117,33 @@ void scan_checks(Check check, uint32_t budget, const std::vector<std::vector<flo
 
 void scan_statistics(const std::vector<std::vector<float>>& got, const ScanReference& ref, ScanResult& r) {
   if (got.size() > 4) throw std::invalid_argument("scan_backend: more than 4 result components");
-  UlpStats to_cpp, to_exact;
+  ByClass<UlpStats> to_cpp, to_exact;
   const size_t width = got.size();
   std::array<const float*, 4> g{}, cpp{}, exact{};
   for (size_t c = 0; c < width; ++c)
     g[c] = got[c].data(), cpp[c] = (*ref.cpp)[c].data(), exact[c] = (*ref.exact)[c].data();
   const char* defined_of = ref.defined->data();
-  uint64_t worst = 0, defined_count = 0;
-  size_t worst_index = SIZE_MAX;
+  const InputClass* class_of = ref.classes ? ref.classes->data() : nullptr;
+  ByClass<uint64_t> worst{}, defined_count{};
+  ByClass<size_t> worst_index{SIZE_MAX, SIZE_MAX};
   for (size_t i = 0; i < ref.n; ++i) {
     if (!defined_of[i]) continue;
-    ++defined_count;
+    const size_t k = class_of ? static_cast<size_t>(class_of[i]) : 0;
+    ++defined_count[k];
     for (size_t c = 0; c < width; ++c) {
       const float x = g[c][i];
       const uint64_t d_cpp = ulp_distance(x, cpp[c][i]), d_exact = ulp_distance(x, exact[c][i]);
-      to_cpp.add(d_cpp);
-      to_exact.add(d_exact);
-      if (d_exact > worst || worst_index == SIZE_MAX) worst = d_exact, worst_index = i;
+      to_cpp[k].add(d_cpp);
+      to_exact[k].add(d_exact);
+      if (d_exact > worst[k] || worst_index[k] == SIZE_MAX) worst[k] = d_exact, worst_index[k] = i;
     }
   }
-  r.defined = defined_count;
-  r.worst_to_exact = worst, r.worst_index = worst_index;
-  r.to_cpp = to_cpp.summary();
-  r.to_exact = to_exact.summary();
+  for (size_t k = 0; k < kInputClasses; ++k) {
+    r.defined[k] = defined_count[k];
+    r.worst_to_exact[k] = worst[k], r.worst_index[k] = worst_index[k];
+    r.to_cpp[k] = to_cpp[k].summary();
+    r.to_exact[k] = to_exact[k].summary();
+  }
 }
 
 ScanResult scan_backend(Check check, uint32_t budget, const std::vector<std::vector<float>>& got,

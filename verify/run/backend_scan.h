@@ -40,17 +40,21 @@ struct ScanReference {
   const std::vector<std::vector<uint64_t>>* bound = nullptr;  // derived_bound per sample, from the C++
   const std::vector<char>* defined = nullptr;                 // per sample (see derive_bounds)
   const std::vector<char>* computed = nullptr;                // per sample: the interval exists (null: all)
+  const std::vector<InputClass>* classes = nullptr;           // per sample (null: all in-domain)
 };
 
+// The statistics are split by input class (ulp_stats.h); the checks count every sample.
 struct ScanResult {
-  size_t defined = 0, failures = 0;
-  UlpSummary to_cpp, to_exact;    // over defined samples
-  std::vector<size_t> failing;    // the first max_failures failing samples
-  uint64_t worst_to_exact = 0;    // the defined sample farthest from the exact value
-  size_t worst_index = SIZE_MAX;  //   (SIZE_MAX: no defined sample)
-  uint64_t bound_ulp = 0;         // the largest derived bound over defined samples with an interval
-  uint64_t beyond_bound = 0;      // budget: the most ULPs a result went past the derived bound (with an
-                                  //   interval; without one it was within the budget of the C++)
+  size_t failures = 0;
+  ByClass<size_t> failures_by_class{};
+  ByClass<size_t> defined{};
+  ByClass<UlpSummary> to_cpp, to_exact;             // over defined samples
+  std::vector<size_t> failing;                      // the first max_failures failing samples
+  ByClass<uint64_t> worst_to_exact{};               // the defined sample farthest from the exact value
+  ByClass<size_t> worst_index{SIZE_MAX, SIZE_MAX};  //   (SIZE_MAX: no defined sample)
+  uint64_t bound_ulp = 0;                           // the largest derived bound over defined samples with an interval
+  uint64_t beyond_bound = 0;  // budget: the most ULPs a result went past the derived bound (with an
+                              //   interval; without one it was within the budget of the C++)
 };
 
 // The per-sample derived bounds and definedness of a batch, for ScanReference. A sample with an interval

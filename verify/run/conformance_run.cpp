@@ -66,6 +66,11 @@ std::vector<float> row(const Streams& s, size_t i) {
   return r;
 }
 
+// A reproducer line with every backend (the JSON's) and with the disagreeing ones only (the text's).
+struct Line {
+  std::string full, brief;
+};
+
 struct TermContext {
   const spec::Term* term;
   const ir::Module* module;
@@ -100,13 +105,13 @@ RunResult run_conformance(const VerifyOptions& o) {
   run.profile = o.profile;
   run.seed = o.seed;
   run.samples = o.samples;
-  auto say = [&](const std::string& s) {
-    if (o.progress) o.progress(s);
-  };
 
   std::vector<const spec::Term*> terms;
   for (size_t i = 0; i < o.terms.size(); ++i)
     if (i % o.shard_count == o.shard_index) terms.push_back(o.terms[i]);
+  auto say = [&](size_t done, const std::string& s) {
+    if (o.progress) o.progress(done, terms.size(), s);
+  };
 
   VulkanContext ctx(o.device, o.validation);
   run.device = ctx.device_info().name;
@@ -139,7 +144,7 @@ RunResult run_conformance(const VerifyOptions& o) {
   ReferencePipeline pipeline(tm.module, std::move(prepared));
   std::optional<CppBackend> cpp;
   if (!fresh.empty()) {
-    say("compiling the emitted C++");
+    say(0, "compiling the emitted C++");
     std::string header = emit::emit_terms(fresh, {emit::Target::Cpp, o.profile, emit::Frame::Standalone, false});
     cpp.emplace(header, tm.module, fresh_functions);
   }
@@ -175,7 +180,7 @@ RunResult run_conformance(const VerifyOptions& o) {
   for (size_t k = 0; k < terms.size(); ++k) {
     const spec::Term& term = *terms[k];
     const ir::Function& f = tm.module.at(tm.term_functions[k]);
-    say(fmt::format("[{}/{}] {}", k + 1, terms.size(), term.info.key()));
+    say(k, term.info.key());
     if (slot[k] == SIZE_MAX) {  // reused
       TermResult tr = o.cache->reuse(keys[k], o.profile);
       run.pass = run.pass && tr.pass;
@@ -269,11 +274,12 @@ RunResult run_conformance(const VerifyOptions& o) {
     tr.key = term.info.key();
     tr.samples = n;
     tr.extremes = n - term_inputs.random_count;
+    for (InputClass c : term_inputs.classes) ++of(tr.classes, c);
     const int width = f.result_type.width;
     std::vector<std::vector<uint64_t>> bound;
     std::vector<char> defined;
     derive_bounds(tc.allowed, tc.cpp, n, bound, defined, &computed, &tc.exact);
-    ScanReference ref{n, &tc.cpp, &tc.exact, &tc.allowed, &bound, &defined, &computed};
+    ScanReference ref{n, &tc.cpp, &tc.exact, &tc.allowed, &bound, &defined, &computed, &term_inputs.classes};
     ScanReference own_ref = ref;  // the C++ is held to the IEEE semantics of its own operations
     own_ref.cpp = &own;
     // Every backend's batch scanned on two threads; reproducers (which run kernels) come after, in order.
@@ -329,38 +335,45 @@ RunResult run_conformance(const VerifyOptions& o) {
       r.defined = from.defined;
       r.to_exact = from.to_exact;
       r.worst_to_exact = from.worst_to_exact, r.worst_index = from.worst_index;
-      r.to_cpp = cpp_bits ? UlpSummary{.count = from.to_exact.count} : from.to_cpp;  // (every distance 0)
+      for (size_t c = 0; c < kInputClasses; ++c)  // (every distance 0)
+        r.to_cpp[c] = cpp_bits ? UlpSummary{.count = from.to_exact[c].count} : from.to_cpp[c];
     }
     auto judge = [&](BackendResult& b, const ScanResult& scan, const BatchPredicate* shrink_pred) {
       b.samples = n;
       b.defined = scan.defined;
       b.failures = scan.failures;
+      b.failures_by_class = scan.failures_by_class;
       b.to_cpp = scan.to_cpp;
       b.to_exact = scan.to_exact;
       b.bound_ulp = scan.bound_ulp;
       b.beyond_bound = scan.beyond_bound;
       b.pass = b.failures == 0;
       const std::vector<size_t>& failing = scan.failing;
-      const uint64_t worst = scan.worst_to_exact;
-      const size_t worst_index = scan.worst_index;
-      // One line: the command, the sample's inputs, and for each result component every backend's output,
-      // the exact value and the allowed interval.
+      // One line: the command, the sample's inputs, and for each result component every backend's output
+      // (|full|; |brief|: only the GPU variants whose bits differ from the C++'s), the exact value and the
+      // allowed interval.
       auto line_for = [&](const std::string& label, const std::vector<float>& inputs, const std::vector<float>& gpu_out,
                           const std::vector<float>& cpp_out, const std::vector<float>& exact_out,
                           const std::vector<FloatInterval>& allowed) {
-        std::string line =
-            fmt::format("brdfgen verify --api {} --terms {} --seed {}: {} {} {}:", spec::to_string(o.profile),
-                        term.info.name, o.seed, tr.key, b.backend, label);
+        Line line;
+        line.full = fmt::format("brdfgen verify --api {} --terms {} --seed {}: {} {} {}:", spec::to_string(o.profile),
+                                term.info.name, o.seed, tr.key, b.backend, label);
         for (size_t q = 0; q < inputs.size(); ++q)
-          line += fmt::format(" {}={}", term_inputs.stream_names[q], hex_and_decimal(inputs[q]));
+          line.full += fmt::format(" {}={}", term_inputs.stream_names[q], hex_and_decimal(inputs[q]));
+        line.brief = line.full;
+        auto both = [&](const std::string& part) { line.full += part, line.brief += part; };
         for (int c = 0; c < width; ++c) {
-          line += width > 1 ? fmt::format(" | [{}]", "xyzw"[c]) : std::string(" |");
-          for (size_t v = 0; v < gpu_variants().size(); ++v)
-            line += fmt::format(" {}={}", gpu_variants()[v].name(), hex_and_decimal(gpu_out[v * width + c]));
-          line += fmt::format(" cpp={} exact={}", hex_and_decimal(cpp_out[c]), hex_and_decimal(exact_out[c]));
-          line += allowed[c].any ? std::string(" allowed=any")
-                                 : fmt::format(" allowed=[{}, {}]", hex_and_decimal(allowed[c].lo),
-                                               hex_and_decimal(allowed[c].hi));
+          both(width > 1 ? fmt::format(" | [{}]", "xyzw"[c]) : std::string(" |"));
+          for (size_t v = 0; v < gpu_variants().size(); ++v) {
+            const float x = gpu_out[v * width + c];
+            const std::string part = fmt::format(" {}={}", gpu_variants()[v].name(), hex_and_decimal(x));
+            line.full += part;
+            if (std::bit_cast<uint32_t>(x) != std::bit_cast<uint32_t>(cpp_out[c])) line.brief += part;
+          }
+          both(fmt::format(" cpp={} exact={}", hex_and_decimal(cpp_out[c]), hex_and_decimal(exact_out[c])));
+          both(allowed[c].any
+                   ? std::string(" allowed=any")
+                   : fmt::format(" allowed=[{}, {}]", hex_and_decimal(allowed[c].lo), hex_and_decimal(allowed[c].hi)));
         }
         return line;
       };
@@ -379,9 +392,17 @@ RunResult run_conformance(const VerifyOptions& o) {
         }
         return line_for(fmt::format("sample {}", i), row(in, i), gpu_out[0], cpp_out, exact_out, allowed);
       };
-      if (worst_index < n && worst > 0) b.worst_to_exact = fmt::format("{} ulp: {}", worst, describe(worst_index));
+      for (size_t c = 0; c < kInputClasses; ++c)
+        if (scan.worst_index[c] < n && scan.worst_to_exact[c] > 0) {
+          const Line line = describe(scan.worst_index[c]);
+          b.worst_to_exact[c] = fmt::format("{} ulp: {}", scan.worst_to_exact[c], line.full);
+          if (c == static_cast<size_t>(InputClass::InDomain))
+            b.brief_worst_to_exact = fmt::format("{} ulp: {}", scan.worst_to_exact[c], line.brief);
+        }
       for (size_t i : failing) {
-        b.reproducers.push_back(describe(i));
+        const Line line = describe(i);
+        b.reproducers.push_back(line.full);
+        b.brief_reproducers.push_back(line.brief);
         if (!o.shrink || !shrink_pred) continue;
         std::vector<float> lo, hi;
         for (const spec::ParamInfo& p : term.info.params)
@@ -396,7 +417,9 @@ RunResult run_conformance(const VerifyOptions& o) {
         for (auto& stream : cpp->run(ck, one, 1)) cpp_out.push_back(stream[0]);
         for (auto& stream : ExactReference(tm.module).evaluate_streams(tc.fn, one, 1)) exact_out.push_back(stream[0]);
         for (auto& stream : intervals(tm.module, tc.fn, one, 1)) allowed.push_back(stream[0]);
-        b.reproducers.push_back("  shrunk: " + line_for("shrunk", simplest, gpu_out, cpp_out, exact_out, allowed));
+        const Line shrunk = line_for("shrunk", simplest, gpu_out, cpp_out, exact_out, allowed);
+        b.reproducers.push_back("  shrunk: " + shrunk.full);
+        b.brief_reproducers.push_back("  shrunk: " + shrunk.brief);
       }
     };
 

@@ -29,7 +29,8 @@ struct VerifyOptions {
   // Shared by the runs of one process (one per profile): a term whose emitted code, inputs, options and
   // device equal an earlier run's takes that run's result instead of running again (verify/run/run_cache.h).
   RunCache* cache = nullptr;
-  std::function<void(const std::string&)> progress;  // one short line per step, or null
+  // Called at each step, or null: |done| of |total| terms are finished and |step| is what runs now.
+  std::function<void(size_t done, size_t total, const std::string& step)> progress;
 };
 
 // One backend of one term: a GPU variant ("glsl/pinned/emitted") or "cpp".
@@ -37,18 +38,23 @@ struct BackendResult {
   std::string backend;
   std::string check;   // "interval" (pinned), "budget" (as shipped), "ieee" (C++)
   size_t samples = 0;  // compared
-  size_t defined = 0;  // of which the result is defined: a bounded interval, or where no interval was
-                       // needed (RunResult::intervals_computed), an exact and a C++ value that are not NaN
+  // Split by input class (InputClass: in-domain, extreme), as every statistic below that is per class.
+  ByClass<size_t> defined{};  // of which the result is defined: a bounded interval, or where no interval was
+                              // needed (RunResult::intervals_computed), an exact and a C++ value that are not NaN
   size_t failures = 0;
-  UlpSummary to_cpp;          // over defined samples
-  UlpSummary to_exact;        // over defined samples
-  uint64_t bound_ulp = 0;     // the largest derived bound: how far from the C++ the Vulkan rules allow, in ULPs
-                              // (over the samples whose interval was evaluated)
-  uint32_t budget = 0;        // as shipped: the term's ULP budget on top of the derived bound
-  uint64_t beyond_bound = 0;  // as shipped: the most ULPs a result went past the derived bound (over the
-                              // samples with an interval; the others were within the budget)
-  std::vector<std::string> reproducers;
-  std::string worst_to_exact;  // the defined sample farthest from the exact value, as a reproducer line
+  ByClass<size_t> failures_by_class{};
+  ByClass<UlpSummary> to_cpp;    // over defined samples
+  ByClass<UlpSummary> to_exact;  // over defined samples
+  uint64_t bound_ulp = 0;        // the largest derived bound: how far from the C++ the Vulkan rules allow, in ULPs
+                                 // (over the samples whose interval was evaluated)
+  uint32_t budget = 0;           // as shipped: the term's ULP budget on top of the derived bound
+  uint64_t beyond_bound = 0;     // as shipped: the most ULPs a result went past the derived bound (over the
+                                 // samples with an interval; the others were within the budget)
+  std::vector<std::string> reproducers;        // every backend's value (JSON, JUnit)
+  std::vector<std::string> brief_reproducers;  // the same lines naming only the GPU variants that differ
+                                               // from the C++ (the text)
+  ByClass<std::string> worst_to_exact;         // the defined sample farthest from the exact value, as a reproducer line
+  std::string brief_worst_to_exact;  // the in-domain one, naming only the GPU variants that differ from the C++
   // A GPU variant whose SPIR-V is an earlier variant's program (GpuKernels): that variant, whose dispatch
   // gave both results. Empty when it ran its own.
   std::string same_program_as;
@@ -56,9 +62,10 @@ struct BackendResult {
 };
 
 struct TermResult {
-  std::string key;     // "D_GGX(float,float)"
-  size_t samples = 0;  // random + extreme
-  size_t extremes = 0;
+  std::string key;            // "D_GGX(float,float)"
+  size_t samples = 0;         // random + extreme
+  size_t extremes = 0;        // of which the extreme set
+  ByClass<size_t> classes{};  // of which in each input class
   std::vector<BackendResult> backends;
   uint64_t rewrite_glsl = 0;  // max ULPs between as shipped and pinned GLSL (emitted SPIR-V), same device
   uint64_t rewrite_hlsl = 0;

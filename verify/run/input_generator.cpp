@@ -385,6 +385,15 @@ std::string input_key(const spec::TermInfo& term) {
   return key;
 }
 
+bool in_domain(const ParamInfo& p, const float* v) {
+  float lo = p.domain.lo, hi = p.domain.hi;
+  if (p.domain.kind == spec::Domain::Color) lo = 0, hi = 1;
+  if (p.domain.kind == spec::Domain::UnitVector) lo = -1, hi = 1;
+  for (int c = 0; c < p.type.width; ++c)
+    if (!(v[c] >= lo && v[c] <= hi)) return false;
+  return true;
+}
+
 InputSet generate_inputs(const spec::TermInfo& term, const InputOptions& options) {
   InputSet set;
   set.stream_names = stream_names(term);
@@ -397,6 +406,7 @@ InputSet generate_inputs(const spec::TermInfo& term, const InputOptions& options
   set.streams.resize(width);
   for (std::vector<float>& stream : set.streams) stream.resize(set.n);  // (not copies of one zeroed stream)
   set.kinds.assign(set.n, SampleKind::Extreme);
+  set.classes.assign(set.n, InputClass::Extreme);
 
   const bool geometric = std::any_of(term.params.begin(), term.params.end(), is_geometric);
   const SampleKind* slots = geometric ? kWithGeometry : kWithoutGeometry;
@@ -409,8 +419,12 @@ InputSet generate_inputs(const spec::TermInfo& term, const InputOptions& options
       Geometry q;  // (not std::optional: that zeroes its storage for every sample)
       const bool geometric_sample = kind == SampleKind::Geometric;
       if (geometric_sample) q = random_geometry(g);
-      for (size_t p = 0; p < np; ++p)
+      bool inside = true;
+      for (size_t p = 0; p < np; ++p) {
         fill_param(term.params[p], kind, geometric_sample ? &q : nullptr, g, &row[offset[p]]);
+        inside = inside && in_domain(term.params[p], &row[offset[p]]);
+      }
+      set.classes[i] = inside ? InputClass::InDomain : InputClass::Extreme;
       for (size_t s = 0; s < width; ++s) set.streams[s][i] = row[s];
     }
   };

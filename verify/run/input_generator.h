@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "spec/term.h"
+#include "verify/numbers/ulp_stats.h"
 
 namespace brdf::verify {
 
@@ -28,12 +29,19 @@ struct InputOptions {
 enum class SampleKind : uint8_t { Uniform, LogUniform, BitPattern, Geometric, Extreme };
 std::string_view to_string(SampleKind k);
 
+// Whether the components |v| of parameter |p| lie in its declared domain: [lo, hi] for an interval or a
+// geometric parameter, [0, 1] per component for a colour, [-1, 1] per component for a unit vector.
+bool in_domain(const spec::ParamInfo& p, const float* v);
+
 struct InputSet {
   std::vector<std::vector<float>> streams;  // one per parameter component, each of length n
   size_t n = 0;
   size_t random_count = 0;                // [0, random_count) random, [random_count, n) the extreme set
   std::vector<std::string> stream_names;  // "Roughness", "H.x", ...
   std::vector<SampleKind> kinds;          // per sample (length n)
+  // Per sample, its input class: InDomain for a random sample whose every parameter component lies in its
+  // declared domain (what a renderer passes), Extreme for the extreme set and any random sample outside.
+  std::vector<InputClass> classes;
 };
 
 // "Roughness", "H.x", "H.y", "H.z", ...: one name per stream, in parameter order.

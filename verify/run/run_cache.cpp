@@ -32,7 +32,9 @@ TermResult RunCache::reuse(const std::string& key, spec::Profile profile) const 
   };
   for (BackendResult& backend : tr.backends) {
     for (std::string& line : backend.reproducers) fix(line);
-    fix(backend.worst_to_exact);
+    for (std::string& line : backend.brief_reproducers) fix(line);
+    for (std::string& line : backend.worst_to_exact) fix(line);
+    fix(backend.brief_worst_to_exact);
   }
   tr.reused_from = std::string(spec::to_string(e.profile));
   tr.seconds = tr.setup_seconds = 0;

@@ -43,10 +43,10 @@ TEST_CASE("backend_scan_test: the interval check fails exactly the result outsid
   ScanResult r = scan_backend(Check::Interval, 0, b.got, b.ref(), 3);
   CHECK(r.failures == 1);
   CHECK(r.failing == std::vector<size_t>{1});
-  CHECK(r.defined == 3);
-  CHECK(r.to_cpp.count == 3);
-  CHECK(r.to_cpp.max == 2097152);  // 1.25 against 1: 0.25 / 2^-23 = 2^21 ULPs of [1, 2)
-  CHECK(r.worst_index == 0);
+  CHECK(r.defined[0] == 3);
+  CHECK(r.to_cpp[0].count == 3);
+  CHECK(r.to_cpp[0].max == 2097152);  // 1.25 against 1: 0.25 / 2^-23 = 2^21 ULPs of [1, 2)
+  CHECK(r.worst_index[0] == 0);
   CHECK(r.bound_ulp == 8388608);
 }
 
@@ -81,16 +81,37 @@ TEST_CASE("backend_scan_test: a batch equal to the C++ has the C++'s statistics 
   ScanResult gpu, cpp;
   scan_statistics(b.cpp, ref, gpu);      // a GPU batch bit for bit the C++
   scan_statistics(b.cpp, own_ref, cpp);  // the C++ held to its IEEE values
-  CHECK(gpu.to_exact.max == cpp.to_exact.max);
-  CHECK(gpu.to_exact.max == 1048576);  // 4 against 4.5: 2^20 ULPs of [4, 8)
-  CHECK(gpu.to_exact.mean == cpp.to_exact.mean);
-  CHECK(gpu.worst_index == cpp.worst_index);
-  CHECK(gpu.defined == cpp.defined);
-  CHECK(gpu.to_cpp.max == 0);
-  CHECK(gpu.to_cpp.count == cpp.to_exact.count);
-  CHECK(cpp.to_cpp.max == 1);  // (the C++'s own distances differ: it is held to |own|)
+  CHECK(gpu.to_exact[0].max == cpp.to_exact[0].max);
+  CHECK(gpu.to_exact[0].max == 1048576);  // 4 against 4.5: 2^20 ULPs of [4, 8)
+  CHECK(gpu.to_exact[0].mean == cpp.to_exact[0].mean);
+  CHECK(gpu.worst_index[0] == cpp.worst_index[0]);
+  CHECK(gpu.defined[0] == cpp.defined[0]);
+  CHECK(gpu.to_cpp[0].max == 0);
+  CHECK(gpu.to_cpp[0].count == cpp.to_exact[0].count);
+  CHECK(cpp.to_cpp[0].max == 1);  // (the C++'s own distances differ: it is held to |own|)
   ScanResult checks;
   scan_checks(Check::Interval, 0, b.got, ref, 3, checks);
   CHECK(checks.failing == std::vector<size_t>{1});
-  CHECK(checks.defined == 0);  // (not set by the checks)
+  CHECK(checks.defined[0] == 0);  // (not set by the checks)
+  CHECK(checks.failures_by_class[0] == 1);
+}
+
+TEST_CASE("backend_scan_test: statistics and failures are split by input class") {
+  // Samples 0 and 2 in the domain, 1 and 3 extreme: the failing sample 1 counts as extreme, the distance
+  // of sample 0 (2^21 ULPs) only in the domain, sample 3's (0) only in the extreme set.
+  Batch b;
+  const std::vector<InputClass> classes{InputClass::InDomain, InputClass::Extreme, InputClass::InDomain,
+                                        InputClass::Extreme};
+  ScanReference ref = b.ref();
+  ref.classes = &classes;
+  ScanResult r = scan_backend(Check::Interval, 0, b.got, ref, 3);
+  CHECK(r.failures == 1);
+  CHECK(of(r.failures_by_class, InputClass::InDomain) == 0);
+  CHECK(of(r.failures_by_class, InputClass::Extreme) == 1);
+  CHECK(of(r.defined, InputClass::InDomain) == 1);  // sample 2 allows anything
+  CHECK(of(r.defined, InputClass::Extreme) == 2);
+  CHECK(of(r.to_cpp, InputClass::InDomain).max == 2097152);
+  CHECK(of(r.to_cpp, InputClass::Extreme).max == 1);  // sample 1: one ULP above 2
+  CHECK(of(r.worst_index, InputClass::InDomain) == 0);
+  CHECK(of(r.worst_index, InputClass::Extreme) == 1);
 }

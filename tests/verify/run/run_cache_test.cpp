@@ -49,7 +49,7 @@ TEST_CASE("run_cache_test: a term the same in both profiles is verified once, wi
   CHECK(shared == verify::to_json(alone));
   // The reproducer commands of a reused result name this run's profile.
   const verify::TermResult& burley = r5.terms[0];
-  const std::string& worst = burley.backends.back().worst_to_exact;
+  const std::string& worst = of(burley.backends.back().worst_to_exact, verify::InputClass::InDomain);
   REQUIRE_FALSE(worst.empty());
   CHECK(worst.find("brdfgen verify --api ue5 --terms Diffuse_Burley") != std::string::npos);
   CHECK(worst.find("--api ue4") == std::string::npos);
