@@ -29,9 +29,10 @@ class Folder : public Mutator {
   bool folded_ = false;
 
   NodeId fold(Graph& out, const Node& old, std::span<const NodeId> a) {
+    // A literal the spec named (let("F0", 0.04f)) is a local of the output, not a literal to fold away.
     auto lit = [&](int k) -> std::optional<float> {
       const Node& n = out.node(a[k]);
-      if (n.op == Op::Const && n.aux == 0 && n.type == Type::f32()) return n.value;
+      if (n.op == Op::Const && n.aux == 0 && n.type == Type::f32() && out.name(a[k]).empty()) return n.value;
       return std::nullopt;
     };
     auto is = [&](int k, float v) {

@@ -58,6 +58,27 @@ TEST_CASE("const_fold_pass_test: literal select and constructed swizzle") {
   CHECK(contains(ir, "add %0, %"));
 }
 
+TEST_CASE("const_fold_pass_test: a literal the spec named stays a local, an unnamed one folds") {
+  // Diffuse_Gotanda's shape: Unreal writes `float F0 = 0.04;` ... `(1 - F0)`, and so must the output.
+  ir::Module m = module_of(+[](Float x) {
+    Float F0 = let("F0", 0.04f);
+    Float c = Float(2) - 0.5f;
+    return (1 - F0) * x + c;
+  });
+  CHECK(passes::ConstFoldPass().run(m) == passes::Status::Changed);
+  passes::DcePass().run(m);
+  CHECK(ir::print_module(m) ==
+        "func f(float %x) -> float\n"
+        "  %0 = param 0 : float  ; x\n"
+        "  %1 = const 0.04 : float  ; F0\n"
+        "  %2 = const 1.5 : float\n"
+        "  %3 = const 1 : float\n"
+        "  %4 = sub %3, %1 : float\n"
+        "  %5 = mul %4, %0 : float\n"
+        "  %6 = add %5, %2 : float\n"
+        "  return %6\n");
+}
+
 TEST_CASE("dce_pass_test: drops what the result does not reach, keeps parameters") {
   ir::Module m = module_of(&dead);
   CHECK(contains(ir::print_module(m), "sqrt"));

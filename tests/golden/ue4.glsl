@@ -64,6 +64,7 @@ vec3 Diffuse_Gotanda(vec3 DiffuseColor, float Roughness, float NoV, float NoL, f
 {
 	float a = Roughness * Roughness;
 	float a2 = a * a;
+	float F0 = 0.04;
 	float VoL = 2.0 * VoH * VoH - 1.0;
 	float Cosri = VoL - NoV * NoL;
 	float a2_13 = a2 + 1.36053;
@@ -71,7 +72,7 @@ vec3 Diffuse_Gotanda(vec3 DiffuseColor, float Roughness, float NoV, float NoL, f
 	float Lm = (max(1.0 - 2.0 * a, 0.0) * (1.0 - Pow5(1.0 - NoL)) + min(2.0 * a, 1.0)) * (1.0 - 0.5 * a * (NoL - 1.0)) * NoL;
 	float Vd = a2 / ((a2 + 0.09) * (1.31072 + 0.995584 * NoV)) * (1.0 - pow(1.0 - NoL, (1.0 - 0.3726732 * NoV * NoV) / (0.188566 + 0.38841 * NoV)));
 	float Bp = Cosri < 0.0 ? 1.4 * NoV * NoL * Cosri : Cosri;
-	float Lr = 21.0 / 20.0 * 0.96 * (Fr * Lm + Vd + Bp);
+	float Lr = 21.0 / 20.0 * (1.0 - F0) * (Fr * Lm + Vd + Bp);
 	return DiffuseColor / PI * Lr;
 }
 

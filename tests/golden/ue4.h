@@ -167,6 +167,7 @@ inline float3 Diffuse_Gotanda(float3 DiffuseColor, float Roughness, float NoV, f
 {
 	float a = Roughness * Roughness;
 	float a2 = a * a;
+	float F0 = 0.04f;
 	float VoL = 2.0f * VoH * VoH - 1.0f;
 	float Cosri = VoL - NoV * NoL;
 	float a2_13 = a2 + 1.36053f;
@@ -174,7 +175,7 @@ inline float3 Diffuse_Gotanda(float3 DiffuseColor, float Roughness, float NoV, f
 	float Lm = (max(1.0f - 2.0f * a, 0.0f) * (1.0f - Pow5(1.0f - NoL)) + min(2.0f * a, 1.0f)) * (1.0f - 0.5f * a * (NoL - 1.0f)) * NoL;
 	float Vd = a2 / ((a2 + 0.09f) * (1.31072f + 0.995584f * NoV)) * (1.0f - pow(1.0f - NoL, (1.0f - 0.3726732f * NoV * NoV) / (0.188566f + 0.38841f * NoV)));
 	float Bp = Cosri < 0.0f ? 1.4f * NoV * NoL * Cosri : Cosri;
-	float Lr = 21.0f / 20.0f * 0.96f * (Fr * Lm + Vd + Bp);
+	float Lr = 21.0f / 20.0f * (1.0f - F0) * (Fr * Lm + Vd + Bp);
 	return DiffuseColor / PI * Lr;
 }
 

@@ -107,6 +107,7 @@ vec3 Diffuse_Gotanda(vec3 DiffuseColor, float Roughness, float NoV, float NoL, f
 {
 	precise float a = Roughness * Roughness;
 	precise float a2 = a * a;
+	precise float F0 = 0.04;
 	precise float t0 = 2.0 * VoH;
 	precise float t1 = t0 * VoH;
 	precise float VoL = t1 - 1.0;
@@ -176,12 +177,13 @@ vec3 Diffuse_Gotanda(vec3 DiffuseColor, float Roughness, float NoV, float NoL, f
 	precise float t59 = Fr * Lm;
 	precise float t60 = t59 + Vd;
 	precise float t61 = t60 + Bp;
-	precise float t62 = 21.0 / 20.0;
-	precise float t63 = t62 * 0.96;
-	precise float Lr = t63 * t61;
-	precise vec3 t64 = DiffuseColor / PI;
-	precise vec3 t65 = t64 * Lr;
-	return t65;
+	precise float t62 = 1.0 - F0;
+	precise float t63 = 21.0 / 20.0;
+	precise float t64 = t63 * t62;
+	precise float Lr = t64 * t61;
+	precise vec3 t65 = DiffuseColor / PI;
+	precise vec3 t66 = t65 * Lr;
+	return t66;
 }
 
 // [Walter et al. 2007, "Microfacet models for refraction through rough surfaces"]
