@@ -2,6 +2,7 @@
 #include "emit/c_like_emitter.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <set>
 
 #include "gen/ir/diagnostics.h"
@@ -20,6 +21,59 @@ struct Printed {
 };
 std::string wrap(const Printed& p, Prec need) { return p.prec < need ? "(" + p.text + ")" : p.text; }
 Prec tighter(Prec p) { return static_cast<Prec>(static_cast<int>(p) + 1); }
+
+// What a shader compiler may do with an operation whose operands are all literals (or PI). glslang
+// folds such GLSL and HLSL expressions in double, and DXC evaluates HLSL literals in 64 bits; either
+// rounds to float once, at the end. For one operation that matches the IR's float evaluation: + - * /,
+// sqrt and 1/x are correctly rounded, and double has more than 2p + 2 bits, so rounding twice is
+// innocuous; negation, abs, min, max, the clamps, comparisons and select do not round. A chain of two
+// folded as one may differ in the last bits (21.0 / 20.0 * 0.96 folds to 1.00800002, the float
+// operations give 1.0079999), and so may one operation the C++ target rounds more than once (rsqrt,
+// dot, lerp, ...) or takes from the float library (pow, exp, log).
+enum class Folding {
+  Structure,  // builds or picks components: adds no operation to a literal expression
+  OneExact,   // folded alone, gives the float result; in a chain, may not
+  Inexact,    // folded even alone, may not give the float result
+};
+Folding folding(Op op) {
+  switch (op) {
+    case Op::Param:
+    case Op::Const:
+    case Op::Call:  // (never part of a literal expression)
+    case Op::Swizzle:
+    case Op::Construct: return Folding::Structure;
+    case Op::Neg:
+    case Op::Add:
+    case Op::Sub:
+    case Op::Mul:
+    case Op::Div:
+    case Op::Lt:
+    case Op::Le:
+    case Op::Gt:
+    case Op::Ge:
+    case Op::Eq:
+    case Op::Ne:
+    case Op::Select:
+    case Op::Min:
+    case Op::Max:
+    case Op::Clamp:
+    case Op::Saturate:
+    case Op::Abs:
+    case Op::Sqrt:
+    case Op::Rcp: return Folding::OneExact;
+    case Op::Rsqrt:
+    case Op::Pow:
+    case Op::Exp:
+    case Op::Exp2:
+    case Op::Log:
+    case Op::Log2:
+    case Op::Dot:
+    case Op::Length:
+    case Op::Normalize:
+    case Op::Lerp: return Folding::Inexact;
+  }
+  return Folding::Inexact;
+}
 }  // namespace
 
 std::string CLikeEmitter::decimal(float v) {
@@ -36,10 +90,20 @@ bool CLikeEmitter::defines_symbols_impl(const EmitOptions&) const { return true;
 bool CLikeEmitter::try_emit_swizzle_impl(const std::string&, uint32_t, ir::Type, std::string&) const { return false; }
 
 // Prints one function body: decides locals, names them, and prints expressions with minimal parentheses.
+// No target sees a literal expression it could fold to another value than the IR's float evaluation:
+// an expression over literals holds at most one operation, and only one that folds exactly (Folding);
+// where the spec would chain more, the inner literal expressions become locals (`float t0 = 21.0 / 20.0;`).
 class CLikeEmitter::FunctionPrinter {
  public:
   FunctionPrinter(const CLikeEmitter& e, const ir::Module& m, const ir::Function& f, bool precise)
-      : e_(e), m_(m), f_(f), g_(f.graph), precise_(precise), local_(g_.size(), 0), names_(g_.size()) {}
+      : e_(e),
+        m_(m),
+        f_(f),
+        g_(f.graph),
+        precise_(precise),
+        local_(g_.size(), 0),
+        names_(g_.size()),
+        literal_ops_(g_.size(), -1) {}
 
   std::string body() {
     std::vector<char> live(g_.size(), 0);
@@ -49,9 +113,7 @@ class CLikeEmitter::FunctionPrinter {
     for (size_t i = g_.size(); i-- > 0;)
       if (live[i])
         for (NodeId a : g_.node(static_cast<NodeId>(i)).operands()) live[a] = 1, ++uses[a];
-    std::set<std::string> taken;
-    for (const ir::Parameter& p : f_.params) taken.insert(p.name);
-    int temps = 0;
+    for (const ir::Parameter& p : f_.params) taken_.insert(p.name);
     std::string out;
     for (NodeId id = 0; id < g_.size(); ++id) {
       if (!live[id]) continue;
@@ -60,15 +122,9 @@ class CLikeEmitter::FunctionPrinter {
         names_[id] = f_.params[n.aux].name;
         continue;
       }
-      if (!wants_local(id, n, uses[id])) continue;
-      std::string name = g_.name(id).empty() ? fmt::format("t{}", temps++) : g_.name(id);
-      for (int k = 2; taken.count(name); ++k) name = fmt::format("{}_{}", g_.name(id).empty() ? "t" : g_.name(id), k);
-      taken.insert(name);
-      std::string value = expr(id).text;  // printed before it becomes a local
-      local_[id] = 1;
-      names_[id] = name;
-      out +=
-          fmt::format("\t{}{} {} = {};\n", precise_ ? e_.precise_impl() : "", e_.type_name_impl(n.type), name, value);
+      break_literal_chain(n, out);
+      if (wants_local(id, n, uses[id])) declare(id, out);
+      literal_ops_[id] = literal_ops(id, n);
     }
     return out + fmt::format("\treturn {};\n", expr(f_.result).text);
   }
@@ -90,6 +146,47 @@ class CLikeEmitter::FunctionPrinter {
     return false;
   }
 
+  // How many operations a compiler folds to evaluate |id| as printed: 0 for a literal or PI, -1 when the
+  // text reads a parameter or a local or calls a function (so no compiler folds it from literals).
+  int literal_ops(NodeId id, const Node& n) const {
+    if (local_[id] || n.op == Op::Param || n.op == Op::Call) return -1;
+    int most = 0;
+    for (NodeId a : n.operands()) {
+      if (literal_ops_[a] < 0) return -1;
+      most = std::max(most, literal_ops_[a]);
+    }
+    return n.op == Op::Const || folding(n.op) == Folding::Structure ? most : most + 1;
+  }
+
+  // Before |n| is printed over literal operands: the operands that would make it a chain (or, for an
+  // inexact operation, every literal operand) become locals, so that |n| folds at most one operation.
+  void break_literal_chain(const Node& n, std::string& out) {
+    if (n.op == Op::Const || n.op == Op::Call) return;
+    for (NodeId a : n.operands())
+      if (literal_ops_[a] < 0) return;
+    const Folding k = folding(n.op);
+    if (k == Folding::Structure) return;
+    for (NodeId a : n.operands())
+      if (!local_[a] && (k == Folding::Inexact || literal_ops_[a] > 0)) {
+        declare(a, out);
+        literal_ops_[a] = -1;
+      }
+  }
+
+  // Declares |id| as a local (its spec name, else the next t<k>) initialised with its expression.
+  void declare(NodeId id, std::string& out) {
+    const Node& n = g_.node(id);
+    const std::string& spec_name = g_.name(id);
+    std::string name = spec_name.empty() ? fmt::format("t{}", temps_++) : spec_name;
+    for (int k = 2; taken_.count(name); ++k) name = fmt::format("{}_{}", spec_name.empty() ? "t" : spec_name, k);
+    taken_.insert(name);
+    std::string value = expr(id).text;  // printed before it becomes a local
+    local_[id] = 1;
+    names_[id] = name;
+    bool precise = precise_ && n.type.is_float();
+    out += fmt::format("\t{}{} {} = {};\n", precise ? e_.precise_impl() : "", e_.type_name_impl(n.type), name, value);
+  }
+
   Printed expr(NodeId id) const {
     const Node& n = g_.node(id);
     if (local_[id] || n.op == Op::Param) return {names_[id], Prec::Primary};
@@ -100,8 +197,16 @@ class CLikeEmitter::FunctionPrinter {
       return {lit, lit[0] == '-' ? Prec::Unary : Prec::Primary};
     }
     const ir::OpInfo& info = ir::op_info(n.op);
-    auto operand = [&](int k, Prec need) { return wrap(expr(n.args[k]), need); };
-    if (ir::has_flag(n.op, ir::kArith) || ir::has_flag(n.op, ir::kCompare)) {
+    const bool is_operator = ir::has_flag(n.op, ir::kArith) || ir::has_flag(n.op, ir::kCompare);
+    auto operand = [&](int k, Prec need) {
+      // An operator over literals, as the operand of an operator in an expression that is not one, reads
+      // as the one constant it is: `(1.0 / PI) * FdV`, `(21.0 / 20.0) * (1.0 - F0)`, as Unreal writes them.
+      NodeId a = n.args[k];
+      bool constant =
+          is_operator && literal_ops_[a] > 0 && literal_ops_[id] < 0 && ir::has_flag(g_.node(a).op, ir::kArith);
+      return wrap(expr(a), constant ? Prec::Primary : need);
+    };
+    if (is_operator) {
       if (n.op == Op::Neg) {
         std::string a = operand(0, Prec::Unary);
         if (a[0] == '-') a = "(" + a + ")";
@@ -160,6 +265,9 @@ class CLikeEmitter::FunctionPrinter {
   bool precise_;
   std::vector<char> local_;
   std::vector<std::string> names_;
+  std::vector<int> literal_ops_;  // per node: literal_ops() once decided; -1 before
+  std::set<std::string> taken_;
+  int temps_ = 0;
 };
 
 std::string CLikeEmitter::emit_function(const ir::Module& m, uint32_t fn, const spec::TermInfo* info,

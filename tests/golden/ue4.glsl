@@ -44,7 +44,7 @@ vec3 Diffuse_Burley(vec3 DiffuseColor, float Roughness, float NoV, float NoL, fl
 	float FD90 = 0.5 + 2.0 * VoH * VoH * Roughness;
 	float FdV = 1.0 + (FD90 - 1.0) * Pow5(1.0 - NoV);
 	float FdL = 1.0 + (FD90 - 1.0) * Pow5(1.0 - NoL);
-	return DiffuseColor * (1.0 / PI * FdV * FdL);
+	return DiffuseColor * ((1.0 / PI) * FdV * FdL);
 }
 
 // [Gotanda 2012, "Beyond a Simple Physically Based Blinn-Phong Model in Real-Time"]
@@ -72,7 +72,7 @@ vec3 Diffuse_Gotanda(vec3 DiffuseColor, float Roughness, float NoV, float NoL, f
 	float Lm = (max(1.0 - 2.0 * a, 0.0) * (1.0 - Pow5(1.0 - NoL)) + min(2.0 * a, 1.0)) * (1.0 - 0.5 * a * (NoL - 1.0)) * NoL;
 	float Vd = a2 / ((a2 + 0.09) * (1.31072 + 0.995584 * NoV)) * (1.0 - pow(1.0 - NoL, (1.0 - 0.3726732 * NoV * NoV) / (0.188566 + 0.38841 * NoV)));
 	float Bp = Cosri < 0.0 ? 1.4 * NoV * NoL * Cosri : Cosri;
-	float Lr = 21.0 / 20.0 * (1.0 - F0) * (Fr * Lm + Vd + Bp);
+	float Lr = (21.0 / 20.0) * (1.0 - F0) * (Fr * Lm + Vd + Bp);
 	return DiffuseColor / PI * Lr;
 }
 

@@ -159,7 +159,7 @@ inline float3 Diffuse_Burley(float3 DiffuseColor, float Roughness, float NoV, fl
 	float FD90 = 0.5f + 2.0f * VoH * VoH * Roughness;
 	float FdV = 1.0f + (FD90 - 1.0f) * Pow5(1.0f - NoV);
 	float FdL = 1.0f + (FD90 - 1.0f) * Pow5(1.0f - NoL);
-	return DiffuseColor * (1.0f / PI * FdV * FdL);
+	return DiffuseColor * ((1.0f / PI) * FdV * FdL);
 }
 
 // [Gotanda 2012, "Beyond a Simple Physically Based Blinn-Phong Model in Real-Time"]
@@ -187,7 +187,7 @@ inline float3 Diffuse_Gotanda(float3 DiffuseColor, float Roughness, float NoV, f
 	float Lm = (max(1.0f - 2.0f * a, 0.0f) * (1.0f - Pow5(1.0f - NoL)) + min(2.0f * a, 1.0f)) * (1.0f - 0.5f * a * (NoL - 1.0f)) * NoL;
 	float Vd = a2 / ((a2 + 0.09f) * (1.31072f + 0.995584f * NoV)) * (1.0f - pow(1.0f - NoL, (1.0f - 0.3726732f * NoV * NoV) / (0.188566f + 0.38841f * NoV)));
 	float Bp = Cosri < 0.0f ? 1.4f * NoV * NoL * Cosri : Cosri;
-	float Lr = 21.0f / 20.0f * (1.0f - F0) * (Fr * Lm + Vd + Bp);
+	float Lr = (21.0f / 20.0f) * (1.0f - F0) * (Fr * Lm + Vd + Bp);
 	return DiffuseColor / PI * Lr;
 }
 
@@ -218,7 +218,7 @@ inline float D_GGXaniso(float ax, float ay, float NoH, float XoH, float YoH)
 	float a2 = ax * ay;
 	float3 V = float3(ay * XoH, ax * YoH, a2 * NoH);
 	float S = dot(V, V);
-	return 1.0f / PI * a2 * Square(a2 / S);
+	return (1.0f / PI) * a2 * Square(a2 / S);
 }
 
 inline float D_InvBlinn(float a2, float NoH)
