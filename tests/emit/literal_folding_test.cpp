@@ -18,8 +18,8 @@
 #include "gen/passes/pass.h"
 #include "spec/dsl.h"
 #include "spec/registry.h"
-#include "verify/kernel_source.h"
-#include "verify/shader_compiler.h"
+#include "verify/backends/kernel_source.h"
+#include "verify/device/shader_compiler.h"
 
 using namespace brdf;
 using namespace brdf::dsl;
