@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 #include <unistd.h>
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
+#include <new>
 
 #include "cli/choices.h"
 #include "cli/exit_status.h"
@@ -32,6 +34,17 @@ CLI::App* add_verify_command(CLI::App& app, VerifyArgs& a) {
       ->check(one_of(emit::parse_profile, "ue4 or ue5"))
       ->capture_default_str();
   cmd->add_option("--samples", a.samples, "random inputs per term (the extreme set comes on top)")
+      ->check(CLI::Validator(
+          [](std::string& s) -> std::string {
+            // Checked as text: CLI11 would wrap a count past 2^64 silently. The sample index is 64-bit,
+            // with room for the extreme set and the chunk arithmetic.
+            uint64_t n = 0;
+            const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), n);
+            if (ec != std::errc() || end != s.data() + s.size() || n == 0 || n > (uint64_t{1} << 62))
+              return fmt::format("'{}' is not a sample count from 1 to 2^62", s);
+            return {};
+          },
+          "1..2^62"))
       ->capture_default_str();
   cmd->add_option("--seed", a.seed, "seed of the input generator; a run is reproducible from it")
       ->capture_default_str();
@@ -82,7 +95,6 @@ int run_verify(const VerifyArgs& a) {
       throw CliError{kBadInput, fmt::format("--api names '{}' twice", name)};
     profiles.push_back(profile);
   }
-  if (a.samples == 0) throw CliError{kBadInput, "--samples must be at least 1"};
   verify::VerifyOptions o;
   o.samples = a.samples;
   o.seed = a.seed;
@@ -107,6 +119,11 @@ int run_verify(const VerifyArgs& a) {
       throw CliError{kEnvironment, e.what()};
     } catch (const verify::CppBackendError& e) {
       throw CliError{kEnvironment, e.what()};
+    } catch (const std::bad_alloc&) {
+      throw CliError{kEnvironment,
+                     fmt::format("not enough memory for --samples {}: a run holds every sample of a term at once "
+                                 "(about 180 bytes each for D_GGX); use fewer samples, or --shard",
+                                 a.samples)};
     }
     if (o.progress) fmt::print(stderr, "\r\033[K");
     fmt::print("{}{}", verify::format_table(runs.back(), a.details), verify::format_times(runs.back()));

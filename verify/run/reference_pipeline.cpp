@@ -58,6 +58,19 @@ void ReferencePipeline::add_seconds(std::atomic<double>& total, double s) {
 }
 
 void ReferencePipeline::background() {
+  try {
+    prepare_all();
+  } catch (...) {  // (std::bad_alloc for a sample count too large for this machine's memory, say)
+    {
+      std::lock_guard lock(mutex_);
+      error_ = std::current_exception();
+    }
+    changed_.notify_all();
+  }
+  mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);  // this thread's MPFR caches (constants), freed as it ends
+}
+
+void ReferencePipeline::prepare_all() {
   for (size_t k = 0; k < terms_.size(); ++k) {
     {
       std::unique_lock lock(mutex_);
@@ -88,7 +101,6 @@ void ReferencePipeline::background() {
     if (compile_programs(k)) add_seconds(programs_seconds_, since(tp));
     work_on(k);
   }
-  mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);  // this thread's MPFR caches (constants), freed as it ends
 }
 
 void ReferencePipeline::work_on(size_t k) {
@@ -168,7 +180,8 @@ bool ReferencePipeline::programs_ready(size_t k) {
 
 const InputSet& ReferencePipeline::inputs(size_t k) {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return k < slots_.size(); });
+  changed_.wait(lock, [&] { return k < slots_.size() || error_; });
+  if (k >= slots_.size()) std::rethrow_exception(error_);
   return *slots_[k]->inputs;
 }
 
@@ -177,7 +190,8 @@ ReferencePipeline::Values ReferencePipeline::values(size_t k) {
   work_on(k);
   std::unique_lock lock(mutex_);
   Slot& slot = *slots_[k];
-  changed_.wait(lock, [&] { return slot.done == slot.inputs->n; });
+  changed_.wait(lock, [&] { return slot.done == slot.inputs->n || error_; });
+  if (slot.done != slot.inputs->n) std::rethrow_exception(error_);
   return std::move(slot.values);
 }
 

@@ -41,6 +41,7 @@ class ReferencePipeline {
   ReferencePipeline& operator=(const ReferencePipeline&) = delete;
 
   // Term k's inputs, once they exist (waits); valid until release(k). Call with k = 0, 1, 2, ... in order.
+  // inputs() and values() rethrow what stopped the background thread before it got there (std::bad_alloc).
   const InputSet& inputs(size_t k);
   // Term k's exact values and the IEEE float evaluation of its operations (which the C++ is held to),
   // one stream per result component each.
@@ -84,7 +85,9 @@ class ReferencePipeline {
     size_t done = 0;                                       // samples finished (under mutex_)
     int workers = 0;                                       // threads inside work_on for this slot (under mutex_)
   };
+  // The background thread: prepare_all(), its exception kept in |error_| for the caller's next wait.
   void background();
+  void prepare_all();
   // Claims and evaluates chunks of |k| until none is left.
   void work_on(size_t k);
   // Compiles term k's programs unless another thread has claimed them; true when this call did.
@@ -101,8 +104,9 @@ class ReferencePipeline {
   std::vector<std::unique_ptr<Slot>> slots_;
   std::mutex mutex_;
   std::condition_variable changed_;
-  size_t released_ = 0;  // terms released so far (under mutex_)
-  bool stop_ = false;    // (under mutex_)
+  size_t released_ = 0;       // terms released so far (under mutex_)
+  bool stop_ = false;         // (under mutex_)
+  std::exception_ptr error_;  // what ended the background thread early, rethrown by inputs() and values()
   std::atomic<double> exact_seconds_{0}, inputs_seconds_{0}, programs_seconds_{0};
   std::thread thread_;  // last: starts once everything above is constructed
 };
