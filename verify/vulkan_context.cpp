@@ -113,6 +113,7 @@ DeviceInfo describe_device(VkPhysicalDevice device, uint32_t index) {
     auto props2 = vk_struct<VkPhysicalDeviceProperties2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver);
     vkGetPhysicalDeviceProperties2(device, &props2);
     info.driver_name = driver.driverName;
+    info.driver_info = driver.driverInfo;
     info.driver_id = driver.driverID;
   }
   info.is_lavapipe = info.driver_id == VK_DRIVER_ID_MESA_LLVMPIPE;

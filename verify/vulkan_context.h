@@ -45,6 +45,7 @@ struct DeviceInfo {
   uint32_t index = 0;        // position in vkEnumeratePhysicalDevices order
   std::string name;          // VkPhysicalDeviceProperties::deviceName
   std::string driver_name;   // VkPhysicalDeviceDriverProperties::driverName ("" if not reported)
+  std::string driver_info;   // VkPhysicalDeviceDriverProperties::driverInfo: "Mesa 22.3.6 (LLVM 15.0.6)"
   VkDriverId driver_id{};    // 0 if the driver does not report VkPhysicalDeviceDriverProperties
   uint32_t api_version = 0;  // VK_MAKE_API_VERSION encoded
   VkPhysicalDeviceType type{};

@@ -329,12 +329,13 @@ FloatInterval VulkanIntervalOps::pow(const T& a, const T& b) const {
 }
 
 namespace {
-// exp and exp2: n = base + 2 max|x| ULP around the exact range of the monotone function.
+// exp and exp2: n = base + 2 max|x| ULP (+ |extra|: a known device deviation) around the exact range of
+// the monotone function.
 template <class Fn>
-FloatInterval exp_like(const FloatInterval& a, const VulkanIntervalOps& o, Fn fn) {
+FloatInterval exp_like(const FloatInterval& a, const VulkanIntervalOps& o, Fn fn, double extra = 0) {
   if (a.any) return a;
   const Format& f = format_of(o);
-  const double n = f.exp_base + 2.0 * std::max(std::fabs(double(a.lo)), std::fabs(double(a.hi)));
+  const double n = f.exp_base + 2.0 * std::max(std::fabs(double(a.lo)), std::fabs(double(a.hi))) + extra;
   if (!std::isfinite(n)) return FloatInterval::anything();  // an infinite operand: unbounded error
   const double at_lo = fn(double(a.lo)), at_hi = a.lo == a.hi ? at_lo : fn(double(a.hi));
   Range exact = slop({at_lo, at_hi}, 2);
@@ -364,6 +365,14 @@ FloatInterval VulkanIntervalOps::exp(const T& a) const {
 }
 FloatInterval VulkanIntervalOps::exp2(const T& a) const {
   return exp_like(a, *this, [](double x) { return std::exp2(x); });
+}
+FloatInterval exp_beyond_bound(const FloatInterval& a, double extra_ulp, const VulkanIntervalOps& o) {
+  return exp_like(
+      a, o, [](double x) { return std::exp(x); }, extra_ulp);
+}
+FloatInterval exp2_beyond_bound(const FloatInterval& a, double extra_ulp, const VulkanIntervalOps& o) {
+  return exp_like(
+      a, o, [](double x) { return std::exp2(x); }, extra_ulp);
 }
 FloatInterval VulkanIntervalOps::log(const T& a) const {
   return log_like(a, *this, [](double x) { return std::log(x); });

@@ -97,6 +97,11 @@ struct VulkanIntervalOps {
   T normalize_component(const T& x, const T& dot) const { return div(x, sqrt(dot)); }
 };
 
+// exp and exp2 with their bound raised by |extra_ulp| ULPs (3 + 2|x| + extra_ulp for fp32): how far a known
+// device deviation lets a driver's result go (verify/deviation_waiver.h). 0 gives the ops' own interval.
+FloatInterval exp_beyond_bound(const FloatInterval& a, double extra_ulp, const VulkanIntervalOps& ops);
+FloatInterval exp2_beyond_bound(const FloatInterval& a, double extra_ulp, const VulkanIntervalOps& ops);
+
 // A kernel input as the GPU sees it: converted to the format (fp16: either neighbour), flushed to
 // include 0 when subnormal and flushing is allowed; a NaN input gives any.
 FloatInterval input_interval(float x, const VulkanIntervalOps& ops);
