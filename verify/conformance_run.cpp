@@ -15,6 +15,7 @@
 #include "spec/registry.h"
 #include "verify/backend_scan.h"
 #include "verify/cpp_backend.h"
+#include "verify/deviation_waiver.h"
 #include "verify/exact_reference.h"
 #include "verify/input_generator.h"
 #include "verify/interval_selection.h"
@@ -110,6 +111,8 @@ RunResult run_conformance(const VerifyOptions& o) {
 
   VulkanContext ctx(o.device, o.validation);
   run.device = ctx.device_info().name;
+  const DeviationWaivers waivers(o.deviations, ctx.device_info());
+  run.deviations = waivers.entries();
 
   auto t = Clock::now();
   spec::TracedModule tm = spec::trace_terms(terms);
@@ -261,6 +264,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     }
     const std::vector<char> computed = samples_needing_intervals(batches, slack, tc.cpp, own, tc.exact, n);
     tc.allowed = intervals_where(tm.module, tc.fn, in, computed);
+    TermWaivers term_waivers(waivers, tm.module, tc.fn, in);  // (for failing samples only)
     run.times.intervals += since(t);
     run.intervals_computed += static_cast<size_t>(std::count(computed.begin(), computed.end(), 1));
 
@@ -380,6 +384,7 @@ RunResult run_conformance(const VerifyOptions& o) {
         return line_for(fmt::format("sample {}", i), row(in, i), gpu_out[0], cpp_out, exact_out, allowed);
       };
       if (worst_index < n && worst > 0) b.worst_to_exact = fmt::format("{} ulp: {}", worst, describe(worst_index));
+      for (Waiver& w : b.waivers) w.reproducer = describe(w.sample);
       for (size_t i : failing) {
         b.reproducers.push_back(describe(i));
         if (!o.shrink || !shrink_pred) continue;
@@ -417,11 +422,16 @@ RunResult run_conformance(const VerifyOptions& o) {
           std::vector<FloatInterval> allowed(width);
           std::vector<float> gv(width), cv(width);
           for (int q = 0; q < width; ++q) allowed[q] = iv[q][i], gv[q] = g[q][i], cv[q] = c[q][i];
-          if (sample_fails(check, b.budget, gv, cv, allowed)) return static_cast<int>(i);
+          if (sample_fails(check, b.budget, gv, cv, allowed) &&
+              !term_waivers.covers(check, b.budget, candidates[i], gv, cv))
+            return static_cast<int>(i);
         }
         return -1;
       };
-      judge(b, scans[v], &pred);
+      ScanResult scan = scans[v];  // less the failing samples that known deviations cover
+      TermWaivers::Outcome waived = term_waivers.apply(check, b.budget, gpu_of(v), ref, o.max_failures, scan);
+      b.waived = waived.waived, b.waivers = std::move(waived.kept);
+      judge(b, scan, &pred);
       tr.pass = tr.pass && b.pass;
       tr.backends.push_back(std::move(b));
     }

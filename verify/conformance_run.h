@@ -4,9 +4,12 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "spec/term.h"
+#include "verify/deviation_waiver.h"
+#include "verify/device_deviation.h"
 #include "verify/gpu_backend.h"
 #include "verify/ulp_stats.h"
 #include "verify/vulkan_context.h"
@@ -26,6 +29,9 @@ struct VerifyOptions {
   size_t max_failures = 3;                    // reproducers kept per backend
   bool shrink = true;
   SourceMutator mutate_source;  // fault injection (tests); never cached
+  // Known device deviations (verify/device_deviation.h): the entries that apply to the run's device waive
+  // the failing samples they cover (verify/deviation_waiver.h). Default: the built-in ones.
+  std::vector<DeviceDeviation> deviations = builtin_deviations();
   // Shared by the runs of one process (one per profile): a term whose emitted code, inputs, options and
   // device equal an earlier run's takes that run's result instead of running again (verify/run_cache.h).
   RunCache* cache = nullptr;
@@ -35,24 +41,29 @@ struct VerifyOptions {
 // One backend of one term: a GPU variant ("glsl/pinned/emitted") or "cpp".
 struct BackendResult {
   std::string backend;
-  std::string check;   // "interval" (pinned), "budget" (as shipped), "ieee" (C++)
-  size_t samples = 0;  // compared
-  size_t defined = 0;  // of which the result is defined: a bounded interval, or where no interval was
-                       // needed (RunResult::intervals_computed), an exact and a C++ value that are not NaN
-  size_t failures = 0;
-  UlpSummary to_cpp;          // over defined samples
-  UlpSummary to_exact;        // over defined samples
-  uint64_t bound_ulp = 0;     // the largest derived bound: how far from the C++ the Vulkan rules allow, in ULPs
-                              // (over the samples whose interval was evaluated)
-  uint32_t budget = 0;        // as shipped: the term's ULP budget on top of the derived bound
-  uint64_t beyond_bound = 0;  // as shipped: the most ULPs a result went past the derived bound (over the
-                              // samples with an interval; the others were within the budget)
+  std::string check;            // "interval" (pinned), "budget" (as shipped), "ieee" (C++)
+  size_t samples = 0;           // compared
+  size_t defined = 0;           // of which the result is defined: a bounded interval, or where no interval was
+                                // needed (RunResult::intervals_computed), an exact and a C++ value that are not NaN
+  size_t failures = 0;          // not counting the waived ones
+  size_t waived = 0;            // failing samples that known device deviations cover (they do not fail the backend)
+  std::vector<Waiver> waivers;  // the first few of them (VerifyOptions::max_failures)
+  UlpSummary to_cpp;            // over defined samples
+  UlpSummary to_exact;          // over defined samples
+  uint64_t bound_ulp = 0;       // the largest derived bound: how far from the C++ the Vulkan rules allow, in ULPs
+                                // (over the samples whose interval was evaluated)
+  uint32_t budget = 0;          // as shipped: the term's ULP budget on top of the derived bound
+  uint64_t beyond_bound = 0;    // as shipped: the most ULPs a result went past the derived bound (over the
+                                // samples with an interval; the others were within the budget)
   std::vector<std::string> reproducers;
   std::string worst_to_exact;  // the defined sample farthest from the exact value, as a reproducer line
   // A GPU variant whose SPIR-V is an earlier variant's program (GpuKernels): that variant, whose dispatch
   // gave both results. Empty when it ran its own.
   std::string same_program_as;
   bool pass = true;
+
+  // "fail"; "waived" when it passes only because of waivers; "pass".
+  std::string_view verdict() const { return !pass ? "fail" : waived > 0 ? "waived" : "pass"; }
 };
 
 struct TermResult {
@@ -96,6 +107,7 @@ struct RunResult {
   size_t samples = 0;
   std::vector<TermResult> terms;
   std::vector<std::string> validation_messages;
+  std::vector<DeviceDeviation> deviations;  // the entries of VerifyOptions::deviations that apply to the device
   RunTimes times;
   // Samples whose acceptance interval was evaluated: every 64th, and every one where a pinned GPU result
   // is not bit for bit the C++ value, an as-shipped one is farther than the budget from it, or the C++ is

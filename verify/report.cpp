@@ -3,6 +3,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
+#include "verify/reproducer.h"
+
 namespace brdf::verify {
 
 namespace {
@@ -25,6 +29,38 @@ std::string xml_escape(const std::string& s) {
 nlohmann::json summary_json(const UlpSummary& s) {
   return {{"max_ulp", s.max}, {"p999_ulp", s.p999}, {"mean_ulp", s.mean}, {"max_bits", s.max_bits}};
 }
+nlohmann::json deviation_json(const DeviceDeviation& d) {
+  return {{"driver", d.driver},
+          {"version", {{"min", d.version_min}, {"max", d.version_max}}},
+          {"op", std::string(ir::op_info(d.op).token)},
+          {"range", {d.lo, d.hi}},
+          {"excess_ulp", d.excess_ulp},
+          {"note", d.note},
+          {"source", d.source}};
+}
+// " allowed with the deviation=[lo, hi]" per result component ("| [x] ..." for vectors).
+std::string raised_intervals(const Waiver& w) {
+  std::string s;
+  for (size_t c = 0; c < w.allowed.size(); ++c) {
+    if (w.allowed.size() > 1) s += fmt::format(" [{}]", "xyzw"[c]);
+    s += w.allowed[c].any ? std::string(" allowed with the deviation=any")
+                          : fmt::format(" allowed with the deviation=[{}, {}]", hex_and_decimal(w.allowed[c].lo),
+                                        hex_and_decimal(w.allowed[c].hi));
+  }
+  return s;
+}
+// One line per waiver: the sample, its raised interval, and each entry with its evidence.
+std::string waiver_line(const Waiver& w) {
+  std::string s = "  waived: " + w.reproducer + raised_intervals(w);
+  for (const DeviceDeviation& d : w.entries) s += fmt::format(" | {} ({}): {}", describe(d), d.source, d.note);
+  return s;
+}
+size_t waived_samples(const RunResult& r) {
+  size_t n = 0;
+  for (const TermResult& t : r.terms)
+    for (const BackendResult& b : t.backends) n += b.waived;
+  return n;
+}
 }  // namespace
 
 std::string format_table(const RunResult& r) {
@@ -39,7 +75,7 @@ std::string format_table(const RunResult& r) {
                           : b.check == "budget" ? fmt::format("{}+{}", ulps(b.bound_ulp), b.budget)
                                                 : ulps(b.bound_ulp);
       s += fmt::format("{:<44} {:<24} {:>6} {:>9} {:>9} {:>9} {:>9} {:>8.1f} {:>9}\n", t.key, b.backend,
-                       b.pass ? "pass" : "FAIL", b.failures, ulps(b.to_cpp.max), ulps(b.to_cpp.p999),
+                       b.pass ? std::string(b.verdict()) : "FAIL", b.failures, ulps(b.to_cpp.max), ulps(b.to_cpp.p999),
                        ulps(b.to_exact.max), b.to_exact.max_bits, bound);
     }
     std::string shared;  // variants that ran an earlier variant's program
@@ -57,6 +93,15 @@ std::string format_table(const RunResult& r) {
   for (const TermResult& t : r.terms)
     for (const BackendResult& b : t.backends)
       for (const std::string& line : b.reproducers) s += line + "\n";
+  if (waived_samples(r) > 0)
+    s += "waived: failing samples that known device deviations cover (the driver's defect, as recorded):\n";
+  for (const TermResult& t : r.terms)
+    for (const BackendResult& b : t.backends) {
+      if (b.waived == 0) continue;
+      s += fmt::format("{} {}: {} samples waived{}\n", t.key, b.backend, b.waived,
+                       b.waived > b.waivers.size() ? fmt::format(" (the first {} shown)", b.waivers.size()) : "");
+      for (const Waiver& w : b.waivers) s += waiver_line(w) + "\n";
+    }
   bool header = false;
   for (const TermResult& t : r.terms)
     for (const BackendResult& b : t.backends)
@@ -68,7 +113,9 @@ std::string format_table(const RunResult& r) {
   for (const std::string& m : r.validation_messages) s += "validation: " + m + "\n";
   size_t failed = 0;
   for (const TermResult& t : r.terms) failed += t.pass ? 0 : 1;
-  s += fmt::format("{} terms: {} passed, {} failed\n", r.terms.size(), r.terms.size() - failed, failed);
+  s += fmt::format("{} terms: {} passed, {} failed", r.terms.size(), r.terms.size() - failed, failed);
+  if (const size_t w = waived_samples(r); w > 0) s += fmt::format("; {} samples waived (known device deviations)", w);
+  s += "\n";
   return s;
 }
 
@@ -91,6 +138,8 @@ nlohmann::json to_json(const RunResult& r) {
   j["samples"] = r.samples;
   j["pass"] = r.pass;
   j["validation_messages"] = r.validation_messages;
+  j["deviations"] = nlohmann::json::array();  // the known deviations that apply to the device
+  for (const DeviceDeviation& d : r.deviations) j["deviations"].push_back(deviation_json(d));
   j["terms"] = nlohmann::json::array();
   for (const TermResult& t : r.terms) {
     nlohmann::json jt{{"term", t.key},
@@ -101,9 +150,23 @@ nlohmann::json to_json(const RunResult& r) {
     if (!t.reused_from.empty()) jt["reused_from"] = t.reused_from;
     jt["backends"] = nlohmann::json::array();
     for (const BackendResult& b : t.backends) {
+      nlohmann::json waivers = nlohmann::json::array();
+      for (const Waiver& w : b.waivers) {
+        nlohmann::json allowed = nlohmann::json::array(), entries = nlohmann::json::array();
+        for (const FloatInterval& iv : w.allowed)
+          allowed.push_back(iv.any ? nlohmann::json("any") : nlohmann::json{iv.lo, iv.hi});
+        for (const DeviceDeviation& d : w.entries) entries.push_back(deviation_json(d));
+        waivers.push_back({{"sample", w.sample},
+                           {"reproducer", w.reproducer},
+                           {"allowed_with_deviations", allowed},
+                           {"entries", entries}});
+      }
       jt["backends"].push_back({{"backend", b.backend},
                                 {"check", b.check},
                                 {"pass", b.pass},
+                                {"verdict", std::string(b.verdict())},
+                                {"waived", b.waived},
+                                {"waivers", waivers},
                                 {"samples", b.samples},
                                 {"defined", b.defined},
                                 {"failures", b.failures},
@@ -124,22 +187,41 @@ nlohmann::json to_json(const RunResult& r) {
 namespace {
 // One <testsuite> element, indented by |indent|.
 std::string junit_suite(const RunResult& r, const std::string& indent) {
-  size_t tests = 0, failures = 0;
+  size_t tests = 0, failures = 0, skipped = 0;
   for (const TermResult& t : r.terms)
-    for (const BackendResult& b : t.backends) ++tests, failures += b.pass ? 0 : 1;
-  std::string s = fmt::format("{}<testsuite name=\"brdfgen verify {}\" tests=\"{}\" failures=\"{}\">\n", indent,
-                              spec::to_string(r.profile), tests, failures);
+    for (const BackendResult& b : t.backends) ++tests, failures += b.pass ? 0 : 1, skipped += b.verdict() == "waived";
+  std::string s = fmt::format("{}<testsuite name=\"brdfgen verify {}\" tests=\"{}\" failures=\"{}\"{}>\n", indent,
+                              spec::to_string(r.profile), tests, failures,
+                              skipped > 0 ? fmt::format(" skipped=\"{}\"", skipped) : "");
   for (const TermResult& t : r.terms)
     for (const BackendResult& b : t.backends) {
       s += fmt::format("{}  <testcase classname=\"{}\" name=\"{}\"", indent, xml_escape(t.key), xml_escape(b.backend));
-      if (b.pass) {
+      if (b.verdict() == "pass") {
         s += "/>\n";
+        continue;
+      }
+      std::string waived_body;
+      for (const Waiver& w : b.waivers) waived_body += waiver_line(w) + "\n";
+      if (b.pass) {           // passes only because of waivers: skipped, with the evidence
+        std::string entries;  // each entry once
+        std::vector<std::string> seen;
+        for (const Waiver& w : b.waivers)
+          for (const DeviceDeviation& d : w.entries)
+            if (std::string e = fmt::format("{} ({}): {}", describe(d), d.source, d.note);
+                std::find(seen.begin(), seen.end(), e) == seen.end())
+              seen.push_back(e), entries += "; " + e;
+        s += fmt::format(
+            ">\n{}    <skipped message=\"{} of {} samples waived by known device deviations{}\">{}</skipped>\n{}  "
+            "</testcase>\n",
+            indent, b.waived, b.samples, xml_escape(entries), xml_escape(waived_body), indent);
         continue;
       }
       std::string body;
       for (const std::string& line : b.reproducers) body += line + "\n";
-      s += fmt::format(">\n{}    <failure message=\"{} of {} samples failed ({})\">{}</failure>\n{}  </testcase>\n",
-                       indent, b.failures, b.samples, b.check, xml_escape(body), indent);
+      s += fmt::format(">\n{}    <failure message=\"{} of {} samples failed ({}){}\">{}</failure>\n{}  </testcase>\n",
+                       indent, b.failures, b.samples, b.check,
+                       b.waived > 0 ? fmt::format("; {} more waived by known device deviations", b.waived) : "",
+                       xml_escape(body + waived_body), indent);
     }
   return s + indent + "</testsuite>\n";
 }

@@ -10,6 +10,7 @@ namespace brdf::verify {
 std::string RunCache::key(const spec::Term& term, const VerifyOptions& o, const std::string& device) {
   std::string key = fmt::format("{}\nseed {} samples {} max_failures {} shrink {} validation {} device {}\n",
                                 term.info.key(), o.seed, o.samples, o.max_failures, o.shrink, o.validation, device);
+  for (const DeviceDeviation& d : o.deviations) key += fmt::format("deviation {}: {}\n", describe(d), d.note);
   const std::string banner = fmt::format("api profile {}", spec::to_string(o.profile));
   auto add = [&](emit::Target target, bool precise) {
     std::string code = emit::emit_terms({&term}, {target, o.profile, emit::Frame::Standalone, precise});
@@ -32,6 +33,7 @@ TermResult RunCache::reuse(const std::string& key, spec::Profile profile) const 
   };
   for (BackendResult& backend : tr.backends) {
     for (std::string& line : backend.reproducers) fix(line);
+    for (Waiver& w : backend.waivers) fix(w.reproducer);
     fix(backend.worst_to_exact);
   }
   tr.reused_from = std::string(spec::to_string(e.profile));
