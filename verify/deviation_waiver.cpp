@@ -106,7 +106,8 @@ std::vector<FloatInterval> sample_interval(const ir::Module& m, uint32_t fn, std
 }
 
 namespace {
-Waiver waiver_of(const DeviationWaivers& waivers, std::vector<FloatInterval> allowed, const std::vector<char>& engaged) {
+Waiver waiver_of(const DeviationWaivers& waivers, std::vector<FloatInterval> allowed,
+                 const std::vector<char>& engaged) {
   Waiver w;
   w.allowed = std::move(allowed);
   for (size_t k = 0; k < engaged.size(); ++k)

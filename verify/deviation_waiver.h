@@ -75,8 +75,8 @@ class TermWaivers {
               const std::vector<std::vector<float>>& inputs);
 
   struct Outcome {
-    size_t waived = 0;          // failing samples covered
-    std::vector<Waiver> kept;   // the first max_kept of them
+    size_t waived = 0;         // failing samples covered
+    std::vector<Waiver> kept;  // the first max_kept of them
   };
   // Takes the covered samples out of |scan| (a scan_checks result of |got| under |check| against |ref|):
   // its failures and failing list then count and list the others only (failing: the first max_failures).

@@ -157,7 +157,8 @@ class Reader {
     for (ir::Op s : kSupported) ops += fmt::format("{}{}", ops.empty() ? "" : ", ", ir::op_info(s).token);
     if (!known) fail(path + ".op", fmt::format("unknown op '{}' (ops with a deviation: {})", op, ops));
     if (!supported)
-      fail(path + ".op", fmt::format("op '{}' has no ULP bound a deviation can widen (ops with a deviation: {})", op, ops));
+      fail(path + ".op",
+           fmt::format("op '{}' has no ULP bound a deviation can widen (ops with a deviation: {})", op, ops));
     const nlohmann::json& range = member(e, path, "range");
     if (!range.is_array() || range.size() != 2)
       fail(path + ".range", fmt::format("expected [lo, hi], got {}", range.dump()));
@@ -182,11 +183,13 @@ class Reader {
 std::string driver_version(const DeviceInfo& device) {
   const std::string& s = device.driver_info;
   for (size_t i = 0; i < s.size(); ++i) {
-    if (!std::isdigit(static_cast<unsigned char>(s[i])) || (i > 0 && std::isdigit(static_cast<unsigned char>(s[i - 1]))))
+    if (!std::isdigit(static_cast<unsigned char>(s[i])) ||
+        (i > 0 && std::isdigit(static_cast<unsigned char>(s[i - 1]))))
       continue;
     size_t end = i;
-    while (end < s.size() && (std::isdigit(static_cast<unsigned char>(s[end])) ||
-                              (s[end] == '.' && end + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[end + 1])))))
+    while (end < s.size() &&
+           (std::isdigit(static_cast<unsigned char>(s[end])) ||
+            (s[end] == '.' && end + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[end + 1])))))
       ++end;
     const std::string v = s.substr(i, end - i);
     if (v.find('.') != std::string::npos) return v;
@@ -213,7 +216,8 @@ std::vector<DeviceDeviation> parse_deviations(std::string_view json_text, const 
     throw DeviationError(parse_error_line(source, e.what()));
   }
   Reader r(source);
-  if (!doc.is_object()) r.fail("top level", fmt::format("expected an object {{\"deviations\": [...]}}, got {}", doc.dump()));
+  if (!doc.is_object())
+    r.fail("top level", fmt::format("expected an object {{\"deviations\": [...]}}, got {}", doc.dump()));
   r.only_keys(doc, "top level", {"deviations"});
   const nlohmann::json& list = r.member(doc, "top level", "deviations");
   if (!list.is_array()) r.fail("deviations", fmt::format("expected an array, got {}", list.dump()));

@@ -31,9 +31,9 @@ struct DeviceDeviation {
   // The op's input values x covered: lo <= x <= hi, each end read as the nearest float (as written; the
   // float's shortest decimal, as bench_exp2_probe prints it, names that float exactly).
   double lo = 0, hi = 0;
-  double excess_ulp = 0;     // the most ULPs a result lies beyond the op's bound there (> 0)
-  std::string note;          // the evidence: how it was measured, the worst input
-  std::string source;        // "built-in", or the file it came from
+  double excess_ulp = 0;  // the most ULPs a result lies beyond the op's bound there (> 0)
+  std::string note;       // the evidence: how it was measured, the worst input
+  std::string source;     // "built-in", or the file it came from
 
   bool operator==(const DeviceDeviation&) const = default;
 };

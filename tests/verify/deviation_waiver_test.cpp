@@ -24,7 +24,7 @@ Float exp2_of(Float x) { return exp2(x); }
 Float exp_of(Float x) { return exp(x); }
 
 constexpr float kWorstExp2 = -0.06521919f;  // bench/README.md section 6: lavapipe's worst exp2 input
-constexpr float kWorstExp = -0.045206502f;   //   and exp's
+constexpr float kWorstExp = -0.045206502f;  //   and exp's
 
 DeviceInfo lavapipe_22_3_6() {
   DeviceInfo d;
@@ -61,7 +61,9 @@ BeyondBound first_beyond(float x, double (*fn)(double)) {
 struct OneOp {
   ir::Module m;
   uint32_t fn;
-  explicit OneOp(Float (*body)(Float), const char* name) { fn = dsl::trace_function(m, name, {"x"}, body, ir::Origin::Term); }
+  explicit OneOp(Float (*body)(Float), const char* name) {
+    fn = dsl::trace_function(m, name, {"x"}, body, ir::Origin::Term);
+  }
   Verdict judge(const DeviationWaivers& w, float x, float got, Check check = Check::Interval, float cpp = 0) const {
     return judge_sample(w, m, fn, check, 0, std::span(&x, 1), std::span(&got, 1), std::span(&cpp, 1)).verdict;
   }
@@ -106,8 +108,8 @@ TEST_CASE("deviation_waiver_test: the waiver names its entry and the raised inte
   const BeyondBound b = first_beyond(x, [](double v) { return std::exp2(v); });
   const DeviationWaivers w({entry(ir::Op::Exp2, -0.1, -0.04, 0.5), entry(ir::Op::Exp2, 1, 2, 1)}, lavapipe_22_3_6());
   const float got = b.result, cpp = std::exp2f(x);
-  const SampleVerdict v = judge_sample(w, f.m, f.fn, Check::Interval, 0, std::span(&x, 1), std::span(&got, 1),
-                                       std::span(&cpp, 1));
+  const SampleVerdict v =
+      judge_sample(w, f.m, f.fn, Check::Interval, 0, std::span(&x, 1), std::span(&got, 1), std::span(&cpp, 1));
   REQUIRE(v.verdict == Verdict::Waived);
   REQUIRE(v.waiver.entries.size() == 1);  // only the entry whose range met the operand
   CHECK(v.waiver.entries[0].lo == -0.1);
@@ -179,8 +181,9 @@ TEST_CASE("deviation_waiver_test: lavapipe's exp2 and exp at their worst inputs 
     float x;
     ir::Op op;
   };
-  for (const Case& c : {Case{exp2_of, "Exp2Of", "float Exp2Of(float x) { return exp2(x); }\n", kWorstExp2, ir::Op::Exp2},
-                        Case{exp_of, "ExpOf", "float ExpOf(float x) { return exp(x); }\n", kWorstExp, ir::Op::Exp}}) {
+  for (const Case& c :
+       {Case{exp2_of, "Exp2Of", "float Exp2Of(float x) { return exp2(x); }\n", kWorstExp2, ir::Op::Exp2},
+        Case{exp_of, "ExpOf", "float ExpOf(float x) { return exp(x); }\n", kWorstExp, ir::Op::Exp}}) {
     CAPTURE(c.name);
     OneOp f(c.body, c.name);
     ComputeKernel kernel(ctx, compile_to_spirv(glsl_kernel(c.glsl, f.m.at(f.fn)), ShaderLanguage::Glsl, c.name), 1, 1);
@@ -188,8 +191,8 @@ TEST_CASE("deviation_waiver_test: lavapipe's exp2 and exp at their worst inputs 
     CAPTURE(got);
     CHECK(f.judge({}, c.x, got) == Verdict::Fail);
     const float cpp = 0;
-    const SampleVerdict v =
-        judge_sample(builtin, f.m, f.fn, Check::Interval, 0, std::span(&c.x, 1), std::span(&got, 1), std::span(&cpp, 1));
+    const SampleVerdict v = judge_sample(builtin, f.m, f.fn, Check::Interval, 0, std::span(&c.x, 1), std::span(&got, 1),
+                                         std::span(&cpp, 1));
     CHECK(v.verdict == Verdict::Waived);
     REQUIRE(v.waiver.entries.size() == 1);
     CHECK(v.waiver.entries[0].op == c.op);

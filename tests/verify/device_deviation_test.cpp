@@ -28,9 +28,9 @@ std::string error_of(std::string_view text) {
 }
 // One entry with |field| replaced (or added) by |value|, the rest valid.
 std::string entry_with(const std::string& field, const std::string& value) {
-  std::string fields[][2] = {{"driver", "\"llvmpipe\""},     {"version", "{\"min\": \"22.3\", \"max\": \"22.3.6\"}"},
-                             {"op", "\"exp2\""},              {"range", "[-0.1, -0.04]"},
-                             {"excess_ulp", "0.34"},          {"note", "\"measured\""}};
+  std::string fields[][2] = {{"driver", "\"llvmpipe\""}, {"version", "{\"min\": \"22.3\", \"max\": \"22.3.6\"}"},
+                             {"op", "\"exp2\""},         {"range", "[-0.1, -0.04]"},
+                             {"excess_ulp", "0.34"},     {"note", "\"measured\""}};
   std::string s = "{\"deviations\": [{";
   bool replaced = false;
   for (auto& [k, v] : fields) {
@@ -95,7 +95,7 @@ TEST_CASE("device_deviation_test: an entry names a device by driver name and an 
   CHECK_FALSE(applies_to(d, device("llvmpipe", "Mesa (git)")));  // version unknown
   CHECK_FALSE(applies_to(d, device("radv", "Mesa 22.3.6")));
   CHECK_FALSE(applies_to(d, device("LLVMPIPE", "Mesa 22.3.6")));  // the name exactly
-  d.version_max.clear();  // open above
+  d.version_max.clear();                                          // open above
   CHECK(applies_to(d, device("llvmpipe", "Mesa 23.0.0")));
   d.version_min.clear();  // no range: every version, even an unknown one
   CHECK(applies_to(d, device("llvmpipe", "")));
@@ -120,7 +120,8 @@ TEST_CASE("device_deviation_test: a valid document, and every field read as writ
 
 TEST_CASE("device_deviation_test: a malformed document is one line naming the file and where") {
   CHECK(error_of("{\"deviations\": [}") ==
-        "dev.json:1:17: invalid JSON: syntax error while parsing value - unexpected '}'; expected '[', '{', or a literal");
+        "dev.json:1:17: invalid JSON: syntax error while parsing value - unexpected '}'; expected '[', '{', or a "
+        "literal");
   CHECK(error_of("{\"deviations\": [],\n \"x\" 1}") ==
         "dev.json:2:6: invalid JSON: syntax error while parsing object separator - unexpected number literal; "
         "expected ':'");
@@ -130,8 +131,9 @@ TEST_CASE("device_deviation_test: a malformed document is one line naming the fi
   CHECK(error_of("{\"deviations\": {}}") == "dev.json: deviations: expected an array, got {}");
   CHECK(error_of(entry_with("op", "\"exp3\"")) ==
         "dev.json: deviations[0].op: unknown op 'exp3' (ops with a deviation: exp, exp2)");
-  CHECK(error_of(entry_with("op", "\"log2\"")) ==
-        "dev.json: deviations[0].op: op 'log2' has no ULP bound a deviation can widen (ops with a deviation: exp, exp2)");
+  CHECK(
+      error_of(entry_with("op", "\"log2\"")) ==
+      "dev.json: deviations[0].op: op 'log2' has no ULP bound a deviation can widen (ops with a deviation: exp, exp2)");
   CHECK(error_of(entry_with("op", "\"Exp2\"")) ==
         "dev.json: deviations[0].op: unknown op 'Exp2' (ops with a deviation: exp, exp2)");
   CHECK(error_of(entry_with("range", "[-0.04, -0.1]")) == "dev.json: deviations[0].range: lo -0.04 is above hi -0.1");
@@ -140,7 +142,8 @@ TEST_CASE("device_deviation_test: a malformed document is one line naming the fi
         "dev.json: deviations[0].range[0]: expected a number, got \"a\"");
   CHECK(error_of(entry_with("range", "[-1e39, 1]")) ==
         "dev.json: deviations[0].range: -1e+39 is outside the float range");
-  CHECK(error_of(entry_with("excess_ulp", "0")) == "dev.json: deviations[0].excess_ulp: expected more than 0 ULP, got 0");
+  CHECK(error_of(entry_with("excess_ulp", "0")) ==
+        "dev.json: deviations[0].excess_ulp: expected more than 0 ULP, got 0");
   CHECK(error_of(entry_with("excess_ulp", "-0.5")) ==
         "dev.json: deviations[0].excess_ulp: expected more than 0 ULP, got -0.5");
   CHECK(error_of(entry_with("excess", "0.5")) ==

@@ -83,7 +83,8 @@ TEST_CASE("report_test: JSON carries the verdict, the count and each waiver with
 TEST_CASE("report_test: JUnit skips a testcase whose only failures are waived, with the entry as message") {
   const std::string x = to_junit(run_with_waiver(false));
   CAPTURE(x);
-  CHECK(x.find("<testsuite name=\"brdfgen verify ue4\" tests=\"2\" failures=\"0\" skipped=\"1\">") != std::string::npos);
+  CHECK(x.find("<testsuite name=\"brdfgen verify ue4\" tests=\"2\" failures=\"0\" skipped=\"1\">") !=
+        std::string::npos);
   CHECK(x.find("<testcase classname=\"T(float)\" name=\"glsl/pinned/emitted\">\n    <skipped message=\"1 of 100 "
                "samples waived by known device deviations; llvmpipe 22.3.6 exp2 x in [-0.1, -0.04]: up to 0.34 ULP "
                "beyond the bound (built-in): measured by the probe\">  waived: brdfgen verify") != std::string::npos);
