@@ -12,6 +12,7 @@
 #include "gen/cli/term_selection.h"
 #include "verify/conformance_run.h"
 #include "verify/cpp_backend.h"
+#include "verify/device_deviation.h"
 #include "verify/memory_reuse.h"
 #include "verify/report.h"
 #include "verify/run_cache.h"
@@ -38,6 +39,11 @@ CLI::App* add_verify_command(CLI::App& app, VerifyArgs& a) {
   cmd->add_option("--json", a.json, "write the results as JSON to FILE");
   cmd->add_option("--junit", a.junit, "write the results as JUnit XML to FILE (one testcase per term x backend)");
   cmd->add_flag("--validation", a.validation, "enable the Khronos validation layer; any message fails the run");
+  cmd->add_option("--deviations", a.deviations,
+                  "known device deviations (JSON, see README) added to the built-in ones: a failing sample they "
+                  "cover is reported as waived; may be given more than once");
+  cmd->add_flag("--no-builtin-deviations", a.no_builtin_deviations,
+                "do not use the built-in known device deviations (only those of --deviations)");
   return cmd;
 }
 
@@ -55,7 +61,9 @@ int run_verify(const VerifyArgs& a) {
   if (a.list_devices) {
     try {
       for (const verify::DeviceInfo& d : verify::VulkanContext::list_devices())
-        fmt::print("[{}] {} (driver {}){}\n", d.index, d.name, d.driver_name, d.is_lavapipe ? " (default)" : "");
+        fmt::print("[{}] {} (driver {}, version {}){}\n", d.index, d.name, d.driver_name,
+                   verify::driver_version(d).empty() ? "unknown" : verify::driver_version(d),
+                   d.is_lavapipe ? " (default)" : "");
     } catch (const verify::VulkanUnavailable& e) {
       throw CliError{kEnvironment, e.what()};
     }
@@ -80,6 +88,14 @@ int run_verify(const VerifyArgs& a) {
   o.device = verify::DeviceSelector::parse(a.device);
   o.validation = a.validation;
   if (!a.shard.empty()) std::tie(o.shard_index, o.shard_count) = parse_shard(a.shard);
+  if (a.no_builtin_deviations) o.deviations.clear();
+  for (const std::string& file : a.deviations) {
+    try {
+      for (verify::DeviceDeviation& d : verify::load_deviations(file)) o.deviations.push_back(std::move(d));
+    } catch (const verify::DeviationError& e) {
+      throw CliError{kBadInput, e.what()};
+    }
+  }
   if (isatty(2)) o.progress = [](const std::string& s) { fmt::print(stderr, "\r\033[K{}", s); };
   std::vector<std::vector<const spec::Term*>> selected;  // every profile's terms first: a bad name fails early
   for (spec::Profile p : profiles) selected.push_back(select_terms(p, a.terms));

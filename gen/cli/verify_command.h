@@ -16,6 +16,8 @@ struct VerifyArgs {
   std::string shard;  // "I/N"
   std::string json, junit;
   bool validation = false;
+  std::vector<std::string> deviations;  // deviations files, added to the built-in entries
+  bool no_builtin_deviations = false;
 };
 
 CLI::App* add_verify_command(CLI::App& app, VerifyArgs& args);

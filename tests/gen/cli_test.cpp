@@ -176,3 +176,64 @@ TEST_CASE("cli_test: verify's environment and usage errors are one line with the
   CHECK(list.status == 0);
   CHECK(list.output.find("llvmpipe") != std::string::npos);
 }
+
+TEST_CASE("cli_test: verify --deviations: an unreadable or malformed file is one line with status 2") {
+  TempDir dir;
+  const std::string missing = (dir.path / "missing.json").string(), bad = (dir.path / "bad.json").string();
+  auto none = brdfgen({"verify", "--terms", "D_GGX", "--samples", "16", "--deviations", missing});
+  CHECK(none.status == 2);
+  CHECK(none.output == "brdfgen: error: cannot read deviations file '" + missing + "': No such file or directory\n");
+  std::ofstream(bad) << "{\"deviations\": [\n  {\"driver\": \"llvmpipe\" \"op\": \"exp2\"}\n]}\n";
+  auto malformed = brdfgen({"verify", "--terms", "D_GGX", "--samples", "16", "--deviations", bad});
+  CHECK(malformed.status == 2);
+  CHECK(malformed.output == "brdfgen: error: " + bad +
+                                ":2:28: invalid JSON: syntax error while parsing object - unexpected string literal; "
+                                "expected '}'\n");
+  std::ofstream(bad) << "{\"deviations\": [{\"driver\": \"llvmpipe\", \"op\": \"exp3\", \"range\": [0, 1], "
+                        "\"excess_ulp\": 1, \"note\": \"\"}]}";
+  auto op = brdfgen({"verify", "--terms", "D_GGX", "--samples", "16", "--deviations", bad});
+  CHECK(op.status == 2);
+  CHECK(op.output ==
+        "brdfgen: error: " + bad + ": deviations[0].op: unknown op 'exp3' (ops with a deviation: exp, exp2)\n");
+}
+
+TEST_CASE("cli_test: verify waives lavapipe's known exp2 deviation by the built-in entry, exit 0; without it 1") {
+  // --seed 2: F_SchlickSG's random sample 769195 (VoH = 0.008958461) meets lavapipe's exp2 beyond its bound
+  // (bench/README.md section 6); the inputs of a seed are a prefix of those of more samples.
+  TempDir dir;
+  const std::string json = (dir.path / "r.json").string(), junit = (dir.path / "r.xml").string(),
+                    file = (dir.path / "dev.json").string();
+  const std::vector<std::string> run{"verify", "--terms", "F_SchlickSG", "--samples", "769196", "--seed", "2"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = run;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return brdfgen(args);
+  };
+  auto waived = with({"--json", json, "--junit", junit});
+  CAPTURE(waived.output);
+  CHECK(waived.status == 0);
+  CHECK(waived.output.find("F_SchlickSG(float3,float)                    glsl/pinned/emitted      waived         0") !=
+        std::string::npos);
+  CHECK(
+      waived.output.find("\nF_SchlickSG(float3,float) glsl/pinned/emitted: 1 samples waived\n  waived: brdfgen verify "
+                         "--api ue4 --terms F_SchlickSG --seed 2: F_SchlickSG(float3,float) glsl/pinned/emitted sample "
+                         "769195: ") != std::string::npos);
+  CHECK(waived.output.find("| llvmpipe 22.3.6 exp2 x in [-0.099200636, -0.040409237]: up to 0.34 ULP beyond the bound "
+                           "(built-in): Mesa 22.3.6") != std::string::npos);
+  CHECK(waived.output.find("1 terms: 1 passed, 0 failed; 4 samples waived (known device deviations)") !=
+        std::string::npos);
+  const std::string j = test::read_file(json);
+  CHECK(j.find("\"verdict\": \"waived\"") != std::string::npos);
+  CHECK(j.find("\"sample\": 769195") != std::string::npos);
+  CHECK(test::read_file(junit).find("tests=\"9\" failures=\"0\" skipped=\"4\">") != std::string::npos);
+  // Without the built-in entries the same sample fails, and a file's entry waives it again.
+  auto raw = with({"--no-builtin-deviations"});
+  CHECK(raw.status == 1);
+  CHECK(raw.output.find("glsl/pinned/emitted        FAIL         1") != std::string::npos);
+  std::ofstream(file) << "{\"deviations\": [{\"driver\": \"llvmpipe\", \"version\": {\"min\": \"22.3.6\"}, \"op\": "
+                         "\"exp2\", \"range\": [-0.1, -0.04], \"excess_ulp\": 0.34, \"note\": \"ours\"}]}";
+  auto own = with({"--no-builtin-deviations", "--deviations", file});
+  CHECK(own.status == 0);
+  CHECK(own.output.find("| llvmpipe 22.3.6+ exp2 x in [-0.1, -0.04]: up to 0.34 ULP beyond the bound (" + file +
+                        "): ours\n") != std::string::npos);
+}
