@@ -83,11 +83,11 @@ add_custom_target(bench-reference
   COMMENT "exact reference, Vulkan intervals and float evaluation: M samples/s per term, one thread"
   USES_TERMINAL VERBATIM)
 
-# ---- 6. the device's exp2 against the Vulkan bound: `ninja bench-exp2-probe` ---------------------------
+# ---- 6. the device's exp2 and exp against the Vulkan bound: `ninja bench-exp2-probe` -------------------
 add_executable(bench_exp2_probe exp2_probe.cpp)
 target_link_libraries(bench_exp2_probe PRIVATE brdfgen_verify)
 add_custom_target(bench-exp2-probe
   COMMAND bench_exp2_probe
   DEPENDS bench_exp2_probe
-  COMMENT "exp2 on the device vs 3 + 2|x| ULP, every float with 2^-8 <= |x| < 8"
+  COMMENT "exp2 and exp on the device vs 3 + 2|x| ULP, every float with 2^-8 <= |x| < 8"
   USES_TERMINAL VERBATIM)
