@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "tests/support/test_support.h"
 #include "verify/process.h"
@@ -197,7 +198,9 @@ TEST_CASE("cli_test: verify --deviations: an unreadable or malformed file is one
         "brdfgen: error: " + bad + ": deviations[0].op: unknown op 'exp3' (ops with a deviation: exp, exp2)\n");
 }
 
-TEST_CASE("cli_test: verify waives lavapipe's known exp2 deviation by the built-in entry, exit 0; without it 1") {
+TEST_CASE(
+    "cli_test: verify waives lavapipe's known exp2 deviation by the built-in entry (exit 0) and fails without it (exit "
+    "1)") {
   // --seed 2: F_SchlickSG's random sample 769195 (VoH = 0.008958461) meets lavapipe's exp2 beyond its bound
   // (bench/README.md section 6); the inputs of a seed are a prefix of those of more samples.
   TempDir dir;
@@ -226,14 +229,16 @@ TEST_CASE("cli_test: verify waives lavapipe's known exp2 deviation by the built-
   CHECK(j.find("\"verdict\": \"waived\"") != std::string::npos);
   CHECK(j.find("\"sample\": 769195") != std::string::npos);
   CHECK(test::read_file(junit).find("tests=\"9\" failures=\"0\" skipped=\"4\">") != std::string::npos);
-  // Without the built-in entries the same sample fails, and a file's entry waives it again.
-  auto raw = with({"--no-builtin-deviations"});
+  // Without the built-in entries the same sample fails; a file's entries are added (here one for exp, which
+  // F_SchlickSG does not use: the run lists it as applying to the device, and it waives nothing).
+  std::ofstream(file) << "{\"deviations\": [{\"driver\": \"llvmpipe\", \"version\": {\"min\": \"22.3.6\"}, \"op\": "
+                         "\"exp\", \"range\": [-0.1, -0.04], \"excess_ulp\": 0.34, \"note\": \"ours\"}]}";
+  auto raw = with({"--no-builtin-deviations", "--deviations", file, "--json", json});
   CHECK(raw.status == 1);
   CHECK(raw.output.find("glsl/pinned/emitted        FAIL         1") != std::string::npos);
-  std::ofstream(file) << "{\"deviations\": [{\"driver\": \"llvmpipe\", \"version\": {\"min\": \"22.3.6\"}, \"op\": "
-                         "\"exp2\", \"range\": [-0.1, -0.04], \"excess_ulp\": 0.34, \"note\": \"ours\"}]}";
-  auto own = with({"--no-builtin-deviations", "--deviations", file});
-  CHECK(own.status == 0);
-  CHECK(own.output.find("| llvmpipe 22.3.6+ exp2 x in [-0.1, -0.04]: up to 0.34 ULP beyond the bound (" + file +
-                        "): ours\n") != std::string::npos);
+  CHECK(raw.output.find("waived") == std::string::npos);
+  const nlohmann::json listed = nlohmann::json::parse(test::read_file(json))["deviations"];
+  REQUIRE(listed.size() == 1);
+  CHECK(listed[0]["op"] == "exp");
+  CHECK(listed[0]["source"] == file);
 }

@@ -22,6 +22,7 @@ using dsl::Float;
 namespace {
 Float exp2_of(Float x) { return exp2(x); }
 Float exp_of(Float x) { return exp(x); }
+Float exp2_of_product(Float a, Float b) { return exp2(a * b); }
 
 constexpr float kWorstExp2 = -0.06521919f;  // bench/README.md section 6: lavapipe's worst exp2 input
 constexpr float kWorstExp = -0.045206502f;  //   and exp's
@@ -102,7 +103,7 @@ TEST_CASE("deviation_waiver_test: a result beyond exp2's bound is waived within 
         Verdict::Fail);
 }
 
-TEST_CASE("deviation_waiver_test: the waiver names its entry and the raised interval; budget checks use it too") {
+TEST_CASE("deviation_waiver_test: the waiver names its entry and the raised interval and budget checks use it too") {
   OneOp f(exp2_of, "Exp2Of");
   const float x = kWorstExp2;
   const BeyondBound b = first_beyond(x, [](double v) { return std::exp2(v); });
@@ -119,6 +120,42 @@ TEST_CASE("deviation_waiver_test: the waiver names its entry and the raised inte
   // As shipped: the derived bound (farther end of the interval from the C++) grows with the interval.
   CHECK(f.judge({}, x, got, Check::Budget, cpp) == Verdict::Fail);
   CHECK(f.judge(w, x, got, Check::Budget, cpp) == Verdict::Waived);
+}
+
+TEST_CASE("deviation_waiver_test: an operand interval that only meets the range is raised where it is inside") {
+  // exp2(a * b): the product is inexact, so exp2's operand is the interval [p, q] of its two roundings.
+  ir::Module m;
+  const uint32_t fn = dsl::trace_function(m, "Exp2OfProduct", {"a", "b"}, &exp2_of_product, ir::Origin::Term);
+  const float in[2] = {-0.065f, 1.0f + 0x1p-23f};
+  const double product = double(in[0]) * double(in[1]);
+  const float r = static_cast<float>(product);
+  const float p = double(r) > product ? std::nextafter(r, -1.0f) : r,
+              q = double(r) > product ? r : std::nextafter(r, 0.0f);
+  REQUIRE(double(p) < product);  // (the product lies strictly between two floats)
+  REQUIRE(product < double(q));
+  const FloatInterval plain = sample_interval(m, fn, in)[0];
+  auto raised = [&](float lo, float hi) {
+    const DeviationWaivers w = DeviationWaivers::of({entry(ir::Op::Exp2, lo, hi, 2)});
+    std::vector<char> engaged;
+    const FloatInterval r = w.widened_interval(m, fn, in, engaged)[0];
+    return std::pair{r, engaged[0] != 0};
+  };
+  // A range holding only q, the operand's upper end: raised by 2 ULP around exp2(q), which reaches below the
+  // plain low end (exp2(p)'s, about 0.08 ULP below exp2(q)'s) and above the plain high end.
+  const auto [upper, upper_engaged] = raised(q, q);
+  CHECK(upper_engaged);
+  CHECK(upper.lo < plain.lo);
+  CHECK(upper.hi > plain.hi);
+  // A range holding only p raises the low end from exp2(p)'s (at least as far); one just above q does not
+  // meet the operand and changes nothing.
+  const auto [lower, lower_engaged] = raised(p, p);
+  CHECK(lower_engaged);
+  CHECK(lower.lo <= upper.lo);
+  CHECK(lower.lo < plain.lo);
+  const auto [beside, beside_engaged] = raised(std::nextafter(q, 0.0f), -0.01f);
+  CHECK_FALSE(beside_engaged);
+  CHECK(beside.lo == plain.lo);
+  CHECK(beside.hi == plain.hi);
 }
 
 TEST_CASE("deviation_waiver_test: a batch's failures split into waived and failing, every failure examined") {
