@@ -41,20 +41,18 @@ struct VerifyOptions {
 // One backend of one term: a GPU variant ("glsl/pinned/emitted") or "cpp".
 struct BackendResult {
   std::string backend;
-  std::string check;            // "interval" (pinned), "budget" (as shipped), "ieee" (C++)
-  size_t samples = 0;           // compared
-  size_t defined = 0;           // of which the result is defined: a bounded interval, or where no interval was
-                                // needed (RunResult::intervals_computed), an exact and a C++ value that are not NaN
-  size_t failures = 0;          // not counting the waived ones
-  size_t waived = 0;            // failing samples that known device deviations cover (they do not fail the backend)
-  std::vector<Waiver> waivers;  // the first few of them (VerifyOptions::max_failures)
-  UlpSummary to_cpp;            // over defined samples
-  UlpSummary to_exact;          // over defined samples
-  uint64_t bound_ulp = 0;       // the largest derived bound: how far from the C++ the Vulkan rules allow, in ULPs
-                                // (over the samples whose interval was evaluated)
-  uint32_t budget = 0;          // as shipped: the term's ULP budget on top of the derived bound
-  uint64_t beyond_bound = 0;    // as shipped: the most ULPs a result went past the derived bound (over the
-                                // samples with an interval; the others were within the budget)
+  std::string check;   // "interval" (pinned), "budget" (as shipped), "ieee" (C++)
+  size_t samples = 0;  // compared
+  size_t defined = 0;  // of which the result is defined: a bounded interval, or where no interval was
+                       // needed (RunResult::intervals_computed), an exact and a C++ value that are not NaN
+  size_t failures = 0;
+  UlpSummary to_cpp;          // over defined samples
+  UlpSummary to_exact;        // over defined samples
+  uint64_t bound_ulp = 0;     // the largest derived bound: how far from the C++ the Vulkan rules allow, in ULPs
+                              // (over the samples whose interval was evaluated)
+  uint32_t budget = 0;        // as shipped: the term's ULP budget on top of the derived bound
+  uint64_t beyond_bound = 0;  // as shipped: the most ULPs a result went past the derived bound (over the
+                              // samples with an interval; the others were within the budget)
   std::vector<std::string> reproducers;
   std::string worst_to_exact;  // the defined sample farthest from the exact value, as a reproducer line
   // A GPU variant whose SPIR-V is an earlier variant's program (GpuKernels): that variant, whose dispatch
@@ -62,6 +60,10 @@ struct BackendResult {
   std::string same_program_as;
   bool pass = true;
 
+  // Failing samples that known device deviations cover: they do not fail the backend, and |failures| does
+  // not count them. |waivers| holds the first few (VerifyOptions::max_failures).
+  size_t waived = 0;
+  std::vector<Waiver> waivers;
   // "fail"; "waived" when it passes only because of waivers; "pass".
   std::string_view verdict() const { return !pass ? "fail" : waived > 0 ? "waived" : "pass"; }
 };
