@@ -196,6 +196,10 @@ TEST_CASE("cli_test: verify --deviations: an unreadable or malformed file is one
   CHECK(op.status == 2);
   CHECK(op.output ==
         "brdfgen: error: " + bad + ": deviations[0].op: unknown op 'exp3' (ops with a deviation: exp, exp2)\n");
+  // --list-devices shows what an entry compares: the driver name and the version read from driverInfo.
+  auto list = brdfgen({"verify", "--list-devices"});
+  CHECK(list.status == 0);
+  CHECK(list.output.find("(driver llvmpipe, version 22.3.6) (default)\n") != std::string::npos);
 }
 
 TEST_CASE(
