@@ -14,6 +14,7 @@
 #include "cli/term_selection.h"
 #include "emit/emit_options.h"
 #include "verify/backends/cpp_backend.h"
+#include "verify/device/device_deviation.h"
 #include "verify/device/shader_compiler.h"
 #include "verify/report/report.h"
 #include "verify/run/conformance_run.h"
@@ -56,6 +57,11 @@ CLI::App* add_verify_command(CLI::App& app, VerifyArgs& a) {
   cmd->add_flag("--details", a.details,
                 "a row per backend (glsl|hlsl x pinned|shipped x emitted|optimized, cpp) instead of one line per term");
   cmd->add_flag("--validation", a.validation, "enable the Khronos validation layer; any message fails the run");
+  cmd->add_option("--deviations", a.deviations,
+                  "known device deviations (JSON, see README) added to the built-in ones: a failing sample they "
+                  "cover is reported as waived; may be given more than once");
+  cmd->add_flag("--no-builtin-deviations", a.no_builtin_deviations,
+                "do not use the built-in known device deviations (only those of --deviations)");
   return cmd;
 }
 
@@ -82,7 +88,9 @@ int run_verify(const VerifyArgs& a) {
   if (a.list_devices) {
     try {
       for (const verify::DeviceInfo& d : verify::VulkanContext::list_devices())
-        fmt::print("[{}] {} (driver {}){}\n", d.index, d.name, d.driver_name, d.is_lavapipe ? " (default)" : "");
+        fmt::print("[{}] {} (driver {}, version {}){}\n", d.index, d.name, d.driver_name,
+                   verify::driver_version(d).empty() ? "unknown" : verify::driver_version(d),
+                   d.is_lavapipe ? " (default)" : "");
     } catch (const verify::VulkanUnavailable& e) {
       throw CliError{kEnvironment, e.what()};
     }
@@ -101,6 +109,14 @@ int run_verify(const VerifyArgs& a) {
   o.device = verify::DeviceSelector::parse(a.device);
   o.validation = a.validation;
   if (!a.shard.empty()) std::tie(o.shard_index, o.shard_count) = parse_shard(a.shard);
+  if (a.no_builtin_deviations) o.deviations.clear();
+  for (const std::string& file : a.deviations) {
+    try {
+      for (verify::DeviceDeviation& d : verify::load_deviations(file)) o.deviations.push_back(std::move(d));
+    } catch (const verify::DeviationError& e) {
+      throw CliError{kBadInput, e.what()};
+    }
+  }
   if (isatty(2)) o.progress = progress_bar;
   std::vector<std::vector<const spec::Term*>> selected;  // every profile's terms first: a bad name fails early
   for (spec::Profile p : profiles) selected.push_back(select_terms(p, a.terms));

@@ -10,7 +10,7 @@ target_link_libraries(brdfgen_verify
           SPIRV-Tools-static SPIRV-Tools-opt)
 
 target_sources(brdfgen_verify PRIVATE
-  device/shader_compiler.cpp device/vulkan_context.cpp device/compute_harness.cpp)
+  device/shader_compiler.cpp device/vulkan_context.cpp device/compute_harness.cpp device/device_deviation.cpp)
 target_compile_definitions(brdfgen_verify PRIVATE ENABLE_HLSL)
 # glslang is built without RTTI: UBSan's vptr check (BRDFGEN_SANITIZE) would need its typeinfo symbols.
 set_source_files_properties(device/shader_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
@@ -36,6 +36,6 @@ set_source_files_properties(numbers/exact_reference.cpp numbers/interval_lanes.c
 # reproducers, the cache shared across profiles, and the orchestration.
 target_sources(brdfgen_verify PRIVATE
   run/input_generator.cpp run/reference_pipeline.cpp run/interval_selection.cpp run/backend_scan.cpp
-  run/reproducer.cpp run/run_cache.cpp run/conformance_run.cpp)
+  run/reproducer.cpp run/run_cache.cpp run/deviation_waiver.cpp run/conformance_run.cpp)
 
 target_sources(brdfgen_verify PRIVATE report/report.cpp)

@@ -19,6 +19,7 @@
 #include "verify/numbers/ulp.h"
 #include "verify/numbers/vulkan_interval.h"
 #include "verify/run/backend_scan.h"
+#include "verify/run/deviation_waiver.h"
 #include "verify/run/input_generator.h"
 #include "verify/run/interval_selection.h"
 #include "verify/run/reference_pipeline.h"
@@ -115,6 +116,8 @@ RunResult run_conformance(const VerifyOptions& o) {
 
   VulkanContext ctx(o.device, o.validation);
   run.device = ctx.device_info().name;
+  const DeviationWaivers waivers(o.deviations, ctx.device_info());
+  run.deviations = waivers.entries();
 
   auto t = Clock::now();
   spec::TracedModule tm = spec::trace_terms(terms);
@@ -266,6 +269,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     }
     const std::vector<char> computed = samples_needing_intervals(batches, slack, tc.cpp, own, tc.exact, n);
     tc.allowed = intervals_where(tm.module, tc.fn, in, computed);
+    TermWaivers term_waivers(waivers, tm.module, tc.fn, in);  // (for failing samples only)
     run.times.intervals += since(t);
     run.intervals_computed += static_cast<size_t>(std::count(computed.begin(), computed.end(), 1));
 
@@ -399,6 +403,7 @@ RunResult run_conformance(const VerifyOptions& o) {
           if (c == static_cast<size_t>(InputClass::InDomain))
             b.brief_worst_to_exact = fmt::format("{} ulp: {}", scan.worst_to_exact[c], line.brief);
         }
+      for (Waiver& w : b.waivers) w.reproducer = describe(w.sample).full;
       for (size_t i : failing) {
         const Line line = describe(i);
         b.reproducers.push_back(line.full);
@@ -440,11 +445,16 @@ RunResult run_conformance(const VerifyOptions& o) {
           std::vector<FloatInterval> allowed(width);
           std::vector<float> gv(width), cv(width);
           for (int q = 0; q < width; ++q) allowed[q] = iv[q][i], gv[q] = g[q][i], cv[q] = c[q][i];
-          if (sample_fails(check, b.budget, gv, cv, allowed)) return static_cast<int>(i);
+          if (sample_fails(check, b.budget, gv, cv, allowed) &&
+              !term_waivers.covers(check, b.budget, candidates[i], gv, cv))
+            return static_cast<int>(i);
         }
         return -1;
       };
-      judge(b, scans[v], &pred);
+      ScanResult scan = scans[v];  // less the failing samples that known deviations cover
+      TermWaivers::Outcome waived = term_waivers.apply(check, b.budget, gpu_of(v), ref, o.max_failures, scan);
+      b.waived = waived.waived, b.waivers = std::move(waived.kept);
+      judge(b, scan, &pred);
       tr.pass = tr.pass && b.pass;
       tr.backends.push_back(std::move(b));
     }

@@ -4,12 +4,15 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "spec/term.h"
 #include "verify/backends/gpu_backend.h"
+#include "verify/device/device_deviation.h"
 #include "verify/device/vulkan_context.h"
 #include "verify/numbers/ulp_stats.h"
+#include "verify/run/deviation_waiver.h"
 
 namespace brdf::verify {
 
@@ -26,6 +29,9 @@ struct VerifyOptions {
   size_t max_failures = 3;                    // reproducers kept per backend
   bool shrink = true;
   SourceMutator mutate_source;  // fault injection (tests); never cached
+  // Known device deviations (verify/device_deviation.h): the entries that apply to the run's device waive
+  // the failing samples they cover (verify/deviation_waiver.h). Default: the built-in ones.
+  std::vector<DeviceDeviation> deviations = builtin_deviations();
   // Shared by the runs of one process (one per profile): a term whose emitted code, inputs, options and
   // device equal an earlier run's takes that run's result instead of running again (verify/run/run_cache.h).
   RunCache* cache = nullptr;
@@ -59,6 +65,13 @@ struct BackendResult {
   // gave both results. Empty when it ran its own.
   std::string same_program_as;
   bool pass = true;
+
+  // Failing samples that known device deviations cover: they do not fail the backend, and |failures| does
+  // not count them. |waivers| holds the first few (VerifyOptions::max_failures).
+  size_t waived = 0;
+  std::vector<Waiver> waivers;
+  // "fail"; "waived" when it passes only because of waivers; "pass".
+  std::string_view verdict() const { return !pass ? "fail" : waived > 0 ? "waived" : "pass"; }
 };
 
 struct TermResult {
@@ -103,6 +116,7 @@ struct RunResult {
   size_t samples = 0;
   std::vector<TermResult> terms;
   std::vector<std::string> validation_messages;
+  std::vector<DeviceDeviation> deviations;  // the entries of VerifyOptions::deviations that apply to the device
   RunTimes times;
   // Samples whose acceptance interval was evaluated: every 64th, and every one where a pinned GPU result
   // is not bit for bit the C++ value, an as-shipped one is farther than the budget from it, or the C++ is
