@@ -137,9 +137,9 @@ int run_verify(const VerifyArgs& a) {
       throw CliError{kEnvironment, e.what()};
     } catch (const std::bad_alloc&) {
       throw CliError{kEnvironment,
-                     fmt::format("not enough memory for --samples {}: a run holds every sample of a term at once "
-                                 "(about 180 bytes each for D_GGX); use fewer samples, or --shard",
-                                 a.samples)};
+                     fmt::format("not enough memory for a chunk of {} samples of --samples {} (a run streams its "
+                                 "samples in chunks; about 180 bytes a sample for D_GGX)",
+                                 std::min<size_t>(a.samples, o.chunk_samples), a.samples)};
     }
     if (o.progress) fmt::print(stderr, "\r\033[K");
     fmt::print("{}{}", verify::format_table(runs.back(), a.details), verify::format_times(runs.back()));

@@ -36,6 +36,6 @@ set_source_files_properties(numbers/exact_reference.cpp numbers/interval_lanes.c
 # reproducers, the cache shared across profiles, and the orchestration.
 target_sources(brdfgen_verify PRIVATE
   run/input_generator.cpp run/reference_pipeline.cpp run/interval_selection.cpp run/backend_scan.cpp
-  run/reproducer.cpp run/run_cache.cpp run/deviation_waiver.cpp run/conformance_run.cpp)
+  run/reproducer.cpp run/run_cache.cpp run/deviation_waiver.cpp run/conformance_run.cpp run/chunked_run.cpp)
 
 target_sources(brdfgen_verify PRIVATE report/report.cpp)

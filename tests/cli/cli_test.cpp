@@ -20,14 +20,7 @@ verify::ProcessResult brdfgen(std::vector<std::string> args) {
 }
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string t = (fs::temp_directory_path() / "brdfgen-cli-XXXXXX").string();
-    path = mkdtemp(t.data());
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
+using test::TempDir;
 }  // namespace
 
 TEST_CASE("cli_test: an unknown term names the closest terms, exits 2 and writes nothing") {

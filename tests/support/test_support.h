@@ -1,8 +1,11 @@
 // tests/support/test_support.h — shared test helpers: source paths, file reading, deterministic random
 // inputs inside each parameter's domain, and bit comparison.
 #pragma once
+#include <stdlib.h>
+
 #include <bit>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -12,6 +15,18 @@
 #include "spec/term.h"
 
 namespace brdf::test {
+
+// A fresh directory under the system temp dir, removed with everything in it at scope exit.
+struct TempDir {
+  std::filesystem::path path;
+  TempDir() {
+    std::string t = (std::filesystem::temp_directory_path() / "brdfgen-test-XXXXXX").string();
+    path = mkdtemp(t.data());
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+};
 
 inline std::string source_path(const std::string& rel) { return std::string(BRDFGEN_SOURCE_DIR) + "/" + rel; }
 

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 
 #include "verify/backends/kernel_source.h"
 #include "verify/backends/process.h"
@@ -77,6 +78,12 @@ std::string driver_source(const ir::Module& m, const std::vector<uint32_t>& fns)
   return s;
 }
 
+// The file's contents; empty when it cannot be read.
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 void write_text(const fs::path& p, const std::string& text) {
   std::ofstream f(p, std::ios::binary);
   f << text;
@@ -108,8 +115,6 @@ void CppBackend::build(const std::string& header_text, const ir::Module& module,
     own_dir_ = true;
   }
   fs::create_directories(dir_);
-  write_text(dir_ / "brdf.h", header_text);
-  write_text(dir_ / "driver.cpp", driver_source(module, functions));
   for (uint32_t fn : functions) {
     KernelShape sh = kernel_shape(module.at(fn));
     shapes_.emplace_back(sh.inputs, sh.outputs);
@@ -118,6 +123,16 @@ void CppBackend::build(const std::string& header_text, const ir::Module& module,
   std::vector<std::string> argv{options.compiler.empty() ? default_cxx_compiler() : options.compiler};
   argv.insert(argv.end(), options.flags.begin(), options.flags.end());
   argv.insert(argv.end(), {(dir_ / "driver.cpp").string(), "-o", exe_.string()});
+  // What the driver is built from: the sources and the command. A kept directory whose driver was built
+  // from the same is used as it is.
+  const std::string driver = driver_source(module, functions);
+  std::string stamp = header_text + '\0' + driver;
+  for (const std::string& arg : argv) stamp += '\0' + arg;
+  const fs::path stamp_path = dir_ / "driver.stamp";
+  if (!own_dir_ && fs::exists(exe_) && read_text(stamp_path) == stamp) return;
+  fs::remove(stamp_path);
+  write_text(dir_ / "brdf.h", header_text);
+  write_text(dir_ / "driver.cpp", driver);
   auto t0 = std::chrono::steady_clock::now();
   ProcessResult r = run_process(argv);
   compile_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -135,6 +150,7 @@ void CppBackend::build(const std::string& header_text, const ir::Module& module,
     }
     throw CppBackendError(fmt::format("emitted C++ does not compile ({}): {}", argv[0], first));
   }
+  write_text(stamp_path, stamp);
 }
 
 CppBackend::~CppBackend() {

@@ -20,7 +20,10 @@ class CppBackendError : public std::runtime_error {
 struct CppBackendOptions {
   std::string compiler;  // empty: $BRDFGEN_CXX, else the compiler brdfgen was built with, else c++
   std::vector<std::string> flags{"-std=c++17", "-O2", "-ffp-contract=off", "-Wall", "-Wextra", "-Werror"};
-  std::filesystem::path work_dir;  // empty: a fresh directory under the system temp dir
+  // Empty: a fresh directory under the system temp dir, removed with the backend. Given: kept, and a driver
+  // built there from the same sources with the same command is used again instead of compiled (the chunks
+  // of a streamed run share one).
+  std::filesystem::path work_dir;
 };
 
 class CppBackend {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <stdexcept>
 
 #include "verify/numbers/ulp.h"
 
@@ -21,6 +22,17 @@ uint64_t UlpStats::bucket_top(size_t b) {
   size_t octave = 12 + (b - kExact) / kSub, sub = (b - kExact) % kSub;
   if (octave >= 63) return UINT64_MAX;
   return ((uint64_t{kSub} + sub + 1) << (octave - 6)) - 1;
+}
+
+void UlpStats::merge(const UlpStats& other) {
+  for (size_t b = 0; b < counts_.size(); ++b) {
+    if (counts_[b] > UINT32_MAX - other.counts_[b])
+      throw std::overflow_error("ULP histogram: more than 2^32 - 1 samples in one bucket");
+    counts_[b] += other.counts_[b];
+  }
+  count_ += other.count_;
+  max_ = std::max(max_, other.max_);
+  sum_ += other.sum_;
 }
 
 UlpSummary UlpStats::summary() const {

@@ -42,6 +42,14 @@ class UlpStats {
     max_ = ulps > max_ ? ulps : max_;
     sum_ += ulps < (uint64_t{1} << 32) ? ulps : uint64_t{1} << 32;
   }
+  // |n| distances of 0 (a batch equal to its reference).
+  void add_zeros(size_t n) {
+    counts_[0] += static_cast<uint32_t>(n);
+    count_ += n;
+  }
+  // Adds |other|'s distances (the statistics of a run streamed in chunks). Throws std::overflow_error
+  // when a bucket would pass 2^32 - 1 samples.
+  void merge(const UlpStats& other);
   UlpSummary summary() const;
 
  private:

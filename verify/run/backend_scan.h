@@ -3,6 +3,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -48,11 +49,12 @@ struct ScanResult {
   size_t failures = 0;
   ByClass<size_t> failures_by_class{};
   ByClass<size_t> defined{};
-  ByClass<UlpSummary> to_cpp, to_exact;             // over defined samples
-  std::vector<size_t> failing;                      // the first max_failures failing samples
-  ByClass<uint64_t> worst_to_exact{};               // the defined sample farthest from the exact value
-  ByClass<size_t> worst_index{SIZE_MAX, SIZE_MAX};  //   (SIZE_MAX: no defined sample)
-  uint64_t bound_ulp = 0;                           // the largest derived bound over defined samples with an interval
+  ByClass<UlpSummary> to_cpp, to_exact;                             // over defined samples
+  ByClass<std::shared_ptr<const UlpStats>> cpp_stats, exact_stats;  // their histograms (scan_statistics)
+  std::vector<size_t> failing;                                      // the first max_failures failing samples
+  ByClass<uint64_t> worst_to_exact{};                               // the defined sample farthest from the exact value
+  ByClass<size_t> worst_index{SIZE_MAX, SIZE_MAX};                  //   (SIZE_MAX: no defined sample)
+  uint64_t bound_ulp = 0;     // the largest derived bound over defined samples with an interval
   uint64_t beyond_bound = 0;  // budget: the most ULPs a result went past the derived bound (with an
                               //   interval; without one it was within the budget of the C++)
 };

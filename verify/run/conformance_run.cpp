@@ -100,7 +100,7 @@ GpuKernels prime(GpuKernels kernels) {
 
 }  // namespace
 
-RunResult run_conformance(const VerifyOptions& o) {
+RunResult run_conformance_chunk(const VerifyOptions& o) {
   auto t_total = Clock::now();
   RunResult run;
   run.profile = o.profile;
@@ -137,6 +137,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     fresh_functions.push_back(tm.term_functions[k]);
     InputOptions io;
     io.random = o.samples;
+    io.first = o.first_sample, io.extremes = o.extremes;
     io.seed = term_seed(o.seed, input_key(terms[k]->info));
     const spec::Term* term = terms[k];
     prepared.push_back({&term->info, tm.term_functions[k], io,
@@ -149,7 +150,9 @@ RunResult run_conformance(const VerifyOptions& o) {
   if (!fresh.empty()) {
     say(0, "compiling the emitted C++");
     std::string header = emit::emit_terms(fresh, {emit::Target::Cpp, o.profile, emit::Frame::Standalone, false});
-    cpp.emplace(header, tm.module, fresh_functions);
+    CppBackendOptions cpp_options;
+    cpp_options.work_dir = o.cpp_work_dir;
+    cpp.emplace(header, tm.module, fresh_functions, cpp_options);
   }
   run.times.compile += since(t);
 
@@ -339,12 +342,23 @@ RunResult run_conformance(const VerifyOptions& o) {
       r.defined = from.defined;
       r.to_exact = from.to_exact;
       r.worst_to_exact = from.worst_to_exact, r.worst_index = from.worst_index;
-      for (size_t c = 0; c < kInputClasses; ++c)  // (every distance 0)
+      r.exact_stats = from.exact_stats;
+      for (size_t c = 0; c < kInputClasses; ++c) {  // (every distance 0)
         r.to_cpp[c] = cpp_bits ? UlpSummary{.count = from.to_exact[c].count} : from.to_cpp[c];
+        if (cpp_bits && o.keep_statistics) {
+          auto zeros = std::make_shared<UlpStats>();
+          zeros->add_zeros(from.to_exact[c].count);
+          r.cpp_stats[c] = std::move(zeros);
+        } else {
+          r.cpp_stats[c] = cpp_bits ? nullptr : from.cpp_stats[c];
+        }
+      }
     }
     auto judge = [&](BackendResult& b, const ScanResult& scan, const BatchPredicate* shrink_pred) {
       b.samples = n;
       b.defined = scan.defined;
+      b.worst_ulp = scan.worst_to_exact;
+      if (o.keep_statistics) b.to_cpp_stats = scan.cpp_stats, b.to_exact_stats = scan.exact_stats;
       b.failures = scan.failures;
       b.failures_by_class = scan.failures_by_class;
       b.to_cpp = scan.to_cpp;
@@ -394,7 +408,8 @@ RunResult run_conformance(const VerifyOptions& o) {
           for (auto& stream : intervals(tm.module, tc.fn, one_sample_streams({row(in, i)}), 1))
             allowed.push_back(stream[0]);
         }
-        return line_for(fmt::format("sample {}", i), row(in, i), gpu_out[0], cpp_out, exact_out, allowed);
+        return line_for(fmt::format("sample {}", o.first_sample + i), row(in, i), gpu_out[0], cpp_out, exact_out,
+                        allowed);
       };
       for (size_t c = 0; c < kInputClasses; ++c)
         if (scan.worst_index[c] < n && scan.worst_to_exact[c] > 0) {

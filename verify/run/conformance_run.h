@@ -2,7 +2,9 @@
 // run every GPU variant and the compiled C++, compute the exact value and the Vulkan acceptance interval,
 // compare, and collect statistics, failures (with shrunk reproducers) and where the time went.
 #pragma once
+#include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,6 +24,15 @@ struct VerifyOptions {
   spec::Profile profile = spec::Profile::Ue4;
   std::vector<const spec::Term*> terms;  // in order; empty: none
   size_t samples = size_t{1} << 16;      // random inputs per term (the extreme set comes on top)
+  // A run of more samples than this streams them in chunks of this many (verify/run/chunked_run.h): peak
+  // memory does not grow with |samples|. A multiple of kIntervalStride.
+  size_t chunk_samples = size_t{1} << 21;
+  // Set by the chunked run for each chunk: the index of its first random sample in the whole set, whether
+  // the extreme set is in it, and that the results keep their histograms for merging.
+  uint64_t first_sample = 0;
+  bool extremes = true;
+  bool keep_statistics = false;
+  std::filesystem::path cpp_work_dir;  // where the C++ backend builds (CppBackendOptions::work_dir); empty: its own
   uint64_t seed = 1;
   DeviceSelector device;
   bool validation = false;                    // Khronos validation layer; its messages fail the run
@@ -51,11 +62,14 @@ struct BackendResult {
   ByClass<size_t> failures_by_class{};
   ByClass<UlpSummary> to_cpp;    // over defined samples
   ByClass<UlpSummary> to_exact;  // over defined samples
-  uint64_t bound_ulp = 0;        // the largest derived bound: how far from the C++ the Vulkan rules allow, in ULPs
-                                 // (over the samples whose interval was evaluated)
-  uint32_t budget = 0;           // as shipped: the term's ULP budget on top of the derived bound
-  uint64_t beyond_bound = 0;     // as shipped: the most ULPs a result went past the derived bound (over the
-                                 // samples with an interval; the others were within the budget)
+  // Their histograms, kept only under VerifyOptions::keep_statistics (a run streamed in chunks merges them).
+  ByClass<std::shared_ptr<const UlpStats>> to_cpp_stats, to_exact_stats;
+  ByClass<uint64_t> worst_ulp{};  // the distance of |worst_to_exact|
+  uint64_t bound_ulp = 0;         // the largest derived bound: how far from the C++ the Vulkan rules allow, in ULPs
+                                  // (over the samples whose interval was evaluated)
+  uint32_t budget = 0;            // as shipped: the term's ULP budget on top of the derived bound
+  uint64_t beyond_bound = 0;      // as shipped: the most ULPs a result went past the derived bound (over the
+                                  // samples with an interval; the others were within the budget)
   std::vector<std::string> reproducers;        // every backend's value (JSON, JUnit)
   std::vector<std::string> brief_reproducers;  // the same lines naming only the GPU variants that differ
                                                // from the C++ (the text)
@@ -125,7 +139,10 @@ struct RunResult {
   bool pass = true;
 };
 
-// Throws VulkanUnavailable (no device), CompileError (a term does not compile) or CppBackendError.
+// Throws VulkanUnavailable (no device), CompileError (a term does not compile) or CppBackendError. A run
+// of more than |chunk_samples| samples streams them (verify/run/chunked_run.h).
 RunResult run_conformance(const VerifyOptions& options);
+// One chunk (or a whole run below one chunk): every sample in memory at once.
+RunResult run_conformance_chunk(const VerifyOptions& options);
 
 }  // namespace brdf::verify

@@ -400,7 +400,8 @@ InputSet generate_inputs(const spec::TermInfo& term, const InputOptions& options
   const size_t width = set.stream_names.size(), np = term.params.size();
   std::vector<size_t> offset(np + 1, 0);
   for (size_t p = 0; p < np; ++p) offset[p + 1] = offset[p] + term.params[p].type.width;
-  const std::vector<std::vector<float>> extremes = extreme_rows(term, offset, options);
+  const std::vector<std::vector<float>> extremes =
+      options.extremes ? extreme_rows(term, offset, options) : std::vector<std::vector<float>>{};
   set.random_count = options.random;
   set.n = options.random + extremes.size();
   set.streams.resize(width);
@@ -414,8 +415,8 @@ InputSet generate_inputs(const spec::TermInfo& term, const InputOptions& options
   auto fill = [&](size_t begin, size_t end) {
     std::vector<float> row(width);
     for (size_t i = begin; i < end; ++i) {
-      Rng g(options.seed, i);
-      const SampleKind kind = set.kinds[i] = slots[i % 20];
+      Rng g(options.seed, options.first + i);
+      const SampleKind kind = set.kinds[i] = slots[(options.first + i) % 20];
       Geometry q;  // (not std::optional: that zeroes its storage for every sample)
       const bool geometric_sample = kind == SampleKind::Geometric;
       if (geometric_sample) q = random_geometry(g);

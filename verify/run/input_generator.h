@@ -17,6 +17,10 @@ struct InputOptions {
   size_t random = 1 << 16;     // random samples
   uint64_t seed = 1;           // everything below is a function of the seed (and the term's metadata)
   size_t max_extremes = 4096;  // upper bound on the extreme set's rows
+  // A chunk of a longer set: the random samples are those of index first .. first + random - 1 of the
+  // whole set (sample i depends only on (seed, i)), and the extreme set comes only where |extremes|.
+  uint64_t first = 0;
+  bool extremes = true;
 };
 
 // How a sample was drawn. Random samples follow a fixed 20-slot pattern (sample i gets slot i % 20):

@@ -18,7 +18,8 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 std::string input_key_of(const PipelineTerm& t) {
-  return fmt::format("{}|{} {} {}", input_key(*t.info), t.inputs.seed, t.inputs.random, t.inputs.max_extremes);
+  return fmt::format("{}|{} {} {} {} {}", input_key(*t.info), t.inputs.seed, t.inputs.random, t.inputs.max_extremes,
+                     t.inputs.first, t.inputs.extremes);
 }
 std::vector<std::string> input_keys(const std::vector<PipelineTerm>& terms) {
   std::vector<std::string> keys;

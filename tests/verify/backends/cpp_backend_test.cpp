@@ -85,3 +85,33 @@ TEST_CASE("cpp_backend_test: one driver answers calls of any size and function i
   }
   CHECK(cpp.run(0, test::random_streams(terms[0]->info, 0, 1), 0)[0].empty());
 }
+
+TEST_CASE("cpp_backend_test: a kept build directory builds a driver once for the same sources and again for others") {
+  test::TempDir dir;
+  const std::vector<const spec::Term*> terms = spec::find_terms(spec::Profile::Ue4, "D_GGX");
+  const spec::TracedModule tm = spec::trace_terms(terms);
+  const std::string header =
+      emit::emit_terms(terms, {emit::Target::Cpp, spec::Profile::Ue4, emit::Frame::Standalone, false});
+  verify::CppBackendOptions options;
+  options.work_dir = dir.path;
+  const auto inputs = test::random_streams(terms[0]->info, 1000, 7);
+  std::vector<std::vector<float>> first;
+  {
+    verify::CppBackend cpp(header, tm.module, tm.term_functions, options);
+    CHECK(cpp.compile_seconds() > 0);
+    first = cpp.run(0, inputs, 1000);
+  }
+  {
+    verify::CppBackend again(header, tm.module, tm.term_functions, options);
+    CHECK(again.compile_seconds() == 0);  // (used as it was)
+    CHECK(mismatches(again.run(0, inputs, 1000), first, "reused driver") == 0);
+  }
+  // Other sources (here a constant changed): built again, and the results follow the new source.
+  std::string changed = header;
+  const size_t at = changed.find("NoH + 1.0f;");
+  REQUIRE(at != std::string::npos);
+  changed.replace(at, 11, "NoH + 2.0f;");
+  verify::CppBackend other(changed, tm.module, tm.term_functions, options);
+  CHECK(other.compile_seconds() > 0);
+  CHECK(mismatches(other.run(0, inputs, 1000), first, "rebuilt driver") > 0);
+}
