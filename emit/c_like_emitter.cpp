@@ -35,11 +35,26 @@ bool CLikeEmitter::defines_symbols_impl(const EmitOptions&) const { return true;
 
 bool CLikeEmitter::try_emit_swizzle_impl(const std::string&, uint32_t, ir::Type, std::string&) const { return false; }
 
+// How a body pins its arithmetic. EachOp: every arithmetic result its own `precise` local (--precise).
+// Shaped: the locals and expressions of the plain form, each local `precise`, and the returned value and
+// every call argument a local too (so that every operation is in some precise local's expression): the
+// text a compiler sees is the as-shipped text (its literal folding included: exact-op mode must see
+// what ships), its evaluation order pinned.
+enum class Pinning { None, EachOp, Shaped };
+
 // Prints one function body: decides locals, names them, and prints expressions with minimal parentheses.
 class CLikeEmitter::FunctionPrinter {
  public:
-  FunctionPrinter(const CLikeEmitter& e, const ir::Module& m, const ir::Function& f, bool precise)
-      : e_(e), m_(m), f_(f), g_(f.graph), precise_(precise), local_(g_.size(), 0), names_(g_.size()) {}
+  FunctionPrinter(const CLikeEmitter& e, const ir::Module& m, const ir::Function& f, Pinning pinning)
+      : e_(e),
+        m_(m),
+        f_(f),
+        g_(f.graph),
+        precise_(pinning == Pinning::EachOp),
+        shaped_(pinning == Pinning::Shaped),
+        local_(g_.size(), 0),
+        names_(g_.size()),
+        call_arg_(g_.size(), 0) {}
 
   std::string body() {
     std::vector<char> live(g_.size(), 0);
@@ -48,7 +63,10 @@ class CLikeEmitter::FunctionPrinter {
     uses[f_.result] = 1;
     for (size_t i = g_.size(); i-- > 0;)
       if (live[i])
-        for (NodeId a : g_.node(static_cast<NodeId>(i)).operands()) live[a] = 1, ++uses[a];
+        for (NodeId a : g_.node(static_cast<NodeId>(i)).operands()) {
+          live[a] = 1, ++uses[a];
+          if (g_.node(static_cast<NodeId>(i)).op == Op::Call) call_arg_[a] = 1;
+        }
     std::set<std::string> taken;
     for (const ir::Parameter& p : f_.params) taken.insert(p.name);
     int temps = 0;
@@ -67,8 +85,8 @@ class CLikeEmitter::FunctionPrinter {
       std::string value = expr(id).text;  // printed before it becomes a local
       local_[id] = 1;
       names_[id] = name;
-      out +=
-          fmt::format("\t{}{} {} = {};\n", precise_ ? e_.precise_impl() : "", e_.type_name_impl(n.type), name, value);
+      out += fmt::format("\t{}{} {} = {};\n", precise_ || shaped_ ? e_.precise_impl() : "", e_.type_name_impl(n.type),
+                         name, value);
     }
     return out + fmt::format("\treturn {};\n", expr(f_.result).text);
   }
@@ -83,6 +101,7 @@ class CLikeEmitter::FunctionPrinter {
     if (is_leaf(id) || n.type == ir::Type::boolean()) return false;
     if (!g_.name(id).empty()) return true;
     if (precise_ && n.op != Op::Swizzle && n.op != Op::Construct) return true;
+    if (shaped_ && (id == f_.result || call_arg_[id])) return true;
     if (uses < 2) return false;
     if (n.op == Op::Call) return true;
     for (NodeId a : n.operands())
@@ -157,9 +176,10 @@ class CLikeEmitter::FunctionPrinter {
   const ir::Module& m_;
   const ir::Function& f_;
   const ir::Graph& g_;
-  bool precise_;
+  bool precise_, shaped_;
   std::vector<char> local_;
   std::vector<std::string> names_;
+  std::vector<char> call_arg_;  // an operand of a call
 };
 
 std::string CLikeEmitter::emit_function(const ir::Module& m, uint32_t fn, const spec::TermInfo* info,
@@ -171,7 +191,11 @@ std::string CLikeEmitter::emit_function(const ir::Module& m, uint32_t fn, const 
   for (size_t i = 0; i < f.params.size(); ++i)
     s += (i ? ", " : "") + type_name_impl(f.params[i].type) + " " + f.params[i].name;
   s += ")\n{\n";
-  s += FunctionPrinter(*this, m, f, o.precise && o.target != Target::Cpp).body();
+  const Pinning pinning = o.target == Target::Cpp ? Pinning::None
+                          : o.exact_ops           ? Pinning::Shaped
+                          : o.precise             ? Pinning::EachOp
+                                                  : Pinning::None;
+  s += FunctionPrinter(*this, m, f, pinning).body();
   return s + "}\n";
 }
 

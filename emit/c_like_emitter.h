@@ -3,7 +3,8 @@
 // a target overrides only type names, literal spelling, its intrinsic table, and its file frame.
 // Inline rule: a value the spec named becomes a local with that name; an unnamed value used more than
 // once becomes a local unless it is one op over leaves and locals (then it is re-printed); everything
-// else is inlined. In precise mode every arithmetic result is its own `precise` local.
+// else is inlined. In precise mode every arithmetic result is its own `precise` local; in exact-op mode the
+// locals are the plain form's, each `precise`, with the returned value and every call argument a local.
 #pragma once
 #include <array>
 #include <string>

@@ -6,7 +6,9 @@
 #include "emit/cpp_emitter.h"
 #include "emit/glsl_emitter.h"
 #include "emit/hlsl_emitter.h"
+#include "gen/passes/exact_op_pass.h"
 #include "gen/passes/pass.h"
+#include "spec/exact_ops.h"
 #include "spec/registry.h"
 
 namespace brdf::emit {
@@ -20,12 +22,30 @@ std::unique_ptr<CLikeEmitter> make_emitter(Target t) {
   throw std::invalid_argument("unknown emit target");
 }
 
+spec::TracedModule prepare_terms(const std::vector<const spec::Term*>& terms, const EmitOptions& options) {
+  if (!options.exact_ops) {
+    spec::TracedModule tm = spec::trace_terms(terms);
+    if (passes::default_pipeline().run(tm.module) == passes::Status::Failure) throw std::runtime_error("a pass failed");
+    return tm;
+  }
+  // The helpers first: module order is the dependency order the emitters print in.
+  spec::TracedModule tm;
+  passes::ExactOpPass exact(spec::add_exact_op_helpers(tm.module));
+  for (const spec::Term* t : terms) tm.term_functions.push_back(t->trace(tm.module));
+  if (passes::default_pipeline().run(tm.module) == passes::Status::Failure ||
+      exact.run(tm.module) == passes::Status::Failure ||
+      passes::default_pipeline().run(tm.module) == passes::Status::Failure)
+    throw std::runtime_error("the exact-op rewrite failed");
+  return tm;
+}
+
 std::string emit_terms(const std::vector<const spec::Term*>& terms, const EmitOptions& options) {
-  spec::TracedModule tm = spec::trace_terms(terms);
-  if (passes::default_pipeline().run(tm.module) == passes::Status::Failure) throw std::runtime_error("a pass failed");
+  spec::TracedModule tm = prepare_terms(terms, options);
   EmitUnit unit{&tm.module, tm.term_functions, {}};
   for (const spec::Term* t : terms) unit.infos.push_back(&t->info);
-  return make_emitter(options.target)->emit_file(unit, options);
+  EmitOptions o = options;
+  o.precise = o.precise || o.exact_ops;
+  return make_emitter(o.target)->emit_file(unit, o);
 }
 
 }  // namespace brdf::emit

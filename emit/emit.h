@@ -6,12 +6,18 @@
 
 #include "emit/c_like_emitter.h"
 #include "emit/emit_options.h"
+#include "spec/registry.h"
 #include "spec/term.h"
 
 namespace brdf::emit {
 
 // The one place targets are created.
 std::unique_ptr<CLikeEmitter> make_emitter(Target t);
+
+// Traces |terms| and runs the default passes; with options.exact_ops, then adds the exact-op helpers
+// (spec/exact_ops.h), rewrites every term and helper with passes::ExactOpPass and runs the default
+// passes again. The module emit_terms prints, for evaluators that must agree with it.
+spec::TracedModule prepare_terms(const std::vector<const spec::Term*>& terms, const EmitOptions& options);
 
 // Traces |terms|, runs the default passes and prints them as one file for |options|.
 std::string emit_terms(const std::vector<const spec::Term*>& terms, const EmitOptions& options);

@@ -17,6 +17,11 @@ struct EmitOptions {
   spec::Profile profile = spec::Profile::Ue4;
   Frame frame = Frame::Unreal;
   bool precise = false;  // every arithmetic result `precise` (HLSL, GLSL): no reordering or contraction
+  // Exact-op mode (gen/passes/exact_op_pass.h): pow, exp, exp2, log, log2 and rsqrt become the software
+  // helpers of spec/exact_ops.h, emitted alike for every target, and the composites are spelled out.
+  // HLSL and GLSL keep the as-shipped expressions (what a compiler folds there, it folds here too) with
+  // every local `precise` (the helpers' rounding tricks must not be reassociated); |precise| is ignored.
+  bool exact_ops = false;
 };
 
 std::string_view to_string(Target t);

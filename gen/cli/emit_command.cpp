@@ -26,6 +26,9 @@ CLI::App* add_emit_command(CLI::App& app, EmitArgs& a) {
                   "output file; a directory (brdf.ush, brdf.glsl, brdf.h inside) when it is one, ends in '/', "
                   "or several targets are given; default: stdout");
   cmd->add_flag("--precise", a.precise, "mark every arithmetic result precise (HLSL, GLSL)");
+  cmd->add_flag("--exact-ops", a.exact_ops,
+                "replace pow, exp, exp2, log, log2 and rsqrt with software built from correctly rounded "
+                "operations, alike in every target (implies --precise)");
   return cmd;
 }
 
@@ -44,6 +47,7 @@ int run_emit(const EmitArgs& a) {
   base.profile = *profile;
   base.frame = *frame;
   base.precise = a.precise;
+  base.exact_ops = a.exact_ops;
   std::vector<const spec::Term*> terms = select_terms(*profile, a.terms);
 
   namespace fs = std::filesystem;

@@ -13,6 +13,7 @@ struct EmitArgs {
   std::vector<std::string> terms;
   std::string output;  // empty: stdout (one target only)
   bool precise = false;
+  bool exact_ops = false;
 };
 
 // Registers the subcommand; |args| receives its options.
