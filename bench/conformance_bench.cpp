@@ -3,13 +3,15 @@
 // plus the extreme set per term, in one process as `brdfgen verify --api ue4,ue5` runs it (a term the same
 // in both profiles is verified once). Prints the wall time, where it went, checked samples per second,
 // and the peak resident memory. Targets: <= 15 s wall, >= 50 M checked samples/s per term, <= 2 GiB.
-//   bench_conformance [samples]
+// Exact-op mode's backends included (glsl/exact-op, hlsl/exact-op, cpp/exact-op) unless --no-exact-ops.
+//   bench_conformance [samples] [--no-exact-ops]
 #include <fmt/format.h>
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include "spec/registry.h"
 #include "verify/conformance_run.h"
@@ -20,7 +22,14 @@
 int main(int argc, char** argv) {
   using namespace brdf;
   verify::reuse_freed_memory();  // as `brdfgen verify` does
-  size_t samples = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : size_t{1} << 20;
+  size_t samples = size_t{1} << 20;
+  bool exact_ops = true;  // --no-exact-ops: without exact-op mode's backends (to measure what they cost)
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--no-exact-ops")
+      exact_ops = false;
+    else
+      samples = std::strtoull(argv[i], nullptr, 10);
+  }
   double total = 0, checked = 0;
   size_t intervals = 0;
   verify::RunTimes sum;
@@ -40,6 +49,7 @@ int main(int argc, char** argv) {
     o.terms = spec::terms_in_profile(profile);
     o.samples = samples;
     o.shrink = false;
+    o.exact_ops = exact_ops;
     verify::RunResult r = verify::run_conformance(o);
     pass = pass && r.pass;
     fmt::print("{}: {} terms, {}", spec::to_string(profile), r.terms.size(), verify::format_times(r));

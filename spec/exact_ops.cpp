@@ -5,6 +5,7 @@
 #include <cfloat>
 #include <cmath>
 
+#include "gen/passes/dependency_closure.h"
 #include "spec/dsl.h"
 
 namespace brdf::spec {
@@ -42,25 +43,32 @@ DD two_prod(Float a, Float b) {
   DD x = split(a), y = split(b);
   return {p, ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo};
 }
+// The same with a constant b, whose split is computed here (in float, as the DSL would: this file is
+// built with -ffp-contract=off) rather than in every target.
+DD two_prod(Float a, float b) {
+  const float t = b * 4097.0f, b_hi = t - (t - b), b_lo = b - b_hi;
+  Float p = a * b;
+  DD x = split(a);
+  return {p, ((x.hi * b_hi - p) + x.hi * b_lo + x.lo * b_hi) + x.lo * b_lo};
+}
 
 // 2^k for an integer k, |k| <= 127.
 float pow2(int k) { return std::ldexp(1.0f, k); }
 
 // log2 x as hi + lo for a positive finite x (anything for other x), to about 2^-30 relative.
 Float2 log2_split_body(Float x) {
-  // Subnormals first become normal; then x = m·2^e with m in [1, 2), by exact scaling, greatest power first.
+  // Subnormals first become normal, values below 1 become at least 2 (so that only powers of two at or
+  // above 1 remain to be divided out); then x = m·2^e with m in [1, 2), by exact scaling, greatest first.
   Bool tiny = x < FLT_MIN;
   Float m = select(tiny, x * pow2(24), x);
   Float e = select(tiny, Float(-24.0f), Float(0.0f));
+  Bool below = m < 1.0f;
+  m = select(below, m * pow2(126), m);
+  e = select(below, e - 126.0f, e);
   for (int k : {64, 32, 16, 8, 4, 2, 1}) {
     Bool big = m >= pow2(k);
     m = select(big, m * pow2(-k), m);
     e = select(big, e + static_cast<float>(k), e);
-  }
-  for (int k : {64, 32, 16, 8, 4, 2, 1}) {
-    Bool small = m < pow2(1 - k);
-    m = select(small, m * pow2(k), m);
-    e = select(small, e - static_cast<float>(k), e);
   }
   // m in [sqrt(1/2), sqrt(2)).
   Bool high = m > 1.41421356f;
@@ -80,7 +88,7 @@ Float2 log2_split_body(Float x) {
   p = p * z + 2.0f / 3.0f;
   DD ln = fast_two_sum(s * 2.0f, s_lo * 2.0f + s * z * p);
   // log2 m = ln m · log2(e), then + e.
-  DD q = two_prod(ln.hi, Float(kLog2eHi));
+  DD q = two_prod(ln.hi, kLog2eHi);
   Float q_lo = q.lo + (ln.hi * kLog2eLo + ln.lo * kLog2eHi);
   DD sum = two_sum(e, q.hi);
   DD r = fast_two_sum(sum.hi, sum.lo + q_lo);
@@ -134,12 +142,12 @@ Float log_edges(Float x, Float v) {
 Float log2_body(Float x) { return log_edges(x, log2_split(x).x()); }
 Float log_body(Float x) {
   Float2 l = log2_split(x);
-  DD p = two_prod(l.x(), Float(kLn2Hi));
+  DD p = two_prod(l.x(), kLn2Hi);
   return log_edges(x, p.hi + (p.lo + (l.x() * kLn2Lo + l.y() * kLn2Hi)));
 }
 Float exp2_body(Float x) { return exp2_split(x, Float(0.0f)); }
 Float exp_body(Float x) {
-  DD p = two_prod(x, Float(kLog2eHi));
+  DD p = two_prod(x, kLog2eHi);
   return exp2_split(p.hi, p.lo + x * kLog2eLo);
 }
 Float pow_body(Float x, Float y) {
@@ -169,6 +177,12 @@ passes::ExactOpFunctions add_exact_op_helpers(ir::Module& m) {
   auto pow = m.find(ir::function_key("ExactPow", {ir::Type::f32(), ir::Type::f32()}));
   f.pow = pow ? *pow : dsl::trace_function(m, "ExactPow", {"x", "y"}, &pow_body, ir::Origin::LocalHelper);
   return f;
+}
+
+bool calls_exact_op_helpers(const ir::Module& m, uint32_t fn) {
+  for (uint32_t f : passes::dependency_closure(m, {fn}))
+    if (m.at(f).origin == ir::Origin::LocalHelper && m.at(f).name.rfind("Exact", 0) == 0) return true;
+  return false;
 }
 
 }  // namespace brdf::spec

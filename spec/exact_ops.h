@@ -25,4 +25,8 @@ namespace brdf::spec {
 // the double-float kernels they share, ExactLog2Split and ExactExp2Split.
 passes::ExactOpFunctions add_exact_op_helpers(ir::Module& m);
 
+// Whether function |fn| of |m| reaches a call of an exact-op helper (else its exact-op form differs
+// from its emitted form only by composites spelled out as the C++ prelude defines them).
+bool calls_exact_op_helpers(const ir::Module& m, uint32_t fn);
+
 }  // namespace brdf::spec

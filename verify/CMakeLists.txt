@@ -26,5 +26,5 @@ target_sources(brdfgen_verify PRIVATE vulkan_interval.cpp interval_lanes.cpp exa
 set_source_files_properties(exact_reference.cpp interval_lanes.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
 target_link_libraries(brdfgen_verify PUBLIC brdfgen_spec MPFR::MPFR)
 # The conformance run: GPU variants, comparison, shrinking, orchestration and reports.
-target_sources(brdfgen_verify PRIVATE gpu_backend.cpp ulp_stats.cpp backend_scan.cpp interval_selection.cpp reference_pipeline.cpp run_cache.cpp conformance_run.cpp reproducer.cpp report.cpp)
+target_sources(brdfgen_verify PRIVATE gpu_backend.cpp ulp_stats.cpp backend_scan.cpp interval_selection.cpp reference_pipeline.cpp run_cache.cpp conformance_run.cpp reproducer.cpp report.cpp op_probe.cpp)
 target_link_libraries(brdfgen_verify PUBLIC brdfgen_emit nlohmann_json::nlohmann_json)

@@ -16,6 +16,7 @@ std::string_view to_string(Check c) {
     case Check::Interval: return "interval";
     case Check::Budget: return "budget";
     case Check::Ieee: return "ieee";
+    case Check::Exact: return "exact";
   }
   return "?";
 }
@@ -31,10 +32,27 @@ bool component_fails(Check check, uint32_t budget, float got, float cpp, const F
     case Check::Interval: return !allowed.contains(got);
     case Check::Budget: return ulp_distance(got, cpp) > budget + bound;
     case Check::Ieee: return std::bit_cast<uint32_t>(got) != std::bit_cast<uint32_t>(cpp);
+    case Check::Exact: return !same_or_both_nan(got, cpp);
   }
   return true;
 }
 }  // namespace
+
+bool same_or_both_nan(float a, float b) {
+  return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b) || (std::isnan(a) && std::isnan(b));
+}
+
+void scan_exact(const std::vector<std::vector<float>>& got, const std::vector<std::vector<float>>& want, size_t n,
+                size_t max_failures, ScanResult& r) {
+  r.failures = 0, r.failing.clear(), r.bound_ulp = 0, r.beyond_bound = 0;
+  for (size_t i = 0; i < n; ++i) {
+    bool fails = false;
+    for (size_t c = 0; c < got.size(); ++c) fails = fails || !same_or_both_nan(got[c][i], want[c][i]);
+    if (!fails) continue;
+    ++r.failures;
+    if (r.failing.size() < max_failures) r.failing.push_back(i);
+  }
+}
 
 bool sample_fails(Check check, uint32_t budget, std::span<const float> got, std::span<const float> cpp,
                   std::span<const FloatInterval> allowed) {
@@ -109,6 +127,7 @@ void scan_checks(Check check, uint32_t budget, const std::vector<std::vector<flo
     case Check::Interval: return checks_with<Check::Interval>(budget, got, ref, max_failures, r);
     case Check::Budget: return checks_with<Check::Budget>(budget, got, ref, max_failures, r);
     case Check::Ieee: return checks_with<Check::Ieee>(budget, got, ref, max_failures, r);
+    case Check::Exact: return scan_exact(got, *ref.cpp, ref.n, max_failures, r);
   }
   throw std::invalid_argument("scan_backend: unknown check");
 }

@@ -14,8 +14,9 @@ namespace brdf::verify {
 
 // interval (pinned GPU): inside the Vulkan interval. budget (as shipped GPU): no farther from the C++
 // than the derived bound plus the term's budget (legal rewriting is not covered by the interval). ieee
-// (the C++): bit for bit with the IEEE semantics of its own operations.
-enum class Check : uint8_t { Interval, Budget, Ieee };
+// (the C++): bit for bit with the IEEE semantics of its own operations. exact (exact-op mode): bit for
+// bit with the C++ of the same exact-op emission on every sample, any NaN matching any NaN.
+enum class Check : uint8_t { Interval, Budget, Ieee, Exact };
 std::string_view to_string(Check c);
 
 // How far from the C++ value the Vulkan rules let a result lie: the farther end of the interval, in ULPs
@@ -59,6 +60,12 @@ struct ScanResult {
 void derive_bounds(const std::vector<std::vector<FloatInterval>>& allowed, const std::vector<std::vector<float>>& cpp,
                    size_t n, std::vector<std::vector<uint64_t>>& bound, std::vector<char>& defined,
                    const std::vector<char>* computed = nullptr, const std::vector<std::vector<float>>* exact = nullptr);
+
+// The exact check: sets failures and failing, over all |n| samples (no interval is needed).
+void scan_exact(const std::vector<std::vector<float>>& got, const std::vector<std::vector<float>>& want, size_t n,
+                size_t max_failures, ScanResult& r);
+// Whether two results are the same bits, or both NaN.
+bool same_or_both_nan(float a, float b);
 
 ScanResult scan_backend(Check check, uint32_t budget, const std::vector<std::vector<float>>& got,
                         const ScanReference& ref, size_t max_failures);

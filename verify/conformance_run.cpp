@@ -7,11 +7,14 @@
 #include <bit>
 #include <chrono>
 #include <cstring>
+#include <functional>
 #include <optional>
 #include <span>
 #include <thread>
 
 #include "emit/emit.h"
+#include "gen/ir/float_evaluator.h"
+#include "spec/exact_ops.h"
 #include "spec/registry.h"
 #include "verify/backend_scan.h"
 #include "verify/cpp_backend.h"
@@ -42,8 +45,16 @@ uint64_t term_seed(uint64_t seed, const std::string& key) {
   return h;
 }
 
-// Pinned results are held to the Vulkan interval, as-shipped ones to the derived bound plus the budget.
-Check check_for(const GpuVariant& v) { return v.form == Form::Pinned ? Check::Interval : Check::Budget; }
+// Pinned results are held to the Vulkan interval, as-shipped ones to the derived bound plus the budget,
+// exact-op ones to the exact-op C++ bit for bit.
+Check check_for(const GpuVariant& v) {
+  return v.form == Form::Pinned ? Check::Interval : v.form == Form::Shipped ? Check::Budget : Check::Exact;
+}
+bool is_exact_op(const GpuVariant& v) { return v.form == Form::ExactOp; }
+
+// Samples of the exact-op C++ held to the IR's float evaluation of the rewritten term: every 64th, and
+// up to kMaxDifferent where an exact-op GPU result differs from the C++ (one of the two is wrong there).
+constexpr size_t kMaxDifferent = 4096;
 
 // Whether two batches hold the same bits in their first |n| elements (NaN payloads and zero signs count).
 bool same_bits(const Streams& a, const Streams& b, size_t n) {
@@ -71,6 +82,7 @@ struct TermContext {
   const ir::Module* module;
   uint32_t fn;
   Streams cpp, exact;
+  Streams cpp_exact_op;      // the C++ of the exact-op emission (empty when exact-op mode is skipped)
   std::vector<Streams> gpu;  // per variant
   std::vector<std::vector<FloatInterval>> allowed;
 };
@@ -110,9 +122,28 @@ RunResult run_conformance(const VerifyOptions& o) {
 
   VulkanContext ctx(o.device, o.validation);
   run.device = ctx.device_info().name;
-
   auto t = Clock::now();
+  if (o.exact_ops)
+    run.op_probe = probe_basic_ops(ctx);
+  else
+    run.op_probe.summary = "exact-op mode not requested";
+  const bool exact_ops = run.op_probe.correctly_rounded;
+  if (!exact_ops) say("exact-op backends skipped: " + run.op_probe.summary);
+
   spec::TracedModule tm = spec::trace_terms(terms);
+  // The same terms in exact-op mode (emit::prepare_terms), for the C++ driver's signatures and the IR
+  // evaluation the exact-op C++ is held to.
+  emit::EmitOptions exact_cpp{emit::Target::Cpp, o.profile, emit::Frame::Standalone, false};
+  exact_cpp.exact_ops = true;
+  const spec::TracedModule tx = exact_ops ? emit::prepare_terms(terms, exact_cpp) : spec::TracedModule{};
+  std::vector<uint32_t> fresh_exact_functions;
+  // Per term: its exact-op form calls a software helper. Else it differs from the emitted form only by
+  // composites spelled out as the C++ prelude defines them (tests/gen/exact_op_pass_test.cpp holds the
+  // two to the same bits), so its C++ results are the emitted C++'s and are not computed again; the IR's
+  // evaluation of the rewritten term still checks them (cpp/exact-op).
+  std::vector<char> exact_calls(terms.size(), 0);
+  for (size_t k = 0; k < terms.size() && exact_ops; ++k)
+    exact_calls[k] = spec::calls_exact_op_helpers(tx.module, tx.term_functions[k]);
   // Terms an earlier run of this process verified with the same code and options are not run again;
   // the others ("fresh") get a slot in the pipeline and in the compiled C++.
   const bool caching = o.cache && !o.mutate_source;
@@ -127,12 +158,14 @@ RunResult run_conformance(const VerifyOptions& o) {
     slot[k] = fresh.size();
     fresh.push_back(terms[k]);
     fresh_functions.push_back(tm.term_functions[k]);
+    if (exact_ops) fresh_exact_functions.push_back(tx.term_functions[k]);
     InputOptions io;
     io.random = o.samples;
     io.seed = term_seed(o.seed, input_key(terms[k]->info));
     const spec::Term* term = terms[k];
-    prepared.push_back({&term->info, tm.term_functions[k], io,
-                        [term, &o] { return compile_gpu_programs(*term, o.profile, o.mutate_source); }});
+    prepared.push_back({&term->info, tm.term_functions[k], io, [term, &o, exact_ops] {
+                          return compile_gpu_programs(*term, o.profile, o.mutate_source, exact_ops);
+                        }});
   }
   // Inputs, exact and IEEE values come from a background thread, a few terms ahead of the loop below; it starts
   // now, so it also overlaps the C++ compilation.
@@ -140,8 +173,12 @@ RunResult run_conformance(const VerifyOptions& o) {
   std::optional<CppBackend> cpp;
   if (!fresh.empty()) {
     say("compiling the emitted C++");
-    std::string header = emit::emit_terms(fresh, {emit::Target::Cpp, o.profile, emit::Frame::Standalone, false});
-    cpp.emplace(header, tm.module, fresh_functions);
+    // One driver for both emissions: the exact-op header inside namespace exact_op, its functions after
+    // the others (index fresh.size() + slot).
+    std::vector<CppUnit> units{{emit::emit_terms(fresh, {emit::Target::Cpp, o.profile, emit::Frame::Standalone, false}),
+                                &tm.module, fresh_functions, ""}};
+    if (exact_ops) units.push_back({emit::emit_terms(fresh, exact_cpp), &tx.module, fresh_exact_functions, "exact_op"});
+    cpp.emplace(std::move(units));
   }
   run.times.compile += since(t);
 
@@ -183,7 +220,7 @@ RunResult run_conformance(const VerifyOptions& o) {
       continue;
     }
     const size_t ck = slot[k];  // in the pipeline and the compiled C++
-    TermContext tc{&term, &tm.module, tm.term_functions[k], {}, {}, {}, {}};
+    TermContext tc{&term, &tm.module, tm.term_functions[k], {}, {}, {}, {}, {}};
     const auto t_term = Clock::now();
     double setup = 0;    // this term's shader compilation and first dispatches
     double carried = 0;  //   of which done during the previous term (made and primed there, see prime_next)
@@ -221,6 +258,11 @@ RunResult run_conformance(const VerifyOptions& o) {
     {
       const KernelInputs device_inputs(ctx, in, n, kernels.kernel(0).chunk_elements());
       for (size_t v = 0; v < kernels.kernels.size(); ++v) {
+        if (kernels.module_of[v] == v && !kernels.kernels[v]) {  // not compiled (exact-op mode skipped)
+          same_as[v] = v;
+          tc.gpu.emplace_back();
+          continue;
+        }
         if (kernels.module_of[v] != v) {  // the same program as an earlier variant: its results
           same_as[v] = same_as[kernels.module_of[v]];
           tc.gpu.emplace_back();
@@ -234,7 +276,7 @@ RunResult run_conformance(const VerifyOptions& o) {
         run.times.dispatch += kernel.last_timing().dispatch_ms / 1000;
         same_as[v] = v;
         for (size_t u = 0; u < v && same_as[v] == v; ++u)
-          if (same_as[u] == u && same_bits(tc.gpu[u], tc.gpu[v], n)) same_as[v] = u;
+          if (same_as[u] == u && !tc.gpu[u].empty() && same_bits(tc.gpu[u], tc.gpu[v], n)) same_as[v] = u;
         if (same_as[v] != v) tc.gpu[v] = {};
       }
     }
@@ -243,7 +285,13 @@ RunResult run_conformance(const VerifyOptions& o) {
     double ahead = prime_next(k, false);  // the next term's kernels, if its programs are ready
 
     t = Clock::now();
-    tc.cpp = cpp->run(ck, in, n);
+    if (exact_ops && exact_calls[k]) {  // both emissions on one copy of the inputs
+      auto both = cpp->run_many({ck, fresh.size() + ck}, in, n);
+      tc.cpp = std::move(both[0]), tc.cpp_exact_op = std::move(both[1]);
+    } else {
+      tc.cpp = cpp->run(ck, in, n);
+      if (exact_ops) tc.cpp_exact_op = tc.cpp;
+    }
     run.times.cpp += since(t);
     t = Clock::now();
     ReferencePipeline::Values values = pipeline.values(ck);
@@ -256,6 +304,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     std::vector<uint32_t> slack;  // ULPs a variant may be from the C++ and still pass without its interval
     std::vector<const Streams*> batches;
     for (size_t v = 0; v < variants.size(); ++v) {
+      if (is_exact_op(variants[v])) continue;  // held to the exact-op C++, not to an interval
       slack.push_back(check_for(variants[v]) == Check::Interval ? 0 : term.info.ulp_budget);
       batches.push_back(&gpu_of(v));
     }
@@ -285,52 +334,70 @@ RunResult run_conformance(const VerifyOptions& o) {
     std::vector<size_t> todo;
     for (size_t v = 0; v < variants.size(); ++v) {
       scan_of[v] = v;
+      if (tc.gpu[same_as[v]].empty()) continue;  // not run (exact-op mode skipped)
       for (size_t u = 0; u < v && scan_of[v] == v; ++u)
         if (scan_of[u] == u && check_for(variants[u]) == check_for(variants[v]) && same_as[u] == same_as[v])
           scan_of[v] = u;
       if (scan_of[v] == v) todo.push_back(v);
     }
-    std::vector<char> like_cpp(variants.size(), 0);  // per distinct batch
-    const size_t cpp_scan = variants.size();
-    struct Job {
-      size_t v;
-      bool statistics;  // else the checks
-    };
-    std::vector<Job> jobs{{cpp_scan, true}};  // the C++: both
+    // Exact-op batches are held to the exact-op C++ and measured against it (exact_ref).
+    ScanReference exact_ref = ref;
+    exact_ref.cpp = &tc.cpp_exact_op;
+    std::vector<char> like_cpp(variants.size(), 0);  // per distinct batch: bit for bit its reference C++
+    const size_t cpp_scan = variants.size(), cpp_exact_scan = variants.size() + 1;
+    std::vector<std::function<void()>> jobs;
+    std::vector<ScanResult> scans(variants.size() + 2), statistics(variants.size());
+    jobs.push_back([&] { scans[cpp_scan] = scan_backend(Check::Ieee, 0, tc.cpp, own_ref, o.max_failures); });
+    // The exact-op C++'s distances to the exact value: the C++'s where it is the same computation, else
+    // not measured (a pass over every sample per term; exact-op mode is about the bits, not the error).
     for (size_t v = 0; v < variants.size(); ++v) {
-      if (same_as[v] != v) continue;
-      like_cpp[v] = same_bits(tc.gpu[v], tc.cpp, n);
-      if (!like_cpp[v]) jobs.push_back({v, true});
+      if (same_as[v] != v || tc.gpu[v].empty()) continue;
+      const bool exact = is_exact_op(variants[v]);
+      like_cpp[v] = same_bits(tc.gpu[v], exact ? tc.cpp_exact_op : tc.cpp, n);
+      // (A differing exact-op batch has failed: its distances to the C++ and to the exact value are measured.)
+      if (!like_cpp[v])
+        jobs.push_back([&, v, exact] { scan_statistics(gpu_of(v), exact ? exact_ref : ref, statistics[v]); });
     }
-    for (size_t v : todo) jobs.push_back({v, false});
-    std::vector<ScanResult> scans(variants.size() + 1), statistics(variants.size());
+    for (size_t v : todo) {
+      if (is_exact_op(variants[v])) {
+        // Bit for bit the C++: no sample fails (scans[v] stays empty).
+        if (!like_cpp[same_as[v]])
+          jobs.push_back([&, v] { scan_exact(gpu_of(v), tc.cpp_exact_op, n, o.max_failures, scans[v]); });
+        continue;
+      }
+      jobs.push_back([&, v] {
+        scan_checks(check_for(variants[v]), term.info.ulp_budget, gpu_of(v), ref, o.max_failures, scans[v]);
+      });
+    }
     {
       std::atomic<size_t> next{0};
       auto worker = [&] {
-        for (size_t j; (j = next++) < jobs.size();) {
-          const auto [v, stats] = jobs[j];
-          if (v == cpp_scan)
-            scans[v] = scan_backend(Check::Ieee, 0, tc.cpp, own_ref, o.max_failures);
-          else if (stats)
-            scan_statistics(gpu_of(v), ref, statistics[v]);
-          else
-            scan_checks(check_for(variants[v]), term.info.ulp_budget, gpu_of(v), ref, o.max_failures, scans[v]);
-        }
+        for (size_t j; (j = next++) < jobs.size();) jobs[j]();
       };
       std::thread helper(worker);
       worker();
       helper.join();
     }
+    // Where the exact-op C++ is the C++'s computation (exact_calls), its statistics are the C++'s.
+    const size_t exact_stats = exact_calls[k] ? cpp_exact_scan : cpp_scan;
     for (size_t v = 0; v < variants.size(); ++v) {
+      if (tc.gpu[same_as[v]].empty()) continue;
       if (scan_of[v] != v) scans[v] = scans[scan_of[v]];
       ScanResult& r = scans[v];
-      const bool cpp_bits = like_cpp[same_as[v]];
-      const ScanResult& from = cpp_bits ? scans[cpp_scan] : statistics[same_as[v]];
-      r.defined = from.defined;
+      const bool cpp_bits = like_cpp[same_as[v]], exact = is_exact_op(variants[v]);
+      const ScanResult& from = cpp_bits ? scans[exact ? exact_stats : cpp_scan] : statistics[same_as[v]];
+      r.defined = exact && cpp_bits ? scans[cpp_scan].defined : from.defined;
       r.to_exact = from.to_exact;
       r.worst_to_exact = from.worst_to_exact, r.worst_index = from.worst_index;
-      r.to_cpp = cpp_bits ? UlpSummary{.count = from.to_exact.count} : from.to_cpp;  // (every distance 0)
+      r.to_cpp = cpp_bits ? UlpSummary{.count = r.defined} : from.to_cpp;  // (every distance 0)
     }
+    // The variants each reproducer line of the interval and budget checks shows (not exact-op: those
+    // have lines of their own, below).
+    std::vector<size_t> shown, exact_variants;
+    for (size_t v = 0; v < variants.size(); ++v) (is_exact_op(variants[v]) ? exact_variants : shown).push_back(v);
+    std::vector<float> domain_lo, domain_hi;  // per input stream, for shrinking
+    for (const spec::ParamInfo& p : term.info.params)
+      for (int c = 0; c < p.type.width; ++c) domain_lo.push_back(p.domain.lo), domain_hi.push_back(p.domain.hi);
     auto judge = [&](BackendResult& b, const ScanResult& scan, const BatchPredicate* shrink_pred) {
       b.samples = n;
       b.defined = scan.defined;
@@ -355,8 +422,8 @@ RunResult run_conformance(const VerifyOptions& o) {
           line += fmt::format(" {}={}", term_inputs.stream_names[q], hex_and_decimal(inputs[q]));
         for (int c = 0; c < width; ++c) {
           line += width > 1 ? fmt::format(" | [{}]", "xyzw"[c]) : std::string(" |");
-          for (size_t v = 0; v < gpu_variants().size(); ++v)
-            line += fmt::format(" {}={}", gpu_variants()[v].name(), hex_and_decimal(gpu_out[v * width + c]));
+          for (size_t q = 0; q < shown.size(); ++q)
+            line += fmt::format(" {}={}", variants[shown[q]].name(), hex_and_decimal(gpu_out[q * width + c]));
           line += fmt::format(" cpp={} exact={}", hex_and_decimal(cpp_out[c]), hex_and_decimal(exact_out[c]));
           line += allowed[c].any ? std::string(" allowed=any")
                                  : fmt::format(" allowed=[{}, {}]", hex_and_decimal(allowed[c].lo),
@@ -368,7 +435,7 @@ RunResult run_conformance(const VerifyOptions& o) {
         Streams gpu_out(1);
         std::vector<float> cpp_out, exact_out;
         std::vector<FloatInterval> allowed;
-        for (size_t v = 0; v < gpu_variants().size(); ++v)
+        for (size_t v : shown)
           for (int c = 0; c < width; ++c) gpu_out[0].push_back(gpu_of(v)[c][i]);
         for (int c = 0; c < width; ++c) cpp_out.push_back(tc.cpp[c][i]), exact_out.push_back(tc.exact[c][i]);
         if (computed[i]) {
@@ -383,15 +450,12 @@ RunResult run_conformance(const VerifyOptions& o) {
       for (size_t i : failing) {
         b.reproducers.push_back(describe(i));
         if (!o.shrink || !shrink_pred) continue;
-        std::vector<float> lo, hi;
-        for (const spec::ParamInfo& p : term.info.params)
-          for (int c = 0; c < p.type.width; ++c) lo.push_back(p.domain.lo), hi.push_back(p.domain.hi);
-        std::vector<float> simplest = shrink(row(in, i), lo, hi, *shrink_pred);
+        std::vector<float> simplest = shrink(row(in, i), domain_lo, domain_hi, *shrink_pred);
         // Every backend again on the shrunk input.
         Streams one = one_sample_streams({simplest});
         std::vector<float> gpu_out, cpp_out, exact_out;
         std::vector<FloatInterval> allowed;
-        for (size_t v = 0; v < kernels.kernels.size(); ++v)
+        for (size_t v : shown)
           for (auto& stream : kernels.kernel(v).run(one, 1)) gpu_out.push_back(stream[0]);
         for (auto& stream : cpp->run(ck, one, 1)) cpp_out.push_back(stream[0]);
         for (auto& stream : ExactReference(tm.module).evaluate_streams(tc.fn, one, 1)) exact_out.push_back(stream[0]);
@@ -400,7 +464,7 @@ RunResult run_conformance(const VerifyOptions& o) {
       }
     };
 
-    for (size_t v = 0; v < variants.size(); ++v) {
+    for (size_t v : shown) {
       BackendResult b;
       b.backend = variants[v].name();
       const Check check = check_for(variants[v]);
@@ -429,14 +493,125 @@ RunResult run_conformance(const VerifyOptions& o) {
     cb.backend = "cpp";
     cb.check = std::string(to_string(Check::Ieee));
     std::swap(tc.cpp, own);  // its reproducers show the IEEE value it is held to in the cpp column
-    judge(cb, scans.back(), nullptr);
+    judge(cb, scans[cpp_scan], nullptr);
     std::swap(tc.cpp, own);
     tr.pass = tr.pass && cb.pass;
     tr.backends.push_back(std::move(cb));
+
+    // Exact-op mode: each exact-op GPU result bit for bit the exact-op C++, and that C++ the IR's float
+    // evaluation of the rewritten term. A reproducer line shows, per result component, both exact-op GPU
+    // results, the exact-op C++, the IR's value and the exact value, each computed again for that input.
+    const size_t cpp_exact_index = fresh.size() + ck;
+    std::optional<ir::FloatEvaluator> exact_ir;
+    if (exact_ops) exact_ir.emplace(tx.module);
+    auto exact_line = [&](const std::string& backend, const std::string& label, const std::vector<float>& inputs) {
+      std::string line =
+          fmt::format("brdfgen verify --api {} --terms {} --seed {}: {} {} {}:", spec::to_string(o.profile),
+                      term.info.name, o.seed, tr.key, backend, label);
+      for (size_t q = 0; q < inputs.size(); ++q)
+        line += fmt::format(" {}={}", term_inputs.stream_names[q], hex_and_decimal(inputs[q]));
+      const Streams one = one_sample_streams({inputs});
+      std::vector<Streams> gpu_out;
+      for (size_t v : exact_variants) gpu_out.push_back(kernels.kernel(v).run(one, 1));
+      const Streams cpp_out = cpp->run(cpp_exact_index, one, 1);
+      const std::vector<float> ir_out = ir::evaluate_float(*exact_ir, tx.term_functions[k], inputs);
+      const Streams exact_out = ExactReference(tm.module).evaluate_streams(tc.fn, one, 1);
+      for (int c = 0; c < width; ++c) {
+        line += width > 1 ? fmt::format(" | [{}]", "xyzw"[c]) : std::string(" |");
+        for (size_t q = 0; q < exact_variants.size(); ++q)
+          line += fmt::format(" {}={}", variants[exact_variants[q]].name(), hex_and_decimal(gpu_out[q][c][0]));
+        line += fmt::format(" cpp/exact-op={} ir/exact-op={} exact={}", hex_and_decimal(cpp_out[c][0]),
+                            hex_and_decimal(ir_out[c]), hex_and_decimal(exact_out[c][0]));
+      }
+      return line;
+    };
+    auto skipped = [&](std::string backend) {
+      BackendResult b;
+      b.backend = std::move(backend);
+      b.check = std::string(to_string(Check::Exact));
+      b.skipped = true;
+      return b;
+    };
+    for (size_t v : exact_variants) {
+      if (!exact_ops) {
+        tr.backends.push_back(skipped(variants[v].name()));
+        continue;
+      }
+      BackendResult b;
+      b.backend = variants[v].name();
+      b.check = std::string(to_string(Check::Exact));
+      if (kernels.module_of[v] != v) b.same_program_as = variants[kernels.module_of[v]].name();
+      const ScanResult& scan = scans[v];
+      b.samples = n;
+      b.defined = scan.defined;
+      b.failures = scan.failures;
+      b.to_cpp = scan.to_cpp;
+      b.to_exact = scan.to_exact;
+      b.pass = b.failures == 0;
+      ComputeKernel& kernel = kernels.kernel(v);
+      BatchPredicate differs = [&](const std::vector<std::vector<float>>& candidates) {
+        const Streams cs = one_sample_streams(candidates);
+        const Streams g = kernel.run(cs, candidates.size()), c = cpp->run(cpp_exact_index, cs, candidates.size());
+        for (size_t i = 0; i < candidates.size(); ++i)
+          for (int q = 0; q < width; ++q)
+            if (!same_or_both_nan(g[q][i], c[q][i])) return static_cast<int>(i);
+        return -1;
+      };
+      for (size_t i : scan.failing) {
+        b.reproducers.push_back(exact_line(b.backend, fmt::format("sample {}", i), row(in, i)));
+        if (o.shrink)
+          b.reproducers.push_back("  shrunk: " +
+                                  exact_line(b.backend, "shrunk", shrink(row(in, i), domain_lo, domain_hi, differs)));
+      }
+      tr.pass = tr.pass && b.pass;
+      tr.backends.push_back(std::move(b));
+    }
+    if (!exact_ops) {
+      tr.backends.push_back(skipped("cpp/exact-op"));
+    } else {
+      // The IR's float evaluation of the rewritten term, on every 64th sample and where an exact-op GPU
+      // result differs from the C++.
+      BackendResult xb;
+      xb.backend = "cpp/exact-op";
+      xb.check = std::string(to_string(Check::Ieee));
+      std::vector<size_t> picked;
+      size_t different = 0;
+      for (size_t i = 0; i < n; ++i) {
+        bool pick = i % 64 == 0;
+        for (size_t v : exact_variants)
+          if (!pick && different < kMaxDifferent && !like_cpp[same_as[v]])
+            for (int c = 0; c < width && !pick; ++c) pick = !same_or_both_nan(gpu_of(v)[c][i], tc.cpp_exact_op[c][i]);
+        if (pick) different += i % 64 != 0, picked.push_back(i);
+      }
+      Streams sub(in.size());
+      for (size_t s = 0; s < in.size(); ++s)
+        for (size_t i : picked) sub[s].push_back(in[s][i]);
+      const Streams ir_out = ir::evaluate_float_streams(*exact_ir, tx.term_functions[k], sub, picked.size());
+      for (size_t j = 0; j < picked.size(); ++j) {
+        bool fails = false;
+        for (int c = 0; c < width; ++c) fails = fails || !same_or_both_nan(tc.cpp_exact_op[c][picked[j]], ir_out[c][j]);
+        if (!fails) continue;
+        if (xb.failures++ < o.max_failures)
+          xb.reproducers.push_back(exact_line(xb.backend, fmt::format("sample {}", picked[j]), row(in, picked[j])));
+      }
+      const ScanResult& own_scan = scans[exact_calls[k] ? cpp_exact_scan : cpp_scan];
+      xb.samples = n;
+      xb.defined = exact_calls[k] ? scans[cpp_scan].defined : own_scan.defined;
+      xb.to_exact = own_scan.to_exact;
+      xb.pass = xb.failures == 0;
+      tr.pass = tr.pass && xb.pass;
+      tr.backends.push_back(std::move(xb));
+    }
     // How far legal rewriting moved the result: as shipped against pinned, same language, emitted SPIR-V.
     for (size_t v = 0; v < variants.size(); ++v) {
       if (variants[v].form != Form::Shipped || variants[v].spirv != SpirvVariant::Emitted) continue;
-      size_t pinned = v - 2;  // gpu_variants(): pinned/emitted, pinned/optimized, shipped/emitted, ...
+      const size_t pinned = static_cast<size_t>(std::find_if(variants.begin(), variants.end(),
+                                                             [&](const GpuVariant& u) {
+                                                               return u.language == variants[v].language &&
+                                                                      u.form == Form::Pinned &&
+                                                                      u.spirv == SpirvVariant::Emitted;
+                                                             }) -
+                                                variants.begin());
       uint64_t worst = 0;
       const Streams &shipped = gpu_of(v), &pinned_results = gpu_of(pinned);
       for (size_t i = 0; i < n && same_as[v] != same_as[pinned]; ++i)  // (the same results: 0)

@@ -8,6 +8,7 @@
 
 #include "spec/term.h"
 #include "verify/gpu_backend.h"
+#include "verify/op_probe.h"
 #include "verify/ulp_stats.h"
 #include "verify/vulkan_context.h"
 
@@ -25,6 +26,8 @@ struct VerifyOptions {
   uint32_t shard_index = 0, shard_count = 1;  // this run checks the terms with (position % count) == index
   size_t max_failures = 3;                    // reproducers kept per backend
   bool shrink = true;
+  // Exact-op mode (gpu_variants()): false leaves its backends out, reported as skipped.
+  bool exact_ops = true;
   SourceMutator mutate_source;  // fault injection (tests); never cached
   // Shared by the runs of one process (one per profile): a term whose emitted code, inputs, options and
   // device equal an earlier run's takes that run's result instead of running again (verify/run_cache.h).
@@ -32,10 +35,12 @@ struct VerifyOptions {
   std::function<void(const std::string&)> progress;  // one short line per step, or null
 };
 
-// One backend of one term: a GPU variant ("glsl/pinned/emitted") or "cpp".
+// One backend of one term: a GPU variant ("glsl/pinned/emitted", "glsl/exact-op"), "cpp", or "cpp/exact-op"
+// (the C++ of the exact-op emission, held to the IR's float evaluation of the rewritten term on every 64th
+// sample and on every sample where an exact-op GPU result differs from it).
 struct BackendResult {
   std::string backend;
-  std::string check;   // "interval" (pinned), "budget" (as shipped), "ieee" (C++)
+  std::string check;   // "interval" (pinned), "budget" (as shipped), "ieee" (C++), "exact" (exact-op GPU)
   size_t samples = 0;  // compared
   size_t defined = 0;  // of which the result is defined: a bounded interval, or where no interval was
                        // needed (RunResult::intervals_computed), an exact and a C++ value that are not NaN
@@ -53,6 +58,9 @@ struct BackendResult {
   // gave both results. Empty when it ran its own.
   std::string same_program_as;
   bool pass = true;
+  // Exact-op backends on a device whose basic operations are not correctly rounded (RunResult::op_probe):
+  // not run, and not passed either: the report says skipped. |pass| stays true (nothing failed).
+  bool skipped = false;
 };
 
 struct TermResult {
@@ -90,6 +98,7 @@ struct RunTimes {
 
 struct RunResult {
   std::string device;
+  OpProbe op_probe;  // measured at the start of the run: whether exact-op mode can hold the device to the C++
   uint32_t workgroup_size = 0;  // measured at the start of the run (ComputeKernel::choose_workgroup_size)
   spec::Profile profile = spec::Profile::Ue4;
   uint64_t seed = 0;

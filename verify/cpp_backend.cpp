@@ -29,22 +29,29 @@ std::string default_cxx_compiler() {
 
 namespace {
 
-// The driver: `driver FD` maps the shared memory file FD and answers requests "FN N BYTES" on stdin, one
-// per line: FN's N-element input streams (floats, SoA) are at the start of the first BYTES of FD, its
-// output streams follow them; it replies "ok" on stdout. It stays up for the whole run, so a term costs
-// no process start and no file copies.
-std::string driver_source(const ir::Module& m, const std::vector<uint32_t>& fns) {
-  std::string s =
-      "#include \"brdf.h\"\n#include <sys/mman.h>\n#include <cstdio>\n#include <cstdlib>\n\n"
-      "static const float* in;\nstatic float* out;\nstatic size_t n;\n"
-      "static float I(size_t stream, size_t i) { return in[stream * n + i]; }\n\n";
+// The driver: `driver FD` maps the shared memory file FD and answers requests "FN N BYTES OUT" on stdin,
+// one per line: FN's N-element input streams (floats, SoA) are at the start of the first BYTES of FD, its
+// output streams from float OUT on (after the inputs, and after earlier requests' outputs when several
+// functions of one signature run on the same inputs); it replies "ok" on stdout. It stays up for the whole run, so a
+// term costs no process start and no file copies.
+std::string driver_source(const std::vector<CppUnit>& units) {
+  std::string s = "#include \"brdf.h\"\n";
+  for (size_t u = 1; u < units.size(); ++u)
+    s += fmt::format("namespace {} {{\n#include \"brdf{}.h\"\n}}  // namespace {}\n", units[u].wrap, u, units[u].wrap);
+  s += "#include <sys/mman.h>\n#include <cstdio>\n#include <cstdlib>\n\n"
+       "static const float* in;\nstatic float* out;\nstatic size_t n;\n"
+       "static float I(size_t stream, size_t i) { return in[stream * n + i]; }\n\n";
+  std::vector<std::pair<const ir::Function*, std::string>> fns;  // the function and its namespace prefix
+  for (const CppUnit& u : units)
+    for (uint32_t fn : u.functions) fns.emplace_back(&u.module->at(fn), u.wrap.empty() ? "" : u.wrap + "::");
   for (size_t k = 0; k < fns.size(); ++k) {
-    const ir::Function& f = m.at(fns[k]);
+    const ir::Function& f = *fns[k].first;
+    const std::string ns = fns[k].second + "brdf::";
     std::string args;
     uint32_t stream = 0;
     for (size_t p = 0; p < f.params.size(); ++p) {
       int w = f.params[p].type.width;
-      std::string a = w == 1 ? fmt::format("I({}, i)", stream) : fmt::format("brdf::float{}(", w);
+      std::string a = w == 1 ? fmt::format("I({}, i)", stream) : fmt::format("{}float{}(", ns, w);
       if (w > 1) {
         for (int c = 0; c < w; ++c) a += fmt::format("{}I({}, i)", c ? ", " : "", stream + c);
         a += ")";
@@ -53,25 +60,25 @@ std::string driver_source(const ir::Module& m, const std::vector<uint32_t>& fns)
       args += (p ? ", " : "") + a;
     }
     int w = f.result_type.width;
-    s += fmt::format("static void run{}() {{\n  for (size_t i = 0; i < n; ++i) {{\n    auto r = brdf::{}({});\n", k,
+    s += fmt::format("static void run{}() {{\n  for (size_t i = 0; i < n; ++i) {{\n    auto r = {}{}({});\n", k, ns,
                      f.name, args);
     if (w == 1) s += "    out[i] = r;\n";
     for (int c = 0; c < w && w > 1; ++c) s += fmt::format("    out[{} * n + i] = r.{};\n", c, "xyzw"[c]);
     s += "  }\n}\n";
   }
   s += "\nint main(int argc, char** argv) {\n  if (argc != 2) return 2;\n  const int fd = std::atoi(argv[1]);\n"
-       "  void* map = MAP_FAILED;\n  size_t mapped = 0, count = 0, bytes = 0;\n  unsigned fn = 0;\n"
-       "  while (std::scanf(\"%u %zu %zu\", &fn, &count, &bytes) == 3) {\n"
+       "  void* map = MAP_FAILED;\n  size_t mapped = 0, count = 0, bytes = 0, at = 0;\n  unsigned fn = 0;\n"
+       "  while (std::scanf(\"%u %zu %zu %zu\", &fn, &count, &bytes, &at) == 4) {\n"
        "    if (bytes != mapped) {\n      if (map != MAP_FAILED) munmap(map, mapped);\n"
        "      map = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_POPULATE, fd, 0);\n"
        "      if (map == MAP_FAILED) return 3;\n      mapped = bytes;\n    }\n"
        "    size_t ins = 0;\n    switch (fn) {\n";
   for (size_t k = 0; k < fns.size(); ++k) {
-    KernelShape sh = kernel_shape(m.at(fns[k]));
+    KernelShape sh = kernel_shape(*fns[k].first);
     s += fmt::format("      case {}: ins = {}; break;\n", k, sh.inputs);
   }
   s += "      default: return 2;\n    }\n    n = count;\n    in = static_cast<const float*>(map);\n"
-       "    out = static_cast<float*>(map) + ins * n;\n    switch (fn) {\n";
+       "    if (at < ins * n) return 2;\n    out = static_cast<float*>(map) + at;\n    switch (fn) {\n";
   for (size_t k = 0; k < fns.size(); ++k) s += fmt::format("      case {}: run{}(); break;\n", k, k);
   s += "    }\n    std::printf(\"ok\\n\");\n    std::fflush(stdout);\n  }\n  return 0;\n}\n";
   return s;
@@ -86,9 +93,12 @@ void write_text(const fs::path& p, const std::string& text) {
 }  // namespace
 
 CppBackend::CppBackend(const std::string& header_text, const ir::Module& module, const std::vector<uint32_t>& functions,
-                       CppBackendOptions options) {
+                       CppBackendOptions options)
+    : CppBackend(std::vector<CppUnit>{{header_text, &module, functions, ""}}, std::move(options)) {}
+
+CppBackend::CppBackend(std::vector<CppUnit> units, CppBackendOptions options) {
   try {
-    build(header_text, module, functions, options);
+    build(units, options);
   } catch (...) {  // the destructor does not run for a constructor that throws
     if (own_dir_) {
       std::error_code ec;
@@ -98,8 +108,7 @@ CppBackend::CppBackend(const std::string& header_text, const ir::Module& module,
   }
 }
 
-void CppBackend::build(const std::string& header_text, const ir::Module& module, const std::vector<uint32_t>& functions,
-                       const CppBackendOptions& options) {
+void CppBackend::build(const std::vector<CppUnit>& units, const CppBackendOptions& options) {
   dir_ = options.work_dir;
   if (dir_.empty()) {
     std::string tmpl = (fs::temp_directory_path() / "brdfgen-cpp-XXXXXX").string();
@@ -108,12 +117,14 @@ void CppBackend::build(const std::string& header_text, const ir::Module& module,
     own_dir_ = true;
   }
   fs::create_directories(dir_);
-  write_text(dir_ / "brdf.h", header_text);
-  write_text(dir_ / "driver.cpp", driver_source(module, functions));
-  for (uint32_t fn : functions) {
-    KernelShape sh = kernel_shape(module.at(fn));
-    shapes_.emplace_back(sh.inputs, sh.outputs);
+  for (size_t u = 0; u < units.size(); ++u) {
+    write_text(dir_ / (u == 0 ? std::string("brdf.h") : fmt::format("brdf{}.h", u)), units[u].header_text);
+    for (uint32_t fn : units[u].functions) {
+      KernelShape sh = kernel_shape(units[u].module->at(fn));
+      shapes_.emplace_back(sh.inputs, sh.outputs);
+    }
   }
+  write_text(dir_ / "driver.cpp", driver_source(units));
   exe_ = dir_ / "driver";
   std::vector<std::string> argv{options.compiler.empty() ? default_cxx_compiler() : options.compiler};
   argv.insert(argv.end(), options.flags.begin(), options.flags.end());
@@ -148,9 +159,21 @@ CppBackend::~CppBackend() {
 }
 
 std::vector<std::vector<float>> CppBackend::run(size_t k, const std::vector<std::vector<float>>& inputs, size_t n) {
-  auto [ins, outs] = shapes_.at(k);
+  return std::move(run_many({k}, inputs, n)[0]);
+}
+
+std::vector<std::vector<std::vector<float>>> CppBackend::run_many(const std::vector<size_t>& ks,
+                                                                  const std::vector<std::vector<float>>& inputs,
+                                                                  size_t n) {
+  const size_t ins = shapes_.at(ks.at(0)).first;
+  size_t outs = 0;  // all of them together
+  for (size_t k : ks) {
+    if (shapes_.at(k).first != ins) throw std::invalid_argument("C++ backend: run_many over different signatures");
+    outs += shapes_[k].second;
+  }
   if (inputs.size() != ins) throw std::invalid_argument("C++ backend: wrong number of input streams");
-  std::vector<std::vector<float>> out(outs);  // filled from the shared memory below, in one pass
+  std::vector<std::vector<std::vector<float>>> out;  // filled from the shared memory below, in one pass
+  for (size_t k : ks) out.emplace_back(shapes_[k].second);
   if (n == 0) return out;
   if (shm_ < 0) {  // shared with the driver: inherited (no close-on-exec)
     shm_ = memfd_create("brdfgen-cpp", 0);
@@ -158,11 +181,12 @@ std::vector<std::vector<float>> CppBackend::run(size_t k, const std::vector<std:
   }
   const size_t bytes = (ins + outs) * n * sizeof(float);
   if (bytes > capacity_) {
-    // Room for the widest function at this n and a sixteenth more (the terms' extreme sets differ in
-    // size), so that a run maps once: every new mapping faults each of its pages in again, at about
-    // 10 us a page on a VM. MAP_POPULATE faults them in at once, for about half of that.
+    // Room for the widest function at this n (twice its outputs: run_many runs a term as emitted and in
+    // exact-op mode) and a sixteenth more (the terms' extreme sets differ in size), so that a run maps
+    // once: every new mapping faults each of its pages in again, at about 10 us a page on a VM.
+    // MAP_POPULATE faults them in at once, for about half of that.
     size_t widest = 0;
-    for (auto [i, o] : shapes_) widest = std::max<size_t>(widest, i + o);
+    for (auto [i, o] : shapes_) widest = std::max<size_t>(widest, i + 2 * o);
     const size_t page = 4096,
                  want = std::max({bytes, capacity_ + capacity_ / 2, widest * (n + n / 16) * sizeof(float)});
     const size_t capacity = (want + page - 1) / page * page;
@@ -183,13 +207,17 @@ std::vector<std::vector<float>> CppBackend::run(size_t k, const std::vector<std:
       throw CppBackendError(fmt::format("C++ backend: {}", e.what()));
     }
   }
-  std::string reply;
-  if (!driver_->send(fmt::format("{} {} {}", k, n, capacity_)) || !driver_->receive(reply) || reply != "ok") {
-    const int status = driver_->wait();
-    driver_.reset();
-    throw CppBackendError(fmt::format("C++ backend driver failed with status {}", status));
+  size_t at = ins * n;
+  for (size_t j = 0; j < ks.size(); ++j) {
+    std::string reply;
+    if (!driver_->send(fmt::format("{} {} {} {}", ks[j], n, capacity_, at)) || !driver_->receive(reply) ||
+        reply != "ok") {
+      const int status = driver_->wait();
+      driver_.reset();
+      throw CppBackendError(fmt::format("C++ backend driver failed with status {}", status));
+    }
+    for (auto& stream : out[j]) stream.assign(base + at, base + at + n), at += n;
   }
-  for (size_t c = 0; c < outs; ++c) out[c].assign(base + (ins + c) * n, base + (ins + c + 1) * n);
   return out;
 }
 

@@ -23,12 +23,24 @@ struct CppBackendOptions {
   std::filesystem::path work_dir;  // empty: a fresh directory under the system temp dir
 };
 
+// One emitted header and the functions of it the driver calls. A header after the first is included
+// inside namespace |wrap| (its own brdf:: types and functions, so that two emissions of the same terms,
+// as emitted and in exact-op mode, compile into one driver and one process).
+struct CppUnit {
+  std::string header_text;
+  const ir::Module* module = nullptr;
+  std::vector<uint32_t> functions;
+  std::string wrap;  // empty for the first unit
+};
+
 class CppBackend {
  public:
   // Compiles a driver that calls every function of |functions| (from |module|) through |header_text|.
   // Throws CppBackendError with the compiler's first error line when it does not compile.
   CppBackend(const std::string& header_text, const ir::Module& module, const std::vector<uint32_t>& functions,
              CppBackendOptions options = {});
+  // The same over several headers: run()'s index k counts the units' functions in order.
+  explicit CppBackend(std::vector<CppUnit> units, CppBackendOptions options = {});
   ~CppBackend();
   CppBackend(const CppBackend&) = delete;
   CppBackend& operator=(const CppBackend&) = delete;
@@ -37,12 +49,15 @@ class CppBackend {
   // one stream per result component. The driver process starts at the first call and stays up; inputs
   // and outputs go through memory shared with it.
   std::vector<std::vector<float>> run(size_t k, const std::vector<std::vector<float>>& inputs, size_t n);
+  // Several functions of one signature on the same inputs, copied to the driver once: one result per
+  // entry of |ks|.
+  std::vector<std::vector<std::vector<float>>> run_many(const std::vector<size_t>& ks,
+                                                        const std::vector<std::vector<float>>& inputs, size_t n);
 
   double compile_seconds() const { return compile_seconds_; }
 
  private:
-  void build(const std::string& header_text, const ir::Module& module, const std::vector<uint32_t>& functions,
-             const CppBackendOptions& options);
+  void build(const std::vector<CppUnit>& units, const CppBackendOptions& options);
   std::filesystem::path dir_;
   bool own_dir_ = false;
   std::filesystem::path exe_;

@@ -13,6 +13,7 @@
 namespace brdf::verify {
 
 std::string GpuVariant::name() const {
+  if (form == Form::ExactOp) return fmt::format("{}/exact-op", language == ShaderLanguage::Glsl ? "glsl" : "hlsl");
   return fmt::format("{}/{}/{}", language == ShaderLanguage::Glsl ? "glsl" : "hlsl",
                      form == Form::Pinned ? "pinned" : "shipped",
                      spirv == SpirvVariant::Emitted ? "emitted" : "optimized");
@@ -24,12 +25,15 @@ const std::vector<GpuVariant>& gpu_variants() {
     for (ShaderLanguage l : {ShaderLanguage::Glsl, ShaderLanguage::Hlsl})
       for (Form f : {Form::Pinned, Form::Shipped})
         for (SpirvVariant s : {SpirvVariant::Emitted, SpirvVariant::Optimized}) out.push_back({l, f, s});
+    for (ShaderLanguage l : {ShaderLanguage::Glsl, ShaderLanguage::Hlsl})
+      out.push_back({l, Form::ExactOp, SpirvVariant::Emitted});
     return out;
   }();
   return v;
 }
 
-GpuPrograms compile_gpu_programs(const spec::Term& term, spec::Profile profile, const SourceMutator& mutate) {
+GpuPrograms compile_gpu_programs(const spec::Term& term, spec::Profile profile, const SourceMutator& mutate,
+                                 bool exact_ops) {
   auto t0 = std::chrono::steady_clock::now();
   spec::TracedModule tm = spec::trace_terms({&term});
   const ir::Function& f = tm.module.at(tm.term_functions[0]);
@@ -43,9 +47,16 @@ GpuPrograms compile_gpu_programs(const spec::Term& term, spec::Profile profile, 
     const GpuVariant& v = variants[k];
     const bool glsl = v.language == ShaderLanguage::Glsl;
     const std::string name = fmt::format("{} [{}]", term.info.key(), v.name());
+    if (v.form == Form::ExactOp && !exact_ops) {  // not compiled: a kernel of its own, never made
+      programs.emplace_back();
+      out.module_of.push_back(k);
+      out.spirv.emplace_back();
+      continue;
+    }
     if (v.spirv == SpirvVariant::Emitted) {
       emit::EmitOptions o{glsl ? emit::Target::Glsl : emit::Target::Hlsl, profile, emit::Frame::Standalone,
-                          v.form == Form::Pinned};
+                          v.form != Form::Shipped};
+      o.exact_ops = v.form == Form::ExactOp;
       std::string library = emit::emit_terms({&term}, o);
       if (mutate) library = mutate(term.info, v.language, v.form, std::move(library));
       std::string source = glsl ? glsl_kernel(library, f) : hlsl_kernel(library, f);
@@ -71,7 +82,7 @@ GpuKernels make_gpu_kernels(VulkanContext& ctx, GpuPrograms programs, uint32_t w
   KernelOptions ko;
   ko.workgroup_size = workgroup_size;
   for (size_t k = 0; k < programs.spirv.size(); ++k) {
-    if (out.module_of[k] != k) {
+    if (out.module_of[k] != k || programs.spirv[k].empty()) {
       out.kernels.emplace_back();
       continue;
     }
@@ -83,8 +94,8 @@ GpuKernels make_gpu_kernels(VulkanContext& ctx, GpuPrograms programs, uint32_t w
 }
 
 GpuKernels build_gpu_kernels(VulkanContext& ctx, const spec::Term& term, spec::Profile profile,
-                             const SourceMutator& mutate, uint32_t workgroup_size) {
-  return make_gpu_kernels(ctx, compile_gpu_programs(term, profile, mutate), workgroup_size);
+                             const SourceMutator& mutate, uint32_t workgroup_size, bool exact_ops) {
+  return make_gpu_kernels(ctx, compile_gpu_programs(term, profile, mutate, exact_ops), workgroup_size);
 }
 
 }  // namespace brdf::verify

@@ -1,5 +1,6 @@
 // verify/gpu_backend.h — one term on the GPU in every variant the verifier compares: GLSL and HLSL, each
-// pinned (--precise) and as shipped, each as emitted and after the SPIR-V performance passes.
+// pinned (--precise) and as shipped, each as emitted and after the SPIR-V performance passes; and each in
+// exact-op mode (emit::EmitOptions::exact_ops, pinned, emitted SPIR-V only: see gpu_variants()).
 #pragma once
 #include <functional>
 #include <memory>
@@ -12,16 +13,21 @@
 
 namespace brdf::verify {
 
-enum class Form { Pinned, Shipped };
+// Pinned: `precise`; Shipped: as engines ship it; ExactOp: pinned, with the inexact ops replaced by the
+// software helpers of spec/exact_ops.h (held to the C++ of the same emission bit for bit).
+enum class Form { Pinned, Shipped, ExactOp };
 enum class SpirvVariant { Emitted, Optimized };
 
 struct GpuVariant {
   ShaderLanguage language;
   Form form;
   SpirvVariant spirv;
-  std::string name() const;  // "glsl/pinned/emitted"
+  std::string name() const;  // "glsl/pinned/emitted"; "glsl/exact-op"
 };
-// The eight variants, in report order.
+// The ten variants, in report order: the eight of {glsl, hlsl} × {pinned, shipped} × {emitted, optimized},
+// then glsl/exact-op and hlsl/exact-op. Exact-op runs only the emitted SPIR-V: its helpers are written for
+// `precise` (NoContraction), which spirv-opt's performance passes keep, so the optimized program would
+// be held to the same bits at the cost of another compile and dispatch per language.
 const std::vector<GpuVariant>& gpu_variants();
 
 // Rewrites an emitted library before it is wrapped (fault injection in tests); identity by default.
@@ -48,14 +54,17 @@ struct GpuPrograms {
   uint32_t inputs = 0, outputs = 0;  // the kernels' stream counts
   double seconds = 0;                // emit + glslang + validation + spirv-opt
 };
-// Throws CompileError naming the term, the backend and the line.
-GpuPrograms compile_gpu_programs(const spec::Term& term, spec::Profile profile, const SourceMutator& mutate);
-// The kernels of compiled programs (lavapipe compiles each at its first dispatch).
+// Throws CompileError naming the term, the backend and the line. Without |exact_ops| the exact-op
+// variants are not compiled (their spirv is empty, and make_gpu_kernels makes no kernel for them).
+GpuPrograms compile_gpu_programs(const spec::Term& term, spec::Profile profile, const SourceMutator& mutate,
+                                 bool exact_ops = true);
+// The kernels of compiled programs (lavapipe compiles each at its first dispatch); none for a variant
+// whose program was not compiled.
 GpuKernels make_gpu_kernels(VulkanContext& ctx, GpuPrograms programs, uint32_t workgroup_size);
 
 // Both: emits |term| (and its helpers) for each variant, compiles and validates it, and builds its
 // kernels. Throws CompileError naming the term, the backend and the line.
 GpuKernels build_gpu_kernels(VulkanContext& ctx, const spec::Term& term, spec::Profile profile,
-                             const SourceMutator& mutate, uint32_t workgroup_size);
+                             const SourceMutator& mutate, uint32_t workgroup_size, bool exact_ops = true);
 
 }  // namespace brdf::verify

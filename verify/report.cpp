@@ -22,6 +22,7 @@ std::string xml_escape(const std::string& s) {
   }
   return out;
 }
+bool exact_op_row(const BackendResult& b) { return b.check == "exact" || b.backend == "cpp/exact-op"; }
 nlohmann::json summary_json(const UlpSummary& s) {
   return {{"max_ulp", s.max}, {"p999_ulp", s.p999}, {"mean_ulp", s.mean}, {"max_bits", s.max_bits}};
 }
@@ -31,16 +32,26 @@ std::string format_table(const RunResult& r) {
   std::string s =
       fmt::format("brdfgen verify: profile {}, device {}, seed {}, {} random samples per term, workgroup size {}\n",
                   spec::to_string(r.profile), r.device, r.seed, r.samples, r.workgroup_size);
+  s += fmt::format("exact ops: {}{}\n", r.op_probe.summary,
+                   r.op_probe.correctly_rounded ? "" : "; the exact-op backends are skipped");
   s += fmt::format("{:<44} {:<24} {:>6} {:>9} {:>9} {:>9} {:>9} {:>8} {:>9}\n", "term", "backend", "result", "fails",
                    "max→C++", "p99.9", "max→exact", "bits", "bound");
   for (const TermResult& t : r.terms) {
     for (const BackendResult& b : t.backends) {
-      std::string bound = b.check == "ieee"     ? "ieee"
-                          : b.check == "budget" ? fmt::format("{}+{}", ulps(b.bound_ulp), b.budget)
-                                                : ulps(b.bound_ulp);
-      s += fmt::format("{:<44} {:<24} {:>6} {:>9} {:>9} {:>9} {:>9} {:>8.1f} {:>9}\n", t.key, b.backend,
+      if (b.skipped) {
+        s += fmt::format("{:<44} {:<24} {:>6}\n", t.key, b.backend, "skip");
+        continue;
+      }
+      std::string bound = b.check == "ieee" || b.check == "exact" ? b.check
+                          : b.check == "budget"                   ? fmt::format("{}+{}", ulps(b.bound_ulp), b.budget)
+                                                                  : ulps(b.bound_ulp);
+      // Exact-op rows measure the distance to the exact value only where it is another backend's (see
+      // conformance_run.cpp): "-" where it was not measured.
+      const bool measured = b.to_exact.count > 0 || !exact_op_row(b);
+      s += fmt::format("{:<44} {:<24} {:>6} {:>9} {:>9} {:>9} {:>9} {:>8} {:>9}\n", t.key, b.backend,
                        b.pass ? "pass" : "FAIL", b.failures, ulps(b.to_cpp.max), ulps(b.to_cpp.p999),
-                       ulps(b.to_exact.max), b.to_exact.max_bits, bound);
+                       measured ? ulps(b.to_exact.max) : "-",
+                       measured ? fmt::format("{:.1f}", b.to_exact.max_bits) : "-", bound);
     }
     std::string shared;  // variants that ran an earlier variant's program
     for (const BackendResult& b : t.backends)
@@ -88,6 +99,10 @@ nlohmann::json to_json(const RunResult& r) {
   j["device"] = r.device;
   j["profile"] = std::string(spec::to_string(r.profile));
   j["seed"] = r.seed;
+  j["op_probe"] = {{"correctly_rounded", r.op_probe.correctly_rounded},
+                   {"inputs", r.op_probe.inputs},
+                   {"mismatches", r.op_probe.mismatches},
+                   {"summary", r.op_probe.summary}};
   j["samples"] = r.samples;
   j["pass"] = r.pass;
   j["validation_messages"] = r.validation_messages;
@@ -101,20 +116,22 @@ nlohmann::json to_json(const RunResult& r) {
     if (!t.reused_from.empty()) jt["reused_from"] = t.reused_from;
     jt["backends"] = nlohmann::json::array();
     for (const BackendResult& b : t.backends) {
-      jt["backends"].push_back({{"backend", b.backend},
-                                {"check", b.check},
-                                {"pass", b.pass},
-                                {"samples", b.samples},
-                                {"defined", b.defined},
-                                {"failures", b.failures},
-                                {"to_cpp", summary_json(b.to_cpp)},
-                                {"to_exact", summary_json(b.to_exact)},
-                                {"bound_ulp", b.bound_ulp},
-                                {"budget_ulp", b.budget},
-                                {"beyond_bound_ulp", b.beyond_bound},
-                                {"reproducers", b.reproducers},
-                                {"worst_to_exact", b.worst_to_exact}});
+      jt["backends"].push_back(
+          {{"backend", b.backend},
+           {"check", b.check},
+           {"pass", b.pass},
+           {"samples", b.samples},
+           {"defined", b.defined},
+           {"failures", b.failures},
+           {"to_cpp", summary_json(b.to_cpp)},
+           {"to_exact", b.to_exact.count == 0 && exact_op_row(b) ? nlohmann::json(nullptr) : summary_json(b.to_exact)},
+           {"bound_ulp", b.bound_ulp},
+           {"budget_ulp", b.budget},
+           {"beyond_bound_ulp", b.beyond_bound},
+           {"reproducers", b.reproducers},
+           {"worst_to_exact", b.worst_to_exact}});
       if (!b.same_program_as.empty()) jt["backends"].back()["same_program_as"] = b.same_program_as;
+      if (b.skipped) jt["backends"].back()["skipped"] = true;
     }
     j["terms"].push_back(std::move(jt));
   }
@@ -124,14 +141,19 @@ nlohmann::json to_json(const RunResult& r) {
 namespace {
 // One <testsuite> element, indented by |indent|.
 std::string junit_suite(const RunResult& r, const std::string& indent) {
-  size_t tests = 0, failures = 0;
+  size_t tests = 0, failures = 0, skipped = 0;
   for (const TermResult& t : r.terms)
-    for (const BackendResult& b : t.backends) ++tests, failures += b.pass ? 0 : 1;
-  std::string s = fmt::format("{}<testsuite name=\"brdfgen verify {}\" tests=\"{}\" failures=\"{}\">\n", indent,
-                              spec::to_string(r.profile), tests, failures);
+    for (const BackendResult& b : t.backends) ++tests, failures += b.pass ? 0 : 1, skipped += b.skipped ? 1 : 0;
+  std::string s = fmt::format("{}<testsuite name=\"brdfgen verify {}\" tests=\"{}\" failures=\"{}\" skipped=\"{}\">\n",
+                              indent, spec::to_string(r.profile), tests, failures, skipped);
   for (const TermResult& t : r.terms)
     for (const BackendResult& b : t.backends) {
       s += fmt::format("{}  <testcase classname=\"{}\" name=\"{}\"", indent, xml_escape(t.key), xml_escape(b.backend));
+      if (b.skipped) {
+        s += fmt::format(">\n{}    <skipped message=\"{}\"/>\n{}  </testcase>\n", indent,
+                         xml_escape(r.op_probe.summary), indent);
+        continue;
+      }
       if (b.pass) {
         s += "/>\n";
         continue;

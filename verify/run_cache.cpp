@@ -8,8 +8,10 @@
 namespace brdf::verify {
 
 std::string RunCache::key(const spec::Term& term, const VerifyOptions& o, const std::string& device) {
-  std::string key = fmt::format("{}\nseed {} samples {} max_failures {} shrink {} validation {} device {}\n",
-                                term.info.key(), o.seed, o.samples, o.max_failures, o.shrink, o.validation, device);
+  // (The exact-op emission is a function of the IR, which the code below already fixes.)
+  std::string key =
+      fmt::format("{}\nseed {} samples {} max_failures {} shrink {} validation {} exact_ops {} device {}\n",
+                  term.info.key(), o.seed, o.samples, o.max_failures, o.shrink, o.validation, o.exact_ops, device);
   const std::string banner = fmt::format("api profile {}", spec::to_string(o.profile));
   auto add = [&](emit::Target target, bool precise) {
     std::string code = emit::emit_terms({&term}, {target, o.profile, emit::Frame::Standalone, precise});

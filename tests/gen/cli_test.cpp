@@ -130,7 +130,8 @@ TEST_CASE("cli_test: verify writes JSON and JUnit, and exits 0 when every check 
   std::string j = test::read_file(json);
   CHECK(j.find("\"term\": \"D_GGX(float,float)\"") != std::string::npos);
   std::string x = test::read_file(junit);
-  CHECK(x.find("tests=\"9\" failures=\"0\"") != std::string::npos);
+  CHECK(x.find("tests=\"12\" failures=\"0\" skipped=\"0\"") != std::string::npos);
+  CHECK(x.find("<testcase classname=\"D_GGX(float,float)\" name=\"hlsl/exact-op\"/>") != std::string::npos);
   CHECK(x.find("<testcase classname=\"D_GGX(float,float)\" name=\"glsl/pinned/emitted\"/>") != std::string::npos);
 }
 
@@ -149,8 +150,10 @@ TEST_CASE("cli_test: verify --api ue4,ue5 runs both profiles, verifies a shared 
   CHECK(j.find("\"reused_from\": \"ue4\"") != std::string::npos);
   std::string x = test::read_file(junit);
   CHECK(x.find("<testsuites>") != std::string::npos);
-  CHECK(x.find("<testsuite name=\"brdfgen verify ue4\" tests=\"9\" failures=\"0\">") != std::string::npos);
-  CHECK(x.find("<testsuite name=\"brdfgen verify ue5\" tests=\"9\" failures=\"0\">") != std::string::npos);
+  CHECK(x.find("<testsuite name=\"brdfgen verify ue4\" tests=\"12\" failures=\"0\" skipped=\"0\">") !=
+        std::string::npos);
+  CHECK(x.find("<testsuite name=\"brdfgen verify ue5\" tests=\"12\" failures=\"0\" skipped=\"0\">") !=
+        std::string::npos);
   auto twice = brdfgen({"verify", "--api", "ue4,ue4"});
   CHECK(twice.status == 2);
   CHECK(twice.output == "brdfgen: error: --api names 'ue4' twice\n");

@@ -23,8 +23,8 @@ Float3 vector_pow(Float3 v, Float y) { return pow(v, Float3(y, y, y)) + exp2(v);
 // The composites the pass spells out, without any inexact op.
 Float composites(Float x, Float y) {
   Float3 v(x, y, x * y);
-  return min(x, y) + max(x, y) * 2 + clamp(x, -0.0f, y) + saturate(y) + lerp(x, y, 0.25f) + dot(v, v) +
-         length(v) + rcp(x) + normalize(v).y();
+  return min(x, y) + max(x, y) * 2 + clamp(x, -0.0f, y) + saturate(y) + lerp(x, y, 0.25f) + dot(v, v) + length(v) +
+         rcp(x) + normalize(v).y();
 }
 Float plain(Float x, Float y) { return abs(x) * y - sqrt(x) / (y + 1) + select(x < y, x, y); }
 
@@ -84,8 +84,8 @@ TEST_CASE("exact_op_pass_test: spelled-out composites give the C++ prelude's bit
   const uint32_t b = add(rewritten, "c", &composites);
   REQUIRE(passes::ExactOpPass(helpers).run(rewritten) == passes::Status::Changed);
   const std::string ir_b = ir::print_function(rewritten, b);
-  for (const char* op : {"= min ", "= max ", "= clamp ", "= saturate ", "= lerp ", "= dot ", "= length ", "= rcp ",
-                         "= normalize "})
+  for (const char* op :
+       {"= min ", "= max ", "= clamp ", "= saturate ", "= lerp ", "= dot ", "= length ", "= rcp ", "= normalize "})
     CHECK(count(ir_b, op) == 0);
   // normalize's 1/sqrt is the one helper call: the software rsqrt is 1 / sqrt(x), as the prelude's.
   CHECK(count(ir_b, "@ExactRsqrt") == 1);

@@ -72,8 +72,8 @@ TEST_CASE("exact_ops_test: log2, log, exp2, exp and rsqrt are within their state
     const float u = t * 0.69314718f;
     worst_exp = std::max(worst_exp, ulp_error(h(*h.f.exp, u), mp.one(&mpfr_exp, u)));
   }
-  MESSAGE("max ULP: log2 " << worst_log2 << ", log " << worst_log << ", exp2 " << worst_exp2 << ", exp "
-                           << worst_exp << ", rsqrt " << worst_rsqrt);
+  MESSAGE("max ULP: log2 " << worst_log2 << ", log " << worst_log << ", exp2 " << worst_exp2 << ", exp " << worst_exp
+                           << ", rsqrt " << worst_rsqrt);
   CHECK(worst_log2 <= 1.5);
   CHECK(worst_log <= 1.5);
   CHECK(worst_exp2 <= 1.5);
@@ -117,7 +117,7 @@ TEST_CASE("exact_ops_test: the edge cases are C's") {
   CHECK(same(h(*h.f.log2, 0x1p-149f), -149.0f));
   CHECK(same(h(*h.f.log2, 0x1p127f), 127.0f));
   CHECK(same(h(*h.f.exp2, 10.0f), 1024.0f));
-  CHECK(same(h(*h.f.exp2, -149.0f), 0x1p-149f));  // the least subnormal, exactly
+  CHECK(same(h(*h.f.exp2, -149.0f), 0x1p-149f));                              // the least subnormal, exactly
   CHECK(same(h(*h.f.exp2, -140.5f), static_cast<float>(std::exp2(-140.5))));  // one rounding in the subnormals
   CHECK(same(h(*h.f.exp2, -151.0f), 0.0f));
   CHECK(same(h(*h.f.exp2, 128.0f), inf));

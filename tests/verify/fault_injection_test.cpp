@@ -61,16 +61,17 @@ TEST_CASE("fault_injection_test: a changed constant, a swapped operand and a dro
     o.terms = {term};
     o.samples = 4096;
     o.seed = 7;
-    // Only the GLSL is broken (saturate is spelled clamp there); the HLSL must still pass.
-    o.mutate_source = [&](const spec::TermInfo&, verify::ShaderLanguage lang, verify::Form, std::string text) {
-      return lang == verify::ShaderLanguage::Glsl ? inject(text, fault) : text;
+    // Only the GLSL is broken (saturate is spelled clamp there), pinned and as shipped; the HLSL and the
+    // exact-op GLSL (tests/verify/exact_op_test.cpp injects its own fault) must still pass.
+    o.mutate_source = [&](const spec::TermInfo&, verify::ShaderLanguage lang, verify::Form form, std::string text) {
+      return lang == verify::ShaderLanguage::Glsl && form != verify::Form::ExactOp ? inject(text, fault) : text;
     };
     verify::RunResult r = verify::run_conformance(o);
     REQUIRE(r.terms.size() == 1);
     CHECK_FALSE(r.pass);
     for (const verify::BackendResult& b : r.terms[0].backends) {
       CAPTURE(b.backend);
-      bool glsl = b.backend.rfind("glsl/", 0) == 0;
+      bool glsl = b.backend.rfind("glsl/", 0) == 0 && b.backend != "glsl/exact-op";
       CHECK(b.pass == !glsl);
       if (!glsl) continue;
       CHECK(b.failures > 0);

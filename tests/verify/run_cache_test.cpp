@@ -3,6 +3,7 @@
 // ue5 gives (JSON equal, reproducer commands naming ue5); a term that differs between the profiles, and any
 // run with fault injection, is run.
 #include <doctest/doctest.h>
+#include <algorithm>
 
 #include "spec/registry.h"
 #include "verify/conformance_run.h"
@@ -49,7 +50,10 @@ TEST_CASE("run_cache_test: a term the same in both profiles is verified once, wi
   CHECK(shared == verify::to_json(alone));
   // The reproducer commands of a reused result name this run's profile.
   const verify::TermResult& burley = r5.terms[0];
-  const std::string& worst = burley.backends.back().worst_to_exact;
+  const auto cpp = std::find_if(burley.backends.begin(), burley.backends.end(),
+                                [](const verify::BackendResult& b) { return b.backend == "cpp"; });
+  REQUIRE(cpp != burley.backends.end());
+  const std::string& worst = cpp->worst_to_exact;
   REQUIRE_FALSE(worst.empty());
   CHECK(worst.find("brdfgen verify --api ue5 --terms Diffuse_Burley") != std::string::npos);
   CHECK(worst.find("--api ue4") == std::string::npos);
