@@ -67,8 +67,7 @@ class ExactOpMutator : public ir::Mutator {
       return s;
     };
     switch (old.op) {
-      case Op::Pow:
-        return per_component([&](int i) { return call(old.op, std::array{comp(0, i), comp(1, i)}); });
+      case Op::Pow: return per_component([&](int i) { return call(old.op, std::array{comp(0, i), comp(1, i)}); });
       case Op::Exp:
       case Op::Exp2:
       case Op::Log:
@@ -101,7 +100,7 @@ class ExactOpMutator : public ir::Mutator {
 }  // namespace
 
 Status ExactOpPass::run(ir::Module& m) {
-  const std::array helpers{functions_.pow, functions_.exp, functions_.exp2,
+  const std::array helpers{functions_.pow, functions_.exp,  functions_.exp2,
                            functions_.log, functions_.log2, functions_.rsqrt};
   bool changed = false;
   try {
