@@ -34,10 +34,30 @@ bool same(float x, float y) {
 
 std::vector<std::pair<float, float>> op_probe_inputs() {
   const float inf = INFINITY;
-  const std::vector<float> specials{0.0f,          -0.0f,   1.0f,        -1.0f,       FLT_MIN,    -FLT_MIN,
-                                    0x1p-149f,     -0x1p-149f, std::bit_cast<float>(0x00000c00u), std::bit_cast<float>(0x007fffffu), FLT_MAX, -FLT_MAX,
-                                    inf,           -inf,    NAN,         2.0f,        3.0f,       0.1f,
-                                    1.0f / 3.0f,   0x1.000002p0f, 0x1.fffffep-1f, 16777216.0f, 0x1p-63f, 0x1.8p64f};
+  const std::vector<float> specials{0.0f,
+                                    -0.0f,
+                                    1.0f,
+                                    -1.0f,
+                                    FLT_MIN,
+                                    -FLT_MIN,
+                                    0x1p-149f,
+                                    -0x1p-149f,
+                                    std::bit_cast<float>(0x00000c00u),
+                                    std::bit_cast<float>(0x007fffffu),
+                                    FLT_MAX,
+                                    -FLT_MAX,
+                                    inf,
+                                    -inf,
+                                    NAN,
+                                    2.0f,
+                                    3.0f,
+                                    0.1f,
+                                    1.0f / 3.0f,
+                                    0x1.000002p0f,
+                                    0x1.fffffep-1f,
+                                    16777216.0f,
+                                    0x1p-63f,
+                                    0x1.8p64f};
   std::vector<std::pair<float, float>> out;
   for (float a : specials)
     for (float b : specials) out.emplace_back(a, b);
@@ -47,7 +67,8 @@ std::vector<std::pair<float, float>> op_probe_inputs() {
   std::mt19937 rng(20261218);
   std::uniform_int_distribution<uint32_t> bits;
   for (int i = 0; i < 1024; ++i) {
-    const float a = std::ldexp(1.0f + static_cast<float>(bits(rng) >> 9) * 0x1p-23f, static_cast<int>(bits(rng) % 40) - 20);
+    const float a =
+        std::ldexp(1.0f + static_cast<float>(bits(rng) >> 9) * 0x1p-23f, static_cast<int>(bits(rng) % 40) - 20);
     const float half_ulp = std::ldexp(1.0f, std::ilogb(a) - 24);
     out.emplace_back(a, half_ulp), out.emplace_back(a, -half_ulp), out.emplace_back(a, half_ulp * 1.5f);
   }
@@ -65,9 +86,9 @@ std::vector<std::pair<float, float>> op_probe_inputs() {
 
 OpProbe probe_basic_ops(VulkanContext& ctx) {
   ir::Module m;
-  const uint32_t fns[2] = {dsl::trace_function(m, "ProbeArithmetic", {"a", "b"}, &arithmetic, ir::Origin::Term),
-                           dsl::trace_function(m, "ProbeRootAndCompares", {"a", "b"}, &root_and_compares,
-                                               ir::Origin::Term)};
+  const uint32_t fns[2] = {
+      dsl::trace_function(m, "ProbeArithmetic", {"a", "b"}, &arithmetic, ir::Origin::Term),
+      dsl::trace_function(m, "ProbeRootAndCompares", {"a", "b"}, &root_and_compares, ir::Origin::Term)};
   const std::vector<std::pair<float, float>> pairs = op_probe_inputs();
   std::vector<std::vector<float>> in(2);
   for (auto [a, b] : pairs) in[0].push_back(a), in[1].push_back(b);
@@ -99,7 +120,8 @@ OpProbe probe_basic_ops(VulkanContext& ctx) {
   } else {
     std::string ops;
     for (size_t q = 0; q < per_op.size(); ++q)
-      if (per_op[q]) ops += fmt::format("{}{} ({} of {})", ops.empty() ? "" : ", ", kOpNames[q / 4][q % 4], per_op[q], n);
+      if (per_op[q])
+        ops += fmt::format("{}{} ({} of {})", ops.empty() ? "" : ", ", kOpNames[q / 4][q % 4], per_op[q], n);
     probe.summary = fmt::format("not correctly rounded: {} differ from C++ float; first: {}", ops, first);
   }
   return probe;

@@ -12,9 +12,9 @@ namespace brdf::verify {
 
 struct OpProbe {
   bool correctly_rounded = false;
-  size_t inputs = 0;     // input pairs dispatched
+  size_t inputs = 0;      // input pairs dispatched
   size_t mismatches = 0;  // results that differ from C++ float (any NaN matches any NaN)
-  std::string summary;   // one line for people: what was checked, or the first difference
+  std::string summary;    // one line for people: what was checked, or the first difference
 };
 
 // The hard inputs: every pair of a set of special values (signed zeros, subnormals, FLT_MIN, FLT_MAX,

@@ -20,12 +20,18 @@ using namespace brdf::dsl;
 namespace {
 Float inexact(Float x, Float y) { return pow(x, y) + exp(x) + exp2(y) + log(x) + log2(y) + rsqrt(x); }
 Float3 vector_pow(Float3 v, Float y) { return pow(v, Float3(y, y, y)) + exp2(v); }
-// The composites the pass spells out, without any inexact op.
-Float composites(Float x, Float y) {
-  Float3 v(x, y, x * y);
-  return min(x, y) + max(x, y) * 2 + clamp(x, -0.0f, y) + saturate(y) + lerp(x, y, 0.25f) + dot(v, v) + length(v) +
-         rcp(x) + normalize(v).y();
-}
+// The composites the pass spells out, without any inexact op: one each, so that a signed zero or a NaN
+// reaches the result.
+Float c_min(Float x, Float y) { return min(x, y); }
+Float c_max(Float x, Float y) { return max(x, y); }
+Float c_clamp(Float x, Float y) { return clamp(x, -0.0f, y); }
+Float c_saturate(Float x, Float) { return saturate(x); }
+Float c_lerp(Float x, Float y) { return lerp(x, y, 0.25f); }
+Float c_dot(Float x, Float y) { return dot(Float3(x, y, x * y), Float3(y, x, 2.0f)); }
+Float c_length(Float x, Float y) { return length(Float2(x, y)); }
+Float c_rcp(Float x, Float) { return rcp(x); }
+Float c_normalize(Float x, Float y) { return normalize(Float3(x, y, 1.0f)).x(); }
+Float c_vector_max(Float x, Float y) { return max(Float2(x, y), 0.0f).y(); }
 Float plain(Float x, Float y) { return abs(x) * y - sqrt(x) / (y + 1) + select(x < y, x, y); }
 
 template <class F>
@@ -78,30 +84,43 @@ TEST_CASE("exact_op_pass_test: a missing helper is a failure, and plain arithmet
 }
 
 TEST_CASE("exact_op_pass_test: spelled-out composites give the C++ prelude's bits, -0 and NaN included") {
-  ir::Module original, rewritten;
-  const uint32_t a = add(original, "c", &composites);
-  const passes::ExactOpFunctions helpers = spec::add_exact_op_helpers(rewritten);
-  const uint32_t b = add(rewritten, "c", &composites);
-  REQUIRE(passes::ExactOpPass(helpers).run(rewritten) == passes::Status::Changed);
-  const std::string ir_b = ir::print_function(rewritten, b);
-  for (const char* op :
-       {"= min ", "= max ", "= clamp ", "= saturate ", "= lerp ", "= dot ", "= length ", "= rcp ", "= normalize "})
-    CHECK(count(ir_b, op) == 0);
-  // normalize's 1/sqrt is the one helper call: the software rsqrt is 1 / sqrt(x), as the prelude's.
-  CHECK(count(ir_b, "@ExactRsqrt") == 1);
-  ir::FloatEvaluator ea(original), eb(rewritten);
+  using Fn = Float (*)(Float, Float);
+  const std::pair<const char*, Fn> composites[] = {{"min", &c_min},
+                                                   {"max", &c_max},
+                                                   {"clamp", &c_clamp},
+                                                   {"saturate", &c_saturate},
+                                                   {"lerp", &c_lerp},
+                                                   {"dot", &c_dot},
+                                                   {"length", &c_length},
+                                                   {"rcp", &c_rcp},
+                                                   {"normalize", &c_normalize},
+                                                   {"vector max", &c_vector_max}};
+  const float specials[] = {0.0f, -0.0f, 1.0f, -1.0f, NAN, INFINITY, -INFINITY, 1e-40f, 0.5f, 2.0f};
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(-2.0f, 2.0f);
-  const float specials[] = {0.0f, -0.0f, 1.0f, -1.0f, NAN, INFINITY, -INFINITY, 1e-40f};
-  int checked = 0;
-  for (int i = 0; i < 20000; ++i) {
-    const float x = i % 7 == 0 ? specials[i / 7 % 8] : u(rng), y = i % 5 == 0 ? specials[i / 5 % 8] : u(rng);
-    const float want = ir::evaluate_float(ea, a, std::vector<float>{x, y})[0];
-    const float got = ir::evaluate_float(eb, b, std::vector<float>{x, y})[0];
-    CAPTURE(x);
-    CAPTURE(y);
-    if (!same_bits(got, want)) CHECK(std::bit_cast<uint32_t>(got) == std::bit_cast<uint32_t>(want));
-    ++checked;
+  std::vector<std::pair<float, float>> inputs;
+  for (float x : specials)
+    for (float y : specials) inputs.emplace_back(x, y);
+  for (int i = 0; i < 2000; ++i) inputs.emplace_back(u(rng), u(rng));
+  for (const auto& [name, fn] : composites) {
+    CAPTURE(name);
+    ir::Module original, rewritten;
+    const uint32_t a = add(original, name, fn);
+    const passes::ExactOpFunctions helpers = spec::add_exact_op_helpers(rewritten);
+    const uint32_t b = add(rewritten, name, fn);
+    REQUIRE(passes::ExactOpPass(helpers).run(rewritten) == passes::Status::Changed);
+    const std::string ir_b = ir::print_function(rewritten, b);
+    for (const char* op :
+         {"= min ", "= max ", "= clamp ", "= saturate ", "= lerp ", "= dot ", "= length ", "= rcp ", "= normalize "})
+      CHECK(count(ir_b, op) == 0);
+    ir::FloatEvaluator ea(original), eb(rewritten);
+    int differ = 0;
+    for (auto [x, y] : inputs) {
+      const float want = ir::evaluate_float(ea, a, std::vector<float>{x, y})[0];
+      const float got = ir::evaluate_float(eb, b, std::vector<float>{x, y})[0];
+      if (same_bits(got, want)) continue;
+      if (++differ <= 3) CHECK_MESSAGE(false, name << "(" << x << ", " << y << ") = " << got << ", prelude " << want);
+    }
+    CHECK(differ == 0);
   }
-  CHECK(checked == 20000);
 }

@@ -79,8 +79,8 @@ TEST_CASE("exact_op_test: the folded literals of Diffuse_Gotanda's as-shipped em
   CHECK(g.reproducers[1].find("  shrunk: ") == 0);
   // The line's numbers: the C++ is the IR's float evaluation of the rewritten term on its inputs, and
   // the GLSL and the HLSL (the same folded constant) differ from it in some component.
-  spec::TracedModule tx = emit::prepare_terms({term}, {emit::Target::Cpp, spec::Profile::Ue4,
-                                                       emit::Frame::Standalone, false, true});
+  spec::TracedModule tx =
+      emit::prepare_terms({term}, {emit::Target::Cpp, spec::Profile::Ue4, emit::Frame::Standalone, false, true});
   ir::FloatEvaluator e(tx.module);
   const std::vector<float> want = ir::evaluate_float(e, tx.term_functions[0], inputs_of(line));
   bool differs = false;
