@@ -343,25 +343,31 @@ RunResult run_conformance(const VerifyOptions& o) {
     // Exact-op batches are held to the exact-op C++ and measured against it (exact_ref).
     ScanReference exact_ref = ref;
     exact_ref.cpp = &tc.cpp_exact_op;
-    std::vector<char> like_cpp(variants.size(), 0);  // per distinct batch: bit for bit its reference C++
+    // Per distinct batch: bit for bit the C++. Per exact-op variant (its batch may be another variant's,
+    // found equal at dispatch): bit for bit the exact-op C++.
+    std::vector<char> like_cpp(variants.size(), 0), like_exact_cpp(variants.size(), 0);
     const size_t cpp_scan = variants.size(), cpp_exact_scan = variants.size() + 1;
     std::vector<std::function<void()>> jobs;
-    std::vector<ScanResult> scans(variants.size() + 2), statistics(variants.size());
+    std::vector<ScanResult> scans(variants.size() + 2), statistics(variants.size()), exact_statistics(variants.size());
     jobs.push_back([&] { scans[cpp_scan] = scan_backend(Check::Ieee, 0, tc.cpp, own_ref, o.max_failures); });
     // The exact-op C++'s distances to the exact value: the C++'s where it is the same computation, else
     // not measured (a pass over every sample per term; exact-op mode is about the bits, not the error).
     for (size_t v = 0; v < variants.size(); ++v) {
-      if (same_as[v] != v || tc.gpu[v].empty()) continue;
-      const bool exact = is_exact_op(variants[v]);
-      like_cpp[v] = same_bits(tc.gpu[v], exact ? tc.cpp_exact_op : tc.cpp, n);
-      // (A differing exact-op batch has failed: its distances to the C++ and to the exact value are measured.)
-      if (!like_cpp[v])
-        jobs.push_back([&, v, exact] { scan_statistics(gpu_of(v), exact ? exact_ref : ref, statistics[v]); });
+      if (tc.gpu[same_as[v]].empty()) continue;
+      if (is_exact_op(variants[v])) {
+        like_exact_cpp[v] = same_bits(gpu_of(v), tc.cpp_exact_op, n);
+        // (A differing exact-op batch has failed: its distances to the C++ and to the exact value are measured.)
+        if (!like_exact_cpp[v]) jobs.push_back([&, v] { scan_statistics(gpu_of(v), exact_ref, exact_statistics[v]); });
+        continue;
+      }
+      if (same_as[v] != v) continue;
+      like_cpp[v] = same_bits(tc.gpu[v], tc.cpp, n);
+      if (!like_cpp[v]) jobs.push_back([&, v] { scan_statistics(gpu_of(v), ref, statistics[v]); });
     }
     for (size_t v : todo) {
       if (is_exact_op(variants[v])) {
-        // Bit for bit the C++: no sample fails (scans[v] stays empty).
-        if (!like_cpp[same_as[v]])
+        // Bit for bit the exact-op C++: no sample fails (scans[v] stays empty).
+        if (!like_exact_cpp[v])
           jobs.push_back([&, v] { scan_exact(gpu_of(v), tc.cpp_exact_op, n, o.max_failures, scans[v]); });
         continue;
       }
@@ -378,14 +384,15 @@ RunResult run_conformance(const VerifyOptions& o) {
       worker();
       helper.join();
     }
-    // Where the exact-op C++ is the C++'s computation (exact_calls), its statistics are the C++'s.
+    // Where the exact-op C++ is the C++'s computation (no helper call), its statistics are the C++'s.
     const size_t exact_stats = exact_calls[k] ? cpp_exact_scan : cpp_scan;
     for (size_t v = 0; v < variants.size(); ++v) {
       if (tc.gpu[same_as[v]].empty()) continue;
       if (scan_of[v] != v) scans[v] = scans[scan_of[v]];
       ScanResult& r = scans[v];
-      const bool cpp_bits = like_cpp[same_as[v]], exact = is_exact_op(variants[v]);
-      const ScanResult& from = cpp_bits ? scans[exact ? exact_stats : cpp_scan] : statistics[same_as[v]];
+      const bool exact = is_exact_op(variants[v]), cpp_bits = exact ? like_exact_cpp[v] : like_cpp[same_as[v]];
+      const ScanResult& from = exact ? (cpp_bits ? scans[exact_stats] : exact_statistics[v])
+                                     : (cpp_bits ? scans[cpp_scan] : statistics[same_as[v]]);
       r.defined = exact && cpp_bits ? scans[cpp_scan].defined : from.defined;
       r.to_exact = from.to_exact;
       r.worst_to_exact = from.worst_to_exact, r.worst_index = from.worst_index;
@@ -579,7 +586,7 @@ RunResult run_conformance(const VerifyOptions& o) {
       for (size_t i = 0; i < n; ++i) {
         bool pick = i % 64 == 0;
         for (size_t v : exact_variants)
-          if (!pick && different < kMaxDifferent && !like_cpp[same_as[v]])
+          if (!pick && different < kMaxDifferent && !like_exact_cpp[v])
             for (int c = 0; c < width && !pick; ++c) pick = !same_or_both_nan(gpu_of(v)[c][i], tc.cpp_exact_op[c][i]);
         if (pick) different += i % 64 != 0, picked.push_back(i);
       }

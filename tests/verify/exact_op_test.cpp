@@ -129,3 +129,34 @@ TEST_CASE("exact_op_test: un-mutated, exact-op GLSL and HLSL equal the C++ bit f
   CHECK(json["terms"][1]["backends"][9]["backend"] == "glsl/exact-op");
   CHECK(json["terms"][1]["backends"][9]["check"] == "exact");
 }
+
+TEST_CASE("exact_op_test: skipped exact-op backends are reported skipped, not passed, in every output") {
+  // A device whose basic operations are not correctly rounded takes this path too (its probe summary
+  // in place of "not requested"); lavapipe's are, so the option stands in for such a device here.
+  verify::VerifyOptions o;
+  o.terms = {spec::find_terms(spec::Profile::Ue4, "D_GGX")[0]};
+  o.samples = 1024;
+  o.exact_ops = false;
+  const verify::RunResult r = verify::run_conformance(o);
+  CHECK(r.pass);
+  CHECK_FALSE(r.op_probe.correctly_rounded);
+  REQUIRE(r.terms.size() == 1);
+  size_t skipped = 0;
+  for (const verify::BackendResult& b : r.terms[0].backends) {
+    const bool exact = b.backend.find("exact-op") != std::string::npos;
+    CHECK(b.skipped == exact);
+    skipped += b.skipped;
+  }
+  CHECK(skipped == 3);
+  const std::string table = verify::format_table(r), junit = verify::to_junit(r);
+  const nlohmann::json json = verify::to_json(r);
+  CHECK(table.find("exact ops: exact-op mode not requested; the exact-op backends are skipped\n") != std::string::npos);
+  CHECK(table.find("D_GGX(float,float)                           glsl/exact-op              skip\n") !=
+        std::string::npos);
+  CHECK(json["op_probe"]["correctly_rounded"] == false);
+  CHECK(json["terms"][0]["backends"][9]["skipped"] == true);
+  CHECK(json["terms"][0]["backends"][0].contains("skipped") == false);
+  CHECK(junit.find("tests=\"12\" failures=\"0\" skipped=\"3\"") != std::string::npos);
+  CHECK(junit.find("name=\"cpp/exact-op\">\n    <skipped message=\"exact-op mode not requested\"/>") !=
+        std::string::npos);
+}
