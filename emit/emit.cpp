@@ -36,6 +36,14 @@ spec::TracedModule prepare_terms(const std::vector<const spec::Term*>& terms, co
       exact.run(tm.module) == passes::Status::Failure ||
       passes::default_pipeline().run(tm.module) == passes::Status::Failure)
     throw std::runtime_error("the exact-op rewrite failed");
+  // Unreal's Common.ush helpers are neither the software implementations (its ClampedPow calls the native
+  // pow) nor precise: in exact-op mode the file defines its own, renamed so as not to clash with them.
+  for (uint32_t i = 0; i < tm.module.size(); ++i) {
+    ir::Function& f = tm.module.at(i);
+    if (f.origin != ir::Origin::CommonHelper) continue;
+    f.origin = ir::Origin::LocalHelper;
+    f.name = "Exact" + f.name;
+  }
   return tm;
 }
 

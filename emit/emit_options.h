@@ -21,6 +21,8 @@ struct EmitOptions {
   // helpers of spec/exact_ops.h, emitted alike for every target, and the composites are spelled out.
   // HLSL and GLSL keep the as-shipped expressions (what a compiler folds there, it folds here too) with
   // every local `precise` (the helpers' rounding tricks must not be reassociated); |precise| is ignored.
+  // Unreal's helpers (Pow5, ClampedPow, ...) become the file's own, prefixed Exact (ExactPow5), in every
+  // frame: Unreal's are not precise, and its ClampedPow calls the native pow.
   bool exact_ops = false;
 };
 

@@ -1,9 +1,11 @@
 // spec/exact_ops.cpp — the exact-op helpers (see exact_ops.h for what they guarantee).
 #include "spec/exact_ops.h"
 
+#include <algorithm>
 #include <array>
 #include <cfloat>
 #include <cmath>
+#include <string_view>
 
 #include "gen/passes/dependency_closure.h"
 #include "spec/dsl.h"
@@ -180,8 +182,11 @@ passes::ExactOpFunctions add_exact_op_helpers(ir::Module& m) {
 }
 
 bool calls_exact_op_helpers(const ir::Module& m, uint32_t fn) {
+  static const std::array<std::string_view, 8> names{"ExactPow",  "ExactExp",   "ExactExp2",      "ExactLog",
+                                                     "ExactLog2", "ExactRsqrt", "ExactLog2Split", "ExactExp2Split"};
   for (uint32_t f : passes::dependency_closure(m, {fn}))
-    if (m.at(f).origin == ir::Origin::LocalHelper && m.at(f).name.rfind("Exact", 0) == 0) return true;
+    if (m.at(f).origin == ir::Origin::LocalHelper && std::find(names.begin(), names.end(), m.at(f).name) != names.end())
+      return true;
   return false;
 }
 

@@ -179,3 +179,14 @@ TEST_CASE("cli_test: verify's environment and usage errors are one line with the
   CHECK(list.status == 0);
   CHECK(list.output.find("llvmpipe") != std::string::npos);
 }
+
+TEST_CASE("cli_test: emit --exact-ops prints the software helpers, precise, and defines its own Unreal helpers") {
+  auto r = brdfgen({"emit", "--target", "hlsl", "--frame", "unreal", "--exact-ops", "--terms", "D_Blinn,F_Schlick"});
+  CHECK(r.status == 0);
+  CHECK(r.output.find(", exact ops.") != std::string::npos);
+  CHECK(r.output.find("float ExactPow(float x, float y)") != std::string::npos);
+  CHECK(r.output.find("float ExactPow5(float x)") != std::string::npos);  // Unreal's Pow5 is not precise
+  CHECK(r.output.find(" Pow5(") == std::string::npos);
+  CHECK(r.output.find("pow(") == std::string::npos);
+  CHECK(r.output.find("\tprecise float ") != std::string::npos);
+}
