@@ -84,7 +84,7 @@ std::vector<std::pair<float, float>> op_probe_inputs() {
   return out;
 }
 
-OpProbe probe_basic_ops(VulkanContext& ctx) {
+OpProbe probe_basic_ops(VulkanContext& ctx, const std::function<std::string(std::string)>& mutate) {
   ir::Module m;
   const uint32_t fns[2] = {
       dsl::trace_function(m, "ProbeArithmetic", {"a", "b"}, &arithmetic, ir::Origin::Term),
@@ -101,7 +101,8 @@ OpProbe probe_basic_ops(VulkanContext& ctx) {
   for (int k = 0; k < 2; ++k) {
     const ir::Function& f = m.at(fns[k]);
     emit::EmitOptions o{emit::Target::Glsl, spec::Profile::Ue4, emit::Frame::Standalone, true};
-    const std::string library = emit::make_emitter(emit::Target::Glsl)->emit_file({&m, {fns[k]}, {nullptr}}, o);
+    std::string library = emit::make_emitter(emit::Target::Glsl)->emit_file({&m, {fns[k]}, {nullptr}}, o);
+    if (mutate) library = mutate(std::move(library));
     ComputeKernel kernel(ctx, compile_to_spirv(glsl_kernel(library, f), ShaderLanguage::Glsl, f.name), 2, 4);
     const std::vector<std::vector<float>> gpu = kernel.run(in, n);
     const std::vector<std::vector<float>> want = ir::evaluate_float_streams(cpu, fns[k], in, n);

@@ -4,7 +4,10 @@
 // bit only where they do; elsewhere its backends are skipped, and the report says why.
 #pragma once
 #include <cstddef>
+#include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "verify/vulkan_context.h"
 
@@ -25,6 +28,7 @@ std::vector<std::pair<float, float>> op_probe_inputs();
 // Dispatches pinned (precise) GLSL computing a + b, a - b, a * b, a / b, sqrt(a), a < b, a <= b and
 // a == b on op_probe_inputs() and compares each with C++ float. Throws CompileError if the probe does
 // not compile (a defect of brdfgen, not of the device).
-OpProbe probe_basic_ops(VulkanContext& ctx);
+// |mutate| rewrites the probe's GLSL before it is compiled (fault injection in tests).
+OpProbe probe_basic_ops(VulkanContext& ctx, const std::function<std::string(std::string)>& mutate = {});
 
 }  // namespace brdf::verify
