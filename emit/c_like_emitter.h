@@ -8,6 +8,8 @@
 // double, DXC evaluates HLSL literals in 64 bits): an expression over literals and PI is at most one
 // operation that folds exactly, printed in parentheses inside a larger one (`(21.0 / 20.0) * (1.0 - F0)`);
 // a longer chain, or a transcendental of literals, gets locals (`float t0 = 21.0 / 20.0;`).
+// In exact-op mode the locals are the plain form's, each `precise`, with the returned value and every call
+// argument a local.
 #pragma once
 #include <array>
 #include <string>

@@ -126,7 +126,8 @@ TEST_CASE("cli_test: verify writes JSON and JUnit, and exits 0 when every check 
   std::string j = test::read_file(json);
   CHECK(j.find("\"term\": \"D_GGX(float,float)\"") != std::string::npos);
   std::string x = test::read_file(junit);
-  CHECK(x.find("tests=\"9\" failures=\"0\"") != std::string::npos);
+  CHECK(x.find("tests=\"12\" failures=\"0\" skipped=\"0\"") != std::string::npos);
+  CHECK(x.find("<testcase classname=\"D_GGX(float,float)\" name=\"hlsl/exact-op\"/>") != std::string::npos);
   CHECK(x.find("<testcase classname=\"D_GGX(float,float)\" name=\"glsl/pinned/emitted\"/>") != std::string::npos);
 }
 
@@ -145,8 +146,10 @@ TEST_CASE("cli_test: verify --api ue4,ue5 runs both profiles, verifies a shared 
   CHECK(j.find("\"reused_from\": \"ue4\"") != std::string::npos);
   std::string x = test::read_file(junit);
   CHECK(x.find("<testsuites>") != std::string::npos);
-  CHECK(x.find("<testsuite name=\"brdfgen verify ue4\" tests=\"9\" failures=\"0\">") != std::string::npos);
-  CHECK(x.find("<testsuite name=\"brdfgen verify ue5\" tests=\"9\" failures=\"0\">") != std::string::npos);
+  CHECK(x.find("<testsuite name=\"brdfgen verify ue4\" tests=\"12\" failures=\"0\" skipped=\"0\">") !=
+        std::string::npos);
+  CHECK(x.find("<testsuite name=\"brdfgen verify ue5\" tests=\"12\" failures=\"0\" skipped=\"0\">") !=
+        std::string::npos);
   auto twice = brdfgen({"verify", "--api", "ue4,ue4"});
   CHECK(twice.status == 2);
   CHECK(twice.output == "brdfgen: error: --api names 'ue4' twice\n");
@@ -227,7 +230,7 @@ TEST_CASE(
   const std::string j = test::read_file(json);
   CHECK(j.find("\"verdict\": \"waived\"") != std::string::npos);
   CHECK(j.find("\"sample\": 769195") != std::string::npos);
-  CHECK(test::read_file(junit).find("tests=\"9\" failures=\"0\" skipped=\"4\">") != std::string::npos);
+  CHECK(test::read_file(junit).find("tests=\"12\" failures=\"0\" skipped=\"4\">") != std::string::npos);
   // Without the built-in entries the same sample fails; a file's entries are added (here one for exp, which
   // F_SchlickSG does not use: the run lists it as applying to the device, and it waives nothing).
   std::ofstream(file) << "{\"deviations\": [{\"driver\": \"llvmpipe\", \"version\": {\"min\": \"22.3.6\"}, \"op\": "
@@ -245,4 +248,15 @@ TEST_CASE(
   REQUIRE(listed.size() == 1);
   CHECK(listed[0]["op"] == "exp");
   CHECK(listed[0]["source"] == file);
+}
+
+TEST_CASE("cli_test: emit --exact-ops prints the software helpers, precise, and defines its own Unreal helpers") {
+  auto r = brdfgen({"emit", "--target", "hlsl", "--frame", "unreal", "--exact-ops", "--terms", "D_Blinn,F_Schlick"});
+  CHECK(r.status == 0);
+  CHECK(r.output.find(", exact ops.") != std::string::npos);
+  CHECK(r.output.find("float ExactPow(float x, float y)") != std::string::npos);
+  CHECK(r.output.find("float ExactPow5(float x)") != std::string::npos);  // Unreal's Pow5 is not precise
+  CHECK(r.output.find(" Pow5(") == std::string::npos);
+  CHECK(r.output.find("pow(") == std::string::npos);
+  CHECK(r.output.find("\tprecise float ") != std::string::npos);
 }

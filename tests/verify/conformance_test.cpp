@@ -30,12 +30,14 @@ TEST_CASE("conformance_test: every term of both profiles passes on lavapipe with
     MESSAGE(verify::format_times(r));
     CHECK(r.validation_messages.empty());
     REQUIRE(r.terms.size() == o.terms.size());
+    CHECK(r.op_probe.correctly_rounded);  // lavapipe: so the exact-op backends run
     for (const verify::TermResult& t : r.terms) {
       CAPTURE(t.key);
-      CHECK(t.samples > o.samples);  // the extreme set comes on top
-      REQUIRE(t.backends.size() == 9);
+      CHECK(t.samples > o.samples);      // the extreme set comes on top
+      REQUIRE(t.backends.size() == 12);  // 8 GPU variants, cpp, glsl/exact-op, hlsl/exact-op, cpp/exact-op
       for (const verify::BackendResult& b : t.backends) {
         CAPTURE(b.backend);
+        CHECK_FALSE(b.skipped);
         CHECK(b.pass);
         CHECK(b.samples == t.samples);
       }

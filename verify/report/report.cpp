@@ -25,6 +25,10 @@ std::string xml_escape(const std::string& s) {
   }
   return out;
 }
+// Exact-op rows measure the distance to the exact value only where it is another backend's (see
+// conformance_run.cpp): "-" (JSON null) where it was not measured.
+bool exact_op_row(const BackendResult& b) { return b.check == "exact" || b.backend == "cpp/exact-op"; }
+bool measured(const BackendResult& b, size_t c) { return b.to_exact[c].count > 0 || !exact_op_row(b); }
 nlohmann::json summary_json(const UlpSummary& s) {
   return {{"max_ulp", s.max}, {"p999_ulp", s.p999}, {"mean_ulp", s.mean}, {"max_bits", s.max_bits}};
 }
@@ -71,6 +75,7 @@ constexpr size_t kExtreme = static_cast<size_t>(InputClass::Extreme);
 const BackendResult* worst_backend(const TermResult& t) {
   const BackendResult* worst = nullptr;
   for (const BackendResult& b : t.backends) {
+    if (b.skipped) continue;
     if (!worst || b.failures > worst->failures || (b.failures == worst->failures && b.waived > worst->waived) ||
         (b.failures == worst->failures && b.waived == worst->waived &&
          b.to_exact[kInDomain].max > worst->to_exact[kInDomain].max))
@@ -80,8 +85,11 @@ const BackendResult* worst_backend(const TermResult& t) {
 }
 
 std::string header(const RunResult& r) {
-  return fmt::format("brdfgen verify: profile {}, device {}, seed {}, {} random samples per term, workgroup size {}\n",
-                     spec::to_string(r.profile), r.device, r.seed, r.samples, r.workgroup_size);
+  return fmt::format(
+      "brdfgen verify: profile {}, device {}, seed {}, {} random samples per term, workgroup size {}\nexact ops: "
+      "{}{}\n",
+      spec::to_string(r.profile), r.device, r.seed, r.samples, r.workgroup_size, r.op_probe.summary,
+      r.op_probe.correctly_rounded ? "" : "; the exact-op backends are skipped");
 }
 
 // Every backend's row (--details): today's columns over in-domain samples, then the extreme set's.
@@ -91,14 +99,19 @@ std::string backend_rows(const RunResult& r) {
                   "fails", "max→C++", "p99.9", "max→exact", "bits", "bound", "ext fails", "ext bits");
   for (const TermResult& t : r.terms) {
     for (const BackendResult& b : t.backends) {
-      std::string bound = b.check == "ieee"     ? "ieee"
-                          : b.check == "budget" ? fmt::format("{}+{}", ulps(b.bound_ulp), b.budget)
-                                                : ulps(b.bound_ulp);
+      if (b.skipped) {
+        s += fmt::format("{:<44} {:<24} {:>6}\n", t.key, b.backend, "skip");
+        continue;
+      }
+      std::string bound = b.check == "ieee" || b.check == "exact" ? b.check
+                          : b.check == "budget"                   ? fmt::format("{}+{}", ulps(b.bound_ulp), b.budget)
+                                                                  : ulps(b.bound_ulp);
       const UlpSummary &to_cpp = b.to_cpp[kInDomain], &to_exact = b.to_exact[kInDomain];
-      s += fmt::format("{:<44} {:<24} {:>6} {:>9} {:>9} {:>9} {:>9} {:>8.1f} {:>11} {:>9} {:>9.1f}\n", t.key, b.backend,
+      auto bits = [&](size_t c) { return measured(b, c) ? fmt::format("{:.1f}", b.to_exact[c].max_bits) : "-"; };
+      s += fmt::format("{:<44} {:<24} {:>6} {:>9} {:>9} {:>9} {:>9} {:>8} {:>11} {:>9} {:>9}\n", t.key, b.backend,
                        b.pass ? std::string(b.verdict()) : "FAIL", b.failures_by_class[kInDomain], ulps(to_cpp.max),
-                       ulps(to_cpp.p999), ulps(to_exact.max), to_exact.max_bits, bound, b.failures_by_class[kExtreme],
-                       b.to_exact[kExtreme].max_bits);
+                       ulps(to_cpp.p999), measured(b, kInDomain) ? ulps(to_exact.max) : "-", bits(kInDomain), bound,
+                       b.failures_by_class[kExtreme], bits(kExtreme));
     }
     std::string shared;  // variants that ran an earlier variant's program
     for (const BackendResult& b : t.backends)
@@ -190,6 +203,10 @@ nlohmann::json to_json(const RunResult& r) {
   j["device"] = r.device;
   j["profile"] = std::string(spec::to_string(r.profile));
   j["seed"] = r.seed;
+  j["op_probe"] = {{"correctly_rounded", r.op_probe.correctly_rounded},
+                   {"inputs", r.op_probe.inputs},
+                   {"mismatches", r.op_probe.mismatches},
+                   {"summary", r.op_probe.summary}};
   j["samples"] = r.samples;
   j["pass"] = r.pass;
   j["validation_messages"] = r.validation_messages;
@@ -233,10 +250,11 @@ nlohmann::json to_json(const RunResult& r) {
         jb[kInputClassNames[c]] = {{"defined", b.defined[c]},
                                    {"failures", b.failures_by_class[c]},
                                    {"to_cpp", summary_json(b.to_cpp[c])},
-                                   {"to_exact", summary_json(b.to_exact[c])},
+                                   {"to_exact", measured(b, c) ? summary_json(b.to_exact[c]) : nlohmann::json(nullptr)},
                                    {"worst_to_exact", b.worst_to_exact[c]}};
       jt["backends"].push_back(std::move(jb));
       if (!b.same_program_as.empty()) jt["backends"].back()["same_program_as"] = b.same_program_as;
+      if (b.skipped) jt["backends"].back()["skipped"] = true;
     }
     j["terms"].push_back(std::move(jt));
   }
@@ -248,13 +266,18 @@ namespace {
 std::string junit_suite(const RunResult& r, const std::string& indent) {
   size_t tests = 0, failures = 0, skipped = 0;
   for (const TermResult& t : r.terms)
-    for (const BackendResult& b : t.backends) ++tests, failures += b.pass ? 0 : 1, skipped += b.verdict() == "waived";
-  std::string s = fmt::format("{}<testsuite name=\"brdfgen verify {}\" tests=\"{}\" failures=\"{}\"{}>\n", indent,
-                              spec::to_string(r.profile), tests, failures,
-                              skipped > 0 ? fmt::format(" skipped=\"{}\"", skipped) : "");
+    for (const BackendResult& b : t.backends)
+      ++tests, failures += b.pass ? 0 : 1, skipped += b.skipped || b.verdict() == "waived";
+  std::string s = fmt::format("{}<testsuite name=\"brdfgen verify {}\" tests=\"{}\" failures=\"{}\" skipped=\"{}\">\n",
+                              indent, spec::to_string(r.profile), tests, failures, skipped);
   for (const TermResult& t : r.terms)
     for (const BackendResult& b : t.backends) {
       s += fmt::format("{}  <testcase classname=\"{}\" name=\"{}\"", indent, xml_escape(t.key), xml_escape(b.backend));
+      if (b.skipped) {
+        s += fmt::format(">\n{}    <skipped message=\"{}\"/>\n{}  </testcase>\n", indent,
+                         xml_escape(r.op_probe.summary), indent);
+        continue;
+      }
       if (b.verdict() == "pass") {
         s += "/>\n";
         continue;

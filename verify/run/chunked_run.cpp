@@ -3,9 +3,9 @@
 
 #include <fmt/format.h>
 #include <algorithm>
-#include <stdexcept>
-#include <filesystem>
 #include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
 
 #include "verify/backends/cpp_backend.h"
 #include "verify/run/interval_selection.h"
@@ -32,7 +32,7 @@ void append_reproducers(std::vector<std::string>& to, const std::vector<std::str
 
 std::shared_ptr<const UlpStats> merged(const std::shared_ptr<const UlpStats>& a,
                                        const std::shared_ptr<const UlpStats>& b) {
-  if (!a || !b) throw std::logic_error("chunked run: a chunk kept no histogram");
+  if (!a || !b) return a ? a : b;  // (a row without the statistic: an exact-op row's distance to the exact value)
   auto m = std::make_shared<UlpStats>(*a);
   m->merge(*b);
   return m;
@@ -103,8 +103,8 @@ void finish_merge(RunResult& total) {
   for (TermResult& t : total.terms)
     for (BackendResult& b : t.backends)
       for (size_t k = 0; k < kInputClasses; ++k) {
-        b.to_cpp[k] = b.to_cpp_stats[k]->summary();
-        b.to_exact[k] = b.to_exact_stats[k]->summary();
+        b.to_cpp[k] = b.to_cpp_stats[k] ? b.to_cpp_stats[k]->summary() : UlpSummary{};
+        b.to_exact[k] = b.to_exact_stats[k] ? b.to_exact_stats[k]->summary() : UlpSummary{};
         b.to_cpp_stats[k] = b.to_exact_stats[k] = nullptr;  // (merged: no longer needed)
       }
 }

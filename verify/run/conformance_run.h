@@ -12,6 +12,7 @@
 #include "spec/term.h"
 #include "verify/backends/gpu_backend.h"
 #include "verify/device/device_deviation.h"
+#include "verify/device/op_probe.h"
 #include "verify/device/vulkan_context.h"
 #include "verify/numbers/ulp_stats.h"
 #include "verify/run/deviation_waiver.h"
@@ -39,6 +40,8 @@ struct VerifyOptions {
   uint32_t shard_index = 0, shard_count = 1;  // this run checks the terms with (position % count) == index
   size_t max_failures = 3;                    // reproducers kept per backend
   bool shrink = true;
+  // Exact-op mode (gpu_variants()): false leaves its backends out, reported as skipped.
+  bool exact_ops = true;
   SourceMutator mutate_source;  // fault injection (tests); never cached
   // Known device deviations (verify/device_deviation.h): the entries that apply to the run's device waive
   // the failing samples they cover (verify/deviation_waiver.h). Default: the built-in ones.
@@ -50,10 +53,12 @@ struct VerifyOptions {
   std::function<void(size_t done, size_t total, const std::string& step)> progress;
 };
 
-// One backend of one term: a GPU variant ("glsl/pinned/emitted") or "cpp".
+// One backend of one term: a GPU variant ("glsl/pinned/emitted", "glsl/exact-op"), "cpp", or "cpp/exact-op"
+// (the C++ of the exact-op emission, held to the IR's float evaluation of the rewritten term on every 64th
+// sample and on every sample where an exact-op GPU result differs from it).
 struct BackendResult {
   std::string backend;
-  std::string check;   // "interval" (pinned), "budget" (as shipped), "ieee" (C++)
+  std::string check;   // "interval" (pinned), "budget" (as shipped), "ieee" (C++), "exact" (exact-op GPU)
   size_t samples = 0;  // compared
   // Split by input class (InputClass: in-domain, extreme), as every statistic below that is per class.
   ByClass<size_t> defined{};  // of which the result is defined: a bounded interval, or where no interval was
@@ -86,6 +91,10 @@ struct BackendResult {
   std::vector<Waiver> waivers;
   // "fail"; "waived" when it passes only because of waivers; "pass".
   std::string_view verdict() const { return !pass ? "fail" : waived > 0 ? "waived" : "pass"; }
+
+  // Exact-op backends on a device whose basic operations are not correctly rounded (RunResult::op_probe):
+  // not run, and not passed either: the report says skipped. |pass| stays true (nothing failed).
+  bool skipped = false;
 };
 
 struct TermResult {
@@ -124,6 +133,7 @@ struct RunTimes {
 
 struct RunResult {
   std::string device;
+  OpProbe op_probe;  // measured at the start of the run: whether exact-op mode can hold the device to the C++
   uint32_t workgroup_size = 0;  // measured at the start of the run (ComputeKernel::choose_workgroup_size)
   spec::Profile profile = spec::Profile::Ue4;
   uint64_t seed = 0;

@@ -91,7 +91,7 @@ TEST_CASE("report_test: JUnit skips a testcase whose only failures are waived, w
   CHECK(x.find("<testcase classname=\"T(float)\" name=\"cpp\"/>") != std::string::npos);
   // Beside a real failure, the waivers are listed in the failure's body and the testcase fails.
   const std::string f = to_junit(run_with_waiver(true));
-  CHECK(f.find("tests=\"2\" failures=\"1\">") != std::string::npos);
+  CHECK(f.find("tests=\"2\" failures=\"1\" skipped=\"0\">") != std::string::npos);
   CHECK(f.find("<failure message=\"1 of 100 samples failed (interval); 1 more waived by known device deviations\">"
                "the failing reproducer\n  waived: ") != std::string::npos);
   CHECK(f.find("<skipped") == std::string::npos);
