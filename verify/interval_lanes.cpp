@@ -7,9 +7,11 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "gen/ir/diagnostics.h"
 #include "gen/ir/evaluator.h"
+#include "gen/ir/op.h"
 
 namespace brdf::verify {
 namespace {
@@ -79,70 +81,66 @@ T each(const T& a, const T& b, F f) {
   return r;
 }
 
-}  // namespace
-
-// The scalar op, lane by lane.
-#define BRDF_EACH1(name)                                              \
-  T IntervalLanes::name(const T& a) const {                           \
-    T r;                                                              \
-    for (size_t i = 0; i < N; ++i) set(r, i, scalar.name(get(a, i))); \
-    return r;                                                         \
-  }
-#define BRDF_EACH2(R, name)                                                      \
-  R IntervalLanes::name(const T& a, const T& b) const {                          \
-    R r;                                                                         \
-    for (size_t i = 0; i < N; ++i) put(r, i, scalar.name(get(a, i), get(b, i))); \
-    return r;                                                                    \
-  }
-#define BRDF_EACH3(name)                                                                    \
-  T IntervalLanes::name(const T& a, const T& b, const T& c) const {                         \
-    T r;                                                                                    \
-    for (size_t i = 0; i < N; ++i) set(r, i, scalar.name(get(a, i), get(b, i), get(c, i))); \
-    return r;                                                                               \
-  }
-namespace {
+// Lane i of an operand, and of a result.
+inline FloatInterval lane(const T& a, size_t i) { return IntervalLanes::get(a, i); }
+inline IntervalBool lane(const B& c, size_t i) { return c[i]; }
 inline void put(T& r, size_t i, const FloatInterval& v) { IntervalLanes::set(r, i, v); }
 inline void put(B& r, size_t i, const IntervalBool& v) { r[i] = v; }
-}  // namespace
 
-BRDF_EACH2(T, div)
-BRDF_EACH2(B, lt)
-BRDF_EACH2(B, le)
-BRDF_EACH2(B, eq)
-BRDF_EACH2(B, ne)
-BRDF_EACH1(sqrt)
-BRDF_EACH1(rsqrt)
-BRDF_EACH1(rcp)
-BRDF_EACH2(T, pow)
-BRDF_EACH1(exp)
-BRDF_EACH1(exp2)
-BRDF_EACH1(log)
-BRDF_EACH1(log2)
-BRDF_EACH3(lerp)
-BRDF_EACH2(T, normalize_component)
-#undef BRDF_EACH1
-#undef BRDF_EACH2
-#undef BRDF_EACH3
+// over_lanes(Tag<op>{}, lanes, operands...) is op |op| over the lanes: a straight-line loop below where
+// there is one, else (the template) VulkanIntervalOps' op lane by lane.
+template <ir::Op>
+struct Tag {};
 
-T IntervalLanes::constant(float v) const {
-  const FloatInterval c = scalar.constant(v);
+// VulkanIntervalOps' member for op |op| (its ops.def |member|).
+#define BRDF_SCALAR_OP(name, member)                                             \
+  template <class... A>                                                          \
+  auto scalar_op(Tag<ir::Op::name>, const VulkanIntervalOps& s, const A&... a) { \
+    return s.member(a...);                                                       \
+  }
+#define BRDF_SCALAR_map(name, member) BRDF_SCALAR_OP(name, member)
+#define BRDF_SCALAR_compare(name, member) BRDF_SCALAR_OP(name, member)
+#define BRDF_SCALAR_swapped(name, member)
+#define BRDF_SCALAR_select(name, member) BRDF_SCALAR_OP(name, member)
+#define BRDF_SCALAR_constant(name, member)
+#define BRDF_SCALAR_own(name, member)
+#define BRDF_OP(name, token, prec, arity, flags, eval, member) BRDF_SCALAR_##eval(name, member)
+#include "gen/ir/ops.def"
+#undef BRDF_OP
+#undef BRDF_SCALAR_own
+#undef BRDF_SCALAR_constant
+#undef BRDF_SCALAR_select
+#undef BRDF_SCALAR_swapped
+#undef BRDF_SCALAR_compare
+#undef BRDF_SCALAR_map
+#undef BRDF_SCALAR_OP
+
+// The lane value of a scalar result: T for an interval, B for a Bool.
+template <class S>
+using LanesOf = std::conditional_t<std::is_same_v<S, IntervalBool>, B, T>;
+
+template <ir::Op op, class... A>
+auto over_lanes(Tag<op> tag, const IntervalLanes& o, const A&... a)
+    -> LanesOf<decltype(scalar_op(tag, o.scalar, lane(a, 0)...))> {
+  LanesOf<decltype(scalar_op(tag, o.scalar, lane(a, 0)...))> r;
+  for (size_t i = 0; i < N; ++i) put(r, i, scalar_op(tag, o.scalar, lane(a, i)...));
+  return r;
+}
+
+// The straight-line loops: literals, and the correctly rounded fp32 ops.
+T over_lanes(Tag<ir::Op::Const>, const IntervalLanes& o, float v) {
+  const FloatInterval c = o.scalar.constant(v);
   T r;
   r.lo.fill(c.lo), r.hi.fill(c.hi), r.any.fill(c.any);
   return r;
 }
-B IntervalLanes::bool_constant(bool v) const {
+B over_lanes(Tag<ir::Op::Const>, const IntervalLanes& o, bool v) {
   B r;
-  r.fill(scalar.bool_constant(v));
+  r.fill(o.scalar.bool_constant(v));
   return r;
 }
 
-T IntervalLanes::select(const B& c, const T& a, const T& b) const {
-  T r;
-  for (size_t i = 0; i < N; ++i) set(r, i, scalar.select(c[i], get(a, i), get(b, i)));
-  return r;
-}
-
-T IntervalLanes::neg(const T& a) const {
+T over_lanes(Tag<ir::Op::Neg>, const IntervalLanes&, const T& a) {
   T r;
   for (size_t i = 0; i < N; ++i) {
     r.lo[i] = a.any[i] ? a.lo[i] : -a.hi[i];
@@ -152,7 +150,8 @@ T IntervalLanes::neg(const T& a) const {
   return r;
 }
 
-T IntervalLanes::add(const T& a, const T& b) const {
+T over_lanes(Tag<ir::Op::Add>, const IntervalLanes& o, const T& a, const T& b) {
+  const VulkanIntervalOps& scalar = o.scalar;
   if (scalar.fp16) return each(a, b, [&](const FloatInterval& x, const FloatInterval& y) { return scalar.add(x, y); });
   T r;
   const bool flush = scalar.allow_denorm_flush;
@@ -164,9 +163,10 @@ T IntervalLanes::add(const T& a, const T& b) const {
   return r;
 }
 
-T IntervalLanes::sub(const T& a, const T& b) const { return add(a, neg(b)); }
+T over_lanes(Tag<ir::Op::Sub>, const IntervalLanes& o, const T& a, const T& b) { return o.add(a, o.neg(b)); }
 
-T IntervalLanes::mul(const T& a, const T& b) const {
+T over_lanes(Tag<ir::Op::Mul>, const IntervalLanes& o, const T& a, const T& b) {
+  const VulkanIntervalOps& scalar = o.scalar;
   if (scalar.fp16) return each(a, b, [&](const FloatInterval& x, const FloatInterval& y) { return scalar.mul(x, y); });
   T r;
   const bool flush = scalar.allow_denorm_flush;
@@ -182,19 +182,19 @@ T IntervalLanes::mul(const T& a, const T& b) const {
   return r;
 }
 
-T IntervalLanes::min(const T& a, const T& b) const {
+T over_lanes(Tag<ir::Op::Min>, const IntervalLanes&, const T& a, const T& b) {
   T r;
   for (size_t i = 0; i < N; ++i)
     store(r, i, std::min(a.lo[i], b.lo[i]), std::min(a.hi[i], b.hi[i]), a.any[i] | b.any[i]);
   return r;
 }
-T IntervalLanes::max(const T& a, const T& b) const {
+T over_lanes(Tag<ir::Op::Max>, const IntervalLanes&, const T& a, const T& b) {
   T r;
   for (size_t i = 0; i < N; ++i)
     store(r, i, std::max(a.lo[i], b.lo[i]), std::max(a.hi[i], b.hi[i]), a.any[i] | b.any[i]);
   return r;
 }
-T IntervalLanes::clamp(const T& x, const T& lo, const T& hi) const {
+T over_lanes(Tag<ir::Op::Clamp>, const IntervalLanes&, const T& x, const T& lo, const T& hi) {
   T r;
   for (size_t i = 0; i < N; ++i) {
     const bool any = x.any[i] | lo.any[i] | hi.any[i] | (lo.hi[i] > hi.lo[i]);  // undefined when lo > hi
@@ -202,13 +202,13 @@ T IntervalLanes::clamp(const T& x, const T& lo, const T& hi) const {
   }
   return r;
 }
-T IntervalLanes::saturate(const T& a) const {
+T over_lanes(Tag<ir::Op::Saturate>, const IntervalLanes&, const T& a) {
   T r;
   for (size_t i = 0; i < N; ++i)
     store(r, i, std::min(std::max(a.lo[i], 0.0f), 1.0f), std::min(std::max(a.hi[i], 0.0f), 1.0f), a.any[i]);
   return r;
 }
-T IntervalLanes::abs(const T& a) const {
+T over_lanes(Tag<ir::Op::Abs>, const IntervalLanes&, const T& a) {
   T r;
   for (size_t i = 0; i < N; ++i) {
     const float lo = a.lo[i], hi = a.hi[i];
@@ -217,6 +217,48 @@ T IntervalLanes::abs(const T& a) const {
     r.hi[i] = keep ? hi : flip ? -lo : std::max(-lo, hi);
     r.any[i] = a.any[i];
   }
+  return r;
+}
+
+}  // namespace
+
+// The members the header declares from ops.def, each over_lanes of its op.
+#define BRDF_DEFINE_map(name, member, arity) BRDF_DEFINE_OP##arity(name, member)
+#define BRDF_DEFINE_OP1(name, member) \
+  T IntervalLanes::member(const T& a) const { return over_lanes(Tag<ir::Op::name>{}, *this, a); }
+#define BRDF_DEFINE_OP2(name, member) \
+  T IntervalLanes::member(const T& a, const T& b) const { return over_lanes(Tag<ir::Op::name>{}, *this, a, b); }
+#define BRDF_DEFINE_OP3(name, member)                                 \
+  T IntervalLanes::member(const T& a, const T& b, const T& c) const { \
+    return over_lanes(Tag<ir::Op::name>{}, *this, a, b, c);           \
+  }
+#define BRDF_DEFINE_compare(name, member, arity) \
+  B IntervalLanes::member(const T& a, const T& b) const { return over_lanes(Tag<ir::Op::name>{}, *this, a, b); }
+#define BRDF_DEFINE_swapped(name, member, arity)
+#define BRDF_DEFINE_select(name, member, arity)                       \
+  T IntervalLanes::member(const B& c, const T& a, const T& b) const { \
+    return over_lanes(Tag<ir::Op::name>{}, *this, c, a, b);           \
+  }
+#define BRDF_DEFINE_constant(name, member, arity)                                              \
+  T IntervalLanes::member(float v) const { return over_lanes(Tag<ir::Op::name>{}, *this, v); } \
+  B IntervalLanes::bool_##member(bool v) const { return over_lanes(Tag<ir::Op::name>{}, *this, v); }
+#define BRDF_DEFINE_own(name, member, arity)
+#define BRDF_OP(name, token, prec, arity, flags, eval, member) BRDF_DEFINE_##eval(name, member, arity)
+#include "gen/ir/ops.def"
+#undef BRDF_OP
+#undef BRDF_DEFINE_own
+#undef BRDF_DEFINE_constant
+#undef BRDF_DEFINE_select
+#undef BRDF_DEFINE_swapped
+#undef BRDF_DEFINE_compare
+#undef BRDF_DEFINE_OP3
+#undef BRDF_DEFINE_OP2
+#undef BRDF_DEFINE_OP1
+#undef BRDF_DEFINE_map
+
+T IntervalLanes::normalize_component(const T& x, const T& dot) const {
+  T r;
+  for (size_t i = 0; i < N; ++i) set(r, i, scalar.normalize_component(get(x, i), get(dot, i)));
   return r;
 }
 

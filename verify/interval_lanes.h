@@ -29,36 +29,33 @@ struct IntervalLanes {
   static FloatInterval get(const T& a, size_t i) { return {a.lo[i], a.hi[i], a.any[i] != 0}; }
   static void set(T& r, size_t i, const FloatInterval& v) { r.lo[i] = v.lo, r.hi[i] = v.hi, r.any[i] = v.any; }
 
-  T constant(float v) const;
-  B bool_constant(bool v) const;
-
-  T neg(const T& a) const;
-  T add(const T& a, const T& b) const;
-  T sub(const T& a, const T& b) const;
-  T mul(const T& a, const T& b) const;
-  T div(const T& a, const T& b) const;
-
-  B lt(const T& a, const T& b) const;
-  B le(const T& a, const T& b) const;
-  B eq(const T& a, const T& b) const;
-  B ne(const T& a, const T& b) const;
-  T select(const B& c, const T& a, const T& b) const;
-
-  T min(const T& a, const T& b) const;
-  T max(const T& a, const T& b) const;
-  T clamp(const T& x, const T& lo, const T& hi) const;
-  T saturate(const T& a) const;
-  T abs(const T& a) const;
-
-  T sqrt(const T& a) const;
-  T rsqrt(const T& a) const;
-  T rcp(const T& a) const;
-  T pow(const T& a, const T& b) const;
-  T exp(const T& a) const;
-  T exp2(const T& a) const;
-  T log(const T& a) const;
-  T log2(const T& a) const;
-  T lerp(const T& a, const T& b, const T& t) const;
+  // One member per op of ops.def that ir::Evaluator reaches through an Ops member (|eval| map, compare,
+  // select, constant), defined in interval_lanes.cpp: a straight-line loop for the correctly rounded fp32
+  // ops, the scalar op lane by lane for the others.
+#define BRDF_INTERVAL_LANES_map(member, arity) BRDF_INTERVAL_LANES_OP##arity(member)
+#define BRDF_INTERVAL_LANES_OP1(member) T member(const T& a) const;
+#define BRDF_INTERVAL_LANES_OP2(member) T member(const T& a, const T& b) const;
+#define BRDF_INTERVAL_LANES_OP3(member) T member(const T& a, const T& b, const T& c) const;
+#define BRDF_INTERVAL_LANES_compare(member, arity) B member(const T& a, const T& b) const;
+#define BRDF_INTERVAL_LANES_swapped(member, arity)
+#define BRDF_INTERVAL_LANES_select(member, arity) T member(const B& c, const T& a, const T& b) const;
+#define BRDF_INTERVAL_LANES_constant(member, arity) \
+  T member(float v) const;                          \
+  B bool_##member(bool v) const;
+#define BRDF_INTERVAL_LANES_own(member, arity)
+#define BRDF_OP(name, token, prec, arity, flags, eval, member) BRDF_INTERVAL_LANES_##eval(member, arity)
+#include "gen/ir/ops.def"
+#undef BRDF_OP
+#undef BRDF_INTERVAL_LANES_own
+#undef BRDF_INTERVAL_LANES_constant
+#undef BRDF_INTERVAL_LANES_select
+#undef BRDF_INTERVAL_LANES_swapped
+#undef BRDF_INTERVAL_LANES_compare
+#undef BRDF_INTERVAL_LANES_OP3
+#undef BRDF_INTERVAL_LANES_OP2
+#undef BRDF_INTERVAL_LANES_OP1
+#undef BRDF_INTERVAL_LANES_map
+  // Not an op: how Normalize forms a component from the squared length (see ir::Evaluator).
   T normalize_component(const T& x, const T& dot) const;
 };
 

@@ -9,6 +9,7 @@
 #include <new>
 #include <span>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "gen/ir/diagnostics.h"
@@ -94,7 +95,7 @@ class Evaluator {
 
   // Writes node |n|'s value into |r| (its slot in |vals|, distinct from every operand's): in place, since a
   // value over many lanes (gen/ir/lanes.h) is large to copy. Components past the node's width are stale.
-  // (Param nodes are not evaluated: run_into points at the argument.)
+  // One case per op of ops.def, formed from its |eval| and |member| columns.
   void eval_node(const Graph& g, const Node& n, const std::vector<const V*>& at, V& r) {
     const int w = std::min<int>(n.type.width, 4);  // (the bound tells GCC's -Wstringop-overflow too)
     auto arg = [&](int k) -> const V& { return *at[n.args[k]]; };
@@ -103,82 +104,75 @@ class Evaluator {
       const Node& a = g.node(n.args[k]);
       return arg(k).c[a.type.width == 1 ? 0 : i];
     };
-    auto map1 = [&](auto f) {
-      for (int i = 0; i < w; ++i) put(r.c[i], [&] { return f(comp(0, i)); });
-    };
-    auto map2 = [&](auto f) {
-      for (int i = 0; i < w; ++i) put(r.c[i], [&] { return f(comp(0, i), comp(1, i)); });
-    };
-    auto map3 = [&](auto f) {
-      for (int i = 0; i < w; ++i) put(r.c[i], [&] { return f(comp(0, i), comp(1, i), comp(2, i)); });
+    // f over the operands |k...|, component by component.
+    auto map = [&]<int... k>(std::integer_sequence<int, k...>, auto f) {
+      for (int i = 0; i < w; ++i) put(r.c[i], [&] { return f(comp(k, i)...); });
     };
     Ops& o = ops_;
+#define BRDF_EVAL_map(member, arity) \
+  map(std::make_integer_sequence<int, arity>{}, [&](const auto&... x) { return o.member(x...); })
+#define BRDF_EVAL_compare(member, arity) r.b = o.member(arg(0).c[0], arg(1).c[0])
+#define BRDF_EVAL_swapped(member, arity) r.b = o.member(arg(1).c[0], arg(0).c[0])
+#define BRDF_EVAL_select(member, arity) \
+  for (int i = 0; i < w; ++i) r.c[i] = o.member(arg(0).b, arg(1).c[i], arg(2).c[i])
+#define BRDF_EVAL_constant(member, arity) \
+  if (n.type.is_float())                  \
+    r.c[0] = o.member(n.value);           \
+  else                                    \
+    r.b = o.bool_##member(n.value != 0)
+#define BRDF_EVAL_own(member, arity) eval_##member(g, n, at, r)
+#define BRDF_OP(name, token, prec, arity, flags, eval, member) \
+  case Op::name: BRDF_EVAL_##eval(member, arity); return;
     switch (n.op) {
-      case Op::Param: internal_check(false) << "a parameter is not evaluated"; return;
-      case Op::Const:
-        if (n.type.is_float())
-          r.c[0] = o.constant(n.value);
-        else
-          r.b = o.bool_constant(n.value != 0);
-        return;
-      case Op::Neg: map1([&](const T& a) { return o.neg(a); }); return;
-      case Op::Add: map2([&](const T& a, const T& b) { return o.add(a, b); }); return;
-      case Op::Sub: map2([&](const T& a, const T& b) { return o.sub(a, b); }); return;
-      case Op::Mul: map2([&](const T& a, const T& b) { return o.mul(a, b); }); return;
-      case Op::Div: map2([&](const T& a, const T& b) { return o.div(a, b); }); return;
-      case Op::Lt: r.b = o.lt(arg(0).c[0], arg(1).c[0]); return;
-      case Op::Le: r.b = o.le(arg(0).c[0], arg(1).c[0]); return;
-      case Op::Gt: r.b = o.lt(arg(1).c[0], arg(0).c[0]); return;
-      case Op::Ge: r.b = o.le(arg(1).c[0], arg(0).c[0]); return;
-      case Op::Eq: r.b = o.eq(arg(0).c[0], arg(1).c[0]); return;
-      case Op::Ne: r.b = o.ne(arg(0).c[0], arg(1).c[0]); return;
-      case Op::Select:
-        for (int i = 0; i < w; ++i) r.c[i] = o.select(arg(0).b, arg(1).c[i], arg(2).c[i]);
-        return;
-      case Op::Min: map2([&](const T& a, const T& b) { return o.min(a, b); }); return;
-      case Op::Max: map2([&](const T& a, const T& b) { return o.max(a, b); }); return;
-      case Op::Clamp: map3([&](const T& x, const T& lo, const T& hi) { return o.clamp(x, lo, hi); }); return;
-      case Op::Saturate: map1([&](const T& a) { return o.saturate(a); }); return;
-      case Op::Abs: map1([&](const T& a) { return o.abs(a); }); return;
-      case Op::Sqrt: map1([&](const T& a) { return o.sqrt(a); }); return;
-      case Op::Rsqrt: map1([&](const T& a) { return o.rsqrt(a); }); return;
-      case Op::Rcp: map1([&](const T& a) { return o.rcp(a); }); return;
-      case Op::Pow: map2([&](const T& a, const T& b) { return o.pow(a, b); }); return;
-      case Op::Exp: map1([&](const T& a) { return o.exp(a); }); return;
-      case Op::Exp2: map1([&](const T& a) { return o.exp2(a); }); return;
-      case Op::Log: map1([&](const T& a) { return o.log(a); }); return;
-      case Op::Log2: map1([&](const T& a) { return o.log2(a); }); return;
-      case Op::Lerp: map3([&](const T& a, const T& b, const T& t) { return o.lerp(a, b, t); }); return;
-      case Op::Dot: r.c[0] = dot(arg(0), arg(1), g.node(n.args[0]).type.width); return;
-      case Op::Length: r.c[0] = o.sqrt(dot(arg(0), arg(0), g.node(n.args[0]).type.width)); return;
-      case Op::Normalize: {
-        // Ops may say how a component is formed from the squared length (the Vulkan bound inherits from
-        // x / length(x)); by default it is x * rsqrt(dot), as the C++ target computes it.
-        T d = dot(arg(0), arg(0), w);
-        if constexpr (requires { o.normalize_component(d, d); }) {
-          for (int i = 0; i < w; ++i) r.c[i] = o.normalize_component(arg(0).c[i], d);
-        } else {
-          T s = o.rsqrt(d);
-          for (int i = 0; i < w; ++i) r.c[i] = o.mul(arg(0).c[i], s);
-        }
-        return;
-      }
-      case Op::Swizzle:
-        for (int i = 0; i < w; ++i) r.c[i] = arg(0).c[swizzle_component(n.aux, i)];
-        return;
-      case Op::Construct:
-        for (int i = 0; i < w; ++i) r.c[i] = arg(i).c[0];
-        return;
-      case Op::Call: {
-        internal_check(n.nargs == static_cast<int>(module_.at(n.aux).params.size()))
-            << module_.at(n.aux).name << ": wrong argument count";
-        std::array<const V*, kMaxArgs> call_args{};
-        for (int k = 0; k < std::min<int>(n.nargs, kMaxArgs); ++k) call_args[k] = &arg(k);
-        run_into(n.aux, call_args.data(), r);
-        return;
-      }
+#include "gen/ir/ops.def"
     }
+#undef BRDF_OP
+#undef BRDF_EVAL_own
+#undef BRDF_EVAL_constant
+#undef BRDF_EVAL_select
+#undef BRDF_EVAL_swapped
+#undef BRDF_EVAL_compare
+#undef BRDF_EVAL_map
     internal_check(false) << "unknown op";
+  }
+
+  // The ops of eval |own| (ops.def), with eval_node's arguments.
+  void eval_param(const Graph&, const Node&, const std::vector<const V*>&, V&) {
+    internal_check(false) << "a parameter is not evaluated";  // (run_into points at the argument)
+  }
+  void eval_dot(const Graph& g, const Node& n, const std::vector<const V*>& at, V& r) {
+    r.c[0] = dot(*at[n.args[0]], *at[n.args[1]], g.node(n.args[0]).type.width);
+  }
+  void eval_length(const Graph& g, const Node& n, const std::vector<const V*>& at, V& r) {
+    r.c[0] = ops_.sqrt(dot(*at[n.args[0]], *at[n.args[0]], g.node(n.args[0]).type.width));
+  }
+  void eval_normalize(const Graph&, const Node& n, const std::vector<const V*>& at, V& r) {
+    const int w = std::min<int>(n.type.width, 4);
+    const V& a = *at[n.args[0]];
+    // Ops may say how a component is formed from the squared length (the Vulkan bound inherits from
+    // x / length(x)); by default it is x * rsqrt(dot), as the C++ target computes it.
+    T d = dot(a, a, w);
+    if constexpr (requires { ops_.normalize_component(d, d); }) {
+      for (int i = 0; i < w; ++i) r.c[i] = ops_.normalize_component(a.c[i], d);
+    } else {
+      T s = ops_.rsqrt(d);
+      for (int i = 0; i < w; ++i) r.c[i] = ops_.mul(a.c[i], s);
+    }
+  }
+  void eval_swizzle(const Graph&, const Node& n, const std::vector<const V*>& at, V& r) {
+    const int w = std::min<int>(n.type.width, 4);
+    for (int i = 0; i < w; ++i) r.c[i] = at[n.args[0]]->c[swizzle_component(n.aux, i)];
+  }
+  void eval_construct(const Graph&, const Node& n, const std::vector<const V*>& at, V& r) {
+    const int w = std::min<int>(n.type.width, 4);
+    for (int i = 0; i < w; ++i) r.c[i] = at[n.args[i]]->c[0];
+  }
+  void eval_call(const Graph&, const Node& n, const std::vector<const V*>& at, V& r) {
+    internal_check(n.nargs == static_cast<int>(module_.at(n.aux).params.size()))
+        << module_.at(n.aux).name << ": wrong argument count";
+    std::array<const V*, kMaxArgs> call_args{};
+    for (int k = 0; k < std::min<int>(n.nargs, kMaxArgs); ++k) call_args[k] = at[n.args[k]];
+    run_into(n.aux, call_args.data(), r);
   }
 
   // slot = make(): for a trivially destructible T the result is built in the slot itself (guaranteed

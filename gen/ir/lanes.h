@@ -24,17 +24,8 @@ struct Lanes {
   Lanes() = default;
   explicit Lanes(const S& s) { lane.fill(s); }
 
-  T constant(float v) {
-    T r;
-    for (size_t i = 0; i < N; ++i) r[i] = lane[i].constant(v);
-    return r;
-  }
-  B bool_constant(bool v) {
-    B r;
-    for (size_t i = 0; i < N; ++i) r[i] = lane[i].bool_constant(v);
-    return r;
-  }
-
+  // One member per op of ops.def that the Evaluator reaches through an Ops member (|eval| map, compare,
+  // select, constant), each S's member of the same name lane by lane.
 #define BRDF_LANES_OP1(R, name)                               \
   R name(const T& a) {                                        \
     R r;                                                      \
@@ -53,38 +44,39 @@ struct Lanes {
     for (size_t i = 0; i < N; ++i) r[i] = lane[i].name(a[i], b[i], c[i]); \
     return r;                                                             \
   }
-  BRDF_LANES_OP1(T, neg)
-  BRDF_LANES_OP2(T, add)
-  BRDF_LANES_OP2(T, sub)
-  BRDF_LANES_OP2(T, mul)
-  BRDF_LANES_OP2(T, div)
-  BRDF_LANES_OP2(B, lt)
-  BRDF_LANES_OP2(B, le)
-  BRDF_LANES_OP2(B, eq)
-  BRDF_LANES_OP2(B, ne)
-  BRDF_LANES_OP2(T, min)
-  BRDF_LANES_OP2(T, max)
-  BRDF_LANES_OP3(T, clamp)
-  BRDF_LANES_OP1(T, saturate)
-  BRDF_LANES_OP1(T, abs)
-  BRDF_LANES_OP1(T, sqrt)
-  BRDF_LANES_OP1(T, rsqrt)
-  BRDF_LANES_OP1(T, rcp)
-  BRDF_LANES_OP2(T, pow)
-  BRDF_LANES_OP1(T, exp)
-  BRDF_LANES_OP1(T, exp2)
-  BRDF_LANES_OP1(T, log)
-  BRDF_LANES_OP1(T, log2)
-  BRDF_LANES_OP3(T, lerp)
+#define BRDF_LANES_map(member, arity) BRDF_LANES_OP##arity(T, member)
+#define BRDF_LANES_compare(member, arity) BRDF_LANES_OP2(B, member)
+#define BRDF_LANES_swapped(member, arity)  // (the compare's own member serves)
+#define BRDF_LANES_select(member, arity)                                    \
+  T member(const B& c, const T& a, const T& b) {                            \
+    T r;                                                                    \
+    for (size_t i = 0; i < N; ++i) r[i] = lane[i].member(c[i], a[i], b[i]); \
+    return r;                                                               \
+  }
+#define BRDF_LANES_constant(member, arity)                          \
+  T member(float v) {                                               \
+    T r;                                                            \
+    for (size_t i = 0; i < N; ++i) r[i] = lane[i].member(v);        \
+    return r;                                                       \
+  }                                                                 \
+  B bool_##member(bool v) {                                         \
+    B r;                                                            \
+    for (size_t i = 0; i < N; ++i) r[i] = lane[i].bool_##member(v); \
+    return r;                                                       \
+  }
+#define BRDF_LANES_own(member, arity)  // (the Evaluator's own code, over the members above)
+#define BRDF_OP(name, token, prec, arity, flags, eval, member) BRDF_LANES_##eval(member, arity)
+#include "gen/ir/ops.def"
+#undef BRDF_OP
+#undef BRDF_LANES_own
+#undef BRDF_LANES_constant
+#undef BRDF_LANES_select
+#undef BRDF_LANES_swapped
+#undef BRDF_LANES_compare
+#undef BRDF_LANES_map
 #undef BRDF_LANES_OP3
 #undef BRDF_LANES_OP2
 #undef BRDF_LANES_OP1
-
-  T select(const B& c, const T& a, const T& b) {
-    T r;
-    for (size_t i = 0; i < N; ++i) r[i] = lane[i].select(c[i], a[i], b[i]);
-    return r;
-  }
 
   // Present exactly when S has it (the Evaluator asks with a requires-expression).
   T normalize_component(const T& x, const T& dot) requires requires(S s, typename S::T v) {

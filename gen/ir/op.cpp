@@ -7,7 +7,7 @@ namespace brdf::ir {
 
 const OpInfo& op_info(Op op) {
   static constexpr OpInfo table[] = {
-#define BRDF_OP(name, token, prec, arity, flags) {#name, token, Prec::prec, arity, flags},
+#define BRDF_OP(name, token, prec, arity, flags, eval, member) {#name, token, Prec::prec, arity, flags},
 #include "gen/ir/ops.def"
 #undef BRDF_OP
   };

@@ -11,7 +11,7 @@ enum class Prec : uint8_t { Conditional, Equality, Relational, Additive, Multipl
 enum OpFlags : unsigned { kLeaf = 1, kArith = 2, kCompare = 4, kIntrinsic = 8 };
 
 enum class Op : uint8_t {
-#define BRDF_OP(name, token, prec, arity, flags) name,
+#define BRDF_OP(name, token, prec, arity, flags, eval, member) name,
 #include "gen/ir/ops.def"
 #undef BRDF_OP
 };
