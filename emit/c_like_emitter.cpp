@@ -42,13 +42,12 @@ class CLikeEmitter::FunctionPrinter {
       : e_(e), m_(m), f_(f), g_(f.graph), precise_(precise), local_(g_.size(), 0), names_(g_.size()) {}
 
   std::string body() {
-    std::vector<char> live(g_.size(), 0);
-    std::vector<int> uses(g_.size(), 0);
-    live[f_.result] = 1;
+    const std::vector<char> live = ir::live_nodes(g_, f_.result);
+    std::vector<int> uses(g_.size(), 0);  // per live node: how many live operands name it (the result: 1)
     uses[f_.result] = 1;
-    for (size_t i = g_.size(); i-- > 0;)
+    for (size_t i = 0; i < g_.size(); ++i)
       if (live[i])
-        for (NodeId a : g_.node(static_cast<NodeId>(i)).operands()) live[a] = 1, ++uses[a];
+        for (NodeId a : g_.node(static_cast<NodeId>(i)).operands()) ++uses[a];
     std::set<std::string> taken;
     for (const ir::Parameter& p : f_.params) taken.insert(p.name);
     int temps = 0;

@@ -83,11 +83,7 @@ class Evaluator {
     std::vector<NodeId>& p = plans_[fn];
     if (!p.empty()) return p;
     const Function& f = module_.at(fn);
-    std::vector<char> live(f.graph.size(), 0);
-    live[f.result] = 1;
-    for (size_t i = f.graph.size(); i-- > 0;)
-      if (live[i])
-        for (NodeId a : f.graph.node(static_cast<NodeId>(i)).operands()) live[a] = 1;
+    const std::vector<char> live = live_nodes(f.graph, f.result);
     for (size_t i = 0; i < live.size(); ++i)
       if (live[i]) p.push_back(static_cast<NodeId>(i));
     return p;

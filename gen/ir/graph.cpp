@@ -118,6 +118,15 @@ Type infer_type(Op op, std::span<const Type> a, uint32_t aux) {
   return {};
 }
 
+std::vector<char> live_nodes(const Graph& g, NodeId result) {
+  std::vector<char> live(g.size(), 0);
+  live[result] = 1;
+  for (size_t i = g.size(); i-- > 0;)
+    if (live[i])
+      for (NodeId a : g.node(static_cast<NodeId>(i)).operands()) live[a] = 1;
+  return live;
+}
+
 NodeId Graph::intern(const Node& n) {
   std::string key(sizeof(Node), '\0');
   Node clean{};  // zero padding so the key is the node's fields alone

@@ -55,6 +55,10 @@ class Graph {
   std::unordered_map<std::string, NodeId> memo_;  // structural key → node
 };
 
+// Which nodes of |g| node |result| reaches, itself included (live[id] != 0): one backward sweep, since
+// every operand is created before its users.
+std::vector<char> live_nodes(const Graph& g, NodeId result);
+
 // The result type of |op| over |args|, or a DslError naming the mismatch.
 Type infer_type(Op op, std::span<const Type> args, uint32_t aux);
 

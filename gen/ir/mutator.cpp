@@ -13,22 +13,14 @@ NodeId Mutator::visit(Graph& out, const Node& old, std::span<const NodeId> args)
   }
 }
 
-std::vector<char> Mutator::live_nodes(const Function& f) const {
-  std::vector<char> live(f.graph.size(), only_live_ ? 0 : 1);
-  live[f.result] = 1;
-  for (size_t i = f.graph.size(); i-- > 0;)
-    if (live[i])
-      for (NodeId a : f.graph.node(static_cast<NodeId>(i)).operands()) live[a] = 1;
-  // Parameters stay, used or not: they are the signature.
-  for (size_t i = 0; i < f.graph.size(); ++i)
-    if (f.graph.node(static_cast<NodeId>(i)).op == Op::Param) live[i] = 1;
-  return live;
-}
-
 bool Mutator::mutate(Function& f) {
   Graph out;
   std::vector<NodeId> map(f.graph.size(), 0);
-  std::vector<char> live = live_nodes(f);
+  // The old nodes to rebuild: those the result reaches (or all), and the parameters, used or not: they
+  // are the signature.
+  std::vector<char> live = only_live_ ? live_nodes(f.graph, f.result) : std::vector<char>(f.graph.size(), 1);
+  for (size_t i = 0; i < f.graph.size(); ++i)
+    if (f.graph.node(static_cast<NodeId>(i)).op == Op::Param) live[i] = 1;
   bool changed = false;
   for (NodeId id = 0; id < f.graph.size(); ++id) {
     if (!live[id]) {

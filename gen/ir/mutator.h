@@ -21,8 +21,6 @@ class Mutator {
   // Builds the replacement of |old| into |out|, whose operands are already rebuilt as |args|.
   // The default rebuilds the same op.
   virtual NodeId visit(Graph& out, const Node& old, std::span<const NodeId> args);
-  // Which old nodes to rebuild: by default the nodes reachable from the result.
-  std::vector<char> live_nodes(const Function& f) const;
 
  private:
   bool only_live_;

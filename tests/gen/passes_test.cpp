@@ -3,6 +3,10 @@
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "gen/ir/printer.h"
 #include "gen/passes/const_fold_pass.h"
 #include "gen/passes/cse_pass.h"
@@ -56,6 +60,26 @@ TEST_CASE("const_fold_pass_test: literal select and constructed swizzle") {
   CHECK_FALSE(contains(ir, "swizzle"));
   CHECK_FALSE(contains(ir, "construct"));
   CHECK(contains(ir, "add %0, %"));
+}
+
+TEST_CASE("live_nodes_test: the nodes the result reaches, itself included, and no others") {
+  ir::Module m = module_of(&dead);
+  const ir::Graph& g = m.at(0).graph;
+  auto ops_marked = [&](const std::vector<char>& marks, char mark) {
+    std::vector<std::string> ops;
+    for (ir::NodeId id = 0; id < g.size(); ++id)
+      if (marks[id] == mark) ops.emplace_back(ir::op_info(g.node(id).op).name);
+    std::sort(ops.begin(), ops.end());
+    return ops;
+  };
+  const std::vector<char> live = ir::live_nodes(g, m.at(0).result);
+  REQUIRE(live.size() == g.size());
+  CHECK(ops_marked(live, 1) == std::vector<std::string>{"Add", "Const", "Param"});
+  CHECK(ops_marked(live, 0) == std::vector<std::string>{"Const", "Mul", "Sqrt"});
+  // From an inner node, through two levels (sqrt(x) * 7 reaches x): what it reaches, nothing after it.
+  for (ir::NodeId id = 0; id < g.size(); ++id)
+    if (g.node(id).op == ir::Op::Mul)
+      CHECK(ops_marked(ir::live_nodes(g, id), 1) == std::vector<std::string>{"Const", "Mul", "Param", "Sqrt"});
 }
 
 TEST_CASE("dce_pass_test: drops what the result does not reach, keeps parameters") {
