@@ -3,13 +3,11 @@
 
 #include <fmt/format.h>
 #include <algorithm>
-#include <atomic>
 #include <bit>
 #include <chrono>
 #include <cstring>
 #include <optional>
 #include <span>
-#include <thread>
 
 #include "emit/emit.h"
 #include "spec/registry.h"
@@ -19,6 +17,7 @@
 #include "verify/input_generator.h"
 #include "verify/interval_selection.h"
 #include "verify/kernel_source.h"
+#include "verify/parallel.h"
 #include "verify/reference_pipeline.h"
 #include "verify/reproducer.h"
 #include "verify/run_cache.h"
@@ -276,7 +275,7 @@ RunResult run_conformance(const VerifyOptions& o) {
     ScanReference ref{n, &tc.cpp, &tc.exact, &tc.allowed, &bound, &defined, &computed};
     ScanReference own_ref = ref;  // the C++ is held to the IEEE semantics of its own operations
     own_ref.cpp = &own;
-    // Every backend's batch scanned on two threads; reproducers (which run kernels) come after, in order.
+    // Every backend's batch scanned on every core; reproducers (which run kernels) come after, in order.
     // The checks of a variant with an earlier one's results (same_as) under the same check are that
     // variant's (scan_of): they are a function of the results alone. The statistics are one pass per
     // distinct batch whatever its checks, and none for a batch equal to the C++ bit for bit: its
@@ -304,23 +303,15 @@ RunResult run_conformance(const VerifyOptions& o) {
     }
     for (size_t v : todo) jobs.push_back({v, false});
     std::vector<ScanResult> scans(variants.size() + 1), statistics(variants.size());
-    {
-      std::atomic<size_t> next{0};
-      auto worker = [&] {
-        for (size_t j; (j = next++) < jobs.size();) {
-          const auto [v, stats] = jobs[j];
-          if (v == cpp_scan)
-            scans[v] = scan_backend(Check::Ieee, 0, tc.cpp, own_ref, o.max_failures);
-          else if (stats)
-            scan_statistics(gpu_of(v), ref, statistics[v]);
-          else
-            scan_checks(check_for(variants[v]), term.info.ulp_budget, gpu_of(v), ref, o.max_failures, scans[v]);
-        }
-      };
-      std::thread helper(worker);
-      worker();
-      helper.join();
-    }
+    parallel_jobs(jobs.size(), [&](size_t j) {
+      const auto [v, stats] = jobs[j];
+      if (v == cpp_scan)
+        scans[v] = scan_backend(Check::Ieee, 0, tc.cpp, own_ref, o.max_failures);
+      else if (stats)
+        scan_statistics(gpu_of(v), ref, statistics[v]);
+      else
+        scan_checks(check_for(variants[v]), term.info.ulp_budget, gpu_of(v), ref, o.max_failures, scans[v]);
+    });
     for (size_t v = 0; v < variants.size(); ++v) {
       if (scan_of[v] != v) scans[v] = scans[scan_of[v]];
       ScanResult& r = scans[v];

@@ -10,8 +10,9 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <thread>
 #include <unordered_set>
+
+#include "verify/parallel.h"
 
 namespace brdf::verify {
 namespace {
@@ -400,7 +401,7 @@ InputSet generate_inputs(const spec::TermInfo& term, const InputOptions& options
 
   const bool geometric = std::any_of(term.params.begin(), term.params.end(), is_geometric);
   const SampleKind* slots = geometric ? kWithGeometry : kWithoutGeometry;
-  // Sample i depends only on (seed, i): two threads fill the halves of a large set.
+  // Sample i depends only on (seed, i): every core fills a range of a large set.
   auto fill = [&](size_t begin, size_t end) {
     std::vector<float> row(width);
     for (size_t i = begin; i < end; ++i) {
@@ -414,14 +415,7 @@ InputSet generate_inputs(const spec::TermInfo& term, const InputOptions& options
       for (size_t s = 0; s < width; ++s) set.streams[s][i] = row[s];
     }
   };
-  const size_t half = options.random / 2;
-  if (half < 4096) {
-    fill(0, options.random);
-  } else {
-    std::thread helper(fill, size_t{0}, half);
-    fill(half, options.random);
-    helper.join();
-  }
+  parallel_ranges(options.random, fill, /*min_range=*/4096);
   for (size_t i = 0; i < extremes.size(); ++i)
     for (size_t s = 0; s < width; ++s) set.streams[s][options.random + i] = extremes[i][s];
   return set;

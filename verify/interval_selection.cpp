@@ -1,30 +1,20 @@
-// verify/interval_selection.cpp — the samples that need an interval, and their intervals on two threads.
+// verify/interval_selection.cpp — the samples that need an interval, and their intervals on every core.
 #include "verify/interval_selection.h"
 
 #include <bit>
-#include <thread>
 
 #include "verify/interval_lanes.h"
+#include "verify/parallel.h"
 #include "verify/ulp.h"
 
 namespace brdf::verify {
 namespace {
 using Streams = std::vector<std::vector<float>>;
-
-// |work(begin, end)| over [0, n) split between two threads (this machine class has two cores).
-template <class F>
-void on_two_threads(size_t n, F work) {
-  const size_t half = n / 2;
-  std::thread t([&] { work(size_t{0}, half); });
-  work(half, n);
-  t.join();
-}
-
 }  // namespace
 
 std::vector<std::vector<FloatInterval>> intervals(const ir::Module& m, uint32_t fn, const Streams& in, size_t n) {
   std::vector<std::vector<FloatInterval>> out(m.at(fn).result_type.width, std::vector<FloatInterval>(n));
-  on_two_threads(n, [&](size_t b, size_t e) { evaluate_intervals(m, fn, VulkanIntervalOps{}, in, b, e, out); });
+  parallel_ranges(n, [&](size_t b, size_t e) { evaluate_intervals(m, fn, VulkanIntervalOps{}, in, b, e, out); });
   return out;
 }
 

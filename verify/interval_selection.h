@@ -32,7 +32,7 @@ std::vector<char> samples_needing_intervals(const std::vector<const std::vector<
                                             const std::vector<std::vector<float>>& own,
                                             const std::vector<std::vector<float>>& exact, size_t n);
 
-// The acceptance interval of every result component of the first |n| samples, on two threads.
+// The acceptance interval of every result component of the first |n| samples, on every core (verify/parallel.h).
 std::vector<std::vector<FloatInterval>> intervals(const ir::Module& m, uint32_t fn,
                                                   const std::vector<std::vector<float>>& inputs, size_t n);
 
