@@ -96,7 +96,8 @@ void ReferencePipeline::work_on(size_t k) {
   {
     std::lock_guard lock(mutex_);
     slot = slots_[k].get();
-    ++slot->workers;  // release() frees the slot only once no thread is left in here
+    if (!slot) return;  // released already: the caller took every chunk while this thread was away
+    ++slot->workers;    // release() frees the slot only once no thread is left in here
   }
   const auto t = Clock::now();
   const InputSet& inputs = *slot->inputs;
@@ -125,7 +126,7 @@ bool ReferencePipeline::compile_programs(size_t k) {
   {
     std::lock_guard lock(mutex_);
     slot = slots_[k].get();
-    if (slot->programs_claimed || !terms_[k].programs) return false;
+    if (!slot || slot->programs_claimed || !terms_[k].programs) return false;  // (!slot: released already)
     slot->programs_claimed = true;
   }
   GpuPrograms p;
