@@ -5,6 +5,7 @@
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
+#include <glslang/SPIRV/spirv.hpp>
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
@@ -71,7 +72,10 @@ struct Instruction {
   uint32_t opcode;
 };
 
-constexpr uint32_t kMagic = 0x07230203u;
+constexpr uint32_t kMagic = spv::MagicNumber;
+
+// An instruction's first word: its word count and opcode.
+constexpr uint32_t first_word(uint32_t count, spv::Op op) { return count << spv::WordCountShift | op; }
 
 std::vector<Instruction> parse_instructions(const std::vector<uint32_t>& words) {
   if (words.size() < 5 || words[0] != kMagic)
@@ -79,10 +83,10 @@ std::vector<Instruction> parse_instructions(const std::vector<uint32_t>& words) 
         fmt::format("malformed SPIR-V: {} words, magic {:#010x}", words.size(), words.empty() ? 0u : words[0]));
   std::vector<Instruction> out;
   for (size_t pos = 5; pos < words.size();) {
-    uint32_t count = words[pos] >> 16;
+    uint32_t count = words[pos] >> spv::WordCountShift;
     if (count == 0 || pos + count > words.size())
       throw CompileError(fmt::format("malformed SPIR-V: bad instruction word count {} at word {}", count, pos));
-    out.push_back({pos, count, words[pos] & 0xffffu});
+    out.push_back({pos, count, words[pos] & spv::OpCodeMask});
     pos += count;
   }
   return out;
@@ -91,30 +95,28 @@ std::vector<Instruction> parse_instructions(const std::vector<uint32_t>& words) 
 // Opcodes that come before the types/constants/globals section (SPIR-V logical layout 2.4).
 bool is_preamble(uint32_t op) {
   switch (op) {
-    case 2:
-    case 3:
-    case 4:
-    case 5:
-    case 6:
-    case 7:  // OpSourceContinued..OpString
-    case 10:
-    case 11:
-    case 14:
-    case 15:
-    case 16:
-    case 17:  // Extension, ExtInstImport, MemoryModel,
-              // EntryPoint, ExecutionMode, Capability
-    case 71:
-    case 72:
-    case 73:
-    case 74:
-    case 75:  // decorations
-    case 330:
-    case 331:
-    case 332:
-    case 5632:
-    case 5633:  // ModuleProcessed, ExecutionModeId, Decorate*
-      return true;
+    case spv::OpSourceContinued:
+    case spv::OpSource:
+    case spv::OpSourceExtension:
+    case spv::OpName:
+    case spv::OpMemberName:
+    case spv::OpString:
+    case spv::OpExtension:
+    case spv::OpExtInstImport:
+    case spv::OpMemoryModel:
+    case spv::OpEntryPoint:
+    case spv::OpExecutionMode:
+    case spv::OpCapability:
+    case spv::OpDecorate:
+    case spv::OpMemberDecorate:
+    case spv::OpDecorationGroup:
+    case spv::OpGroupDecorate:
+    case spv::OpGroupMemberDecorate:
+    case spv::OpModuleProcessed:
+    case spv::OpExecutionModeId:
+    case spv::OpDecorateId:
+    case spv::OpDecorateString:
+    case spv::OpMemberDecorateString: return true;
     default: return false;
   }
 }
@@ -198,9 +200,9 @@ InstructionCount count_instructions_detailed(const std::vector<uint32_t>& words)
   bool inside = false;
   for (const Instruction& insn : parse_instructions(words)) {
     ++count.total;
-    if (insn.opcode == 54) {  // OpFunction
+    if (insn.opcode == spv::OpFunction) {
       inside = true;
-    } else if (insn.opcode == 56) {  // OpFunctionEnd
+    } else if (insn.opcode == spv::OpFunctionEnd) {
       inside = false;
     } else if (inside) {
       ++count.in_functions;
@@ -217,15 +219,15 @@ std::vector<uint32_t> without_debug_instructions(const std::vector<uint32_t>& wo
   out[2] = 0;  // the generator
   for (const Instruction& insn : insns) {
     switch (insn.opcode) {
-      case 2:
-      case 3:
-      case 4:
-      case 5:
-      case 6:
-      case 7:
-      case 8:
-      case 317:
-      case 330: continue;  // debug
+      case spv::OpSourceContinued:
+      case spv::OpSource:
+      case spv::OpSourceExtension:
+      case spv::OpName:
+      case spv::OpMemberName:
+      case spv::OpString:
+      case spv::OpLine:
+      case spv::OpNoLine:
+      case spv::OpModuleProcessed: continue;  // debug
       default: out.insert(out.end(), words.begin() + insn.pos, words.begin() + insn.pos + insn.words);
     }
   }
@@ -242,18 +244,22 @@ std::vector<uint32_t> make_workgroup_size_x_specializable(const std::vector<uint
   for (const Instruction& insn : insns) {
     const uint32_t* w = &words[insn.pos];
     auto arg = [&](uint32_t i) { return i < insn.words ? w[i] : 0u; };
-    if (insn.opcode == 16 && arg(2) == 17 && insn.words >= 6) local_size = {{w[3], w[4], w[5]}};
-    if (insn.opcode == 71 && arg(2) == 11 && arg(3) == 25) builtin_id = arg(1);  // BuiltIn WorkgroupSize
-    if (insn.opcode == 71 && arg(2) == 1) spec_ids[arg(1)] = arg(3);             // SpecId
-    if (insn.opcode == 21 && arg(2) == 32 && arg(3) == 0 && uint_id == 0) uint_id = arg(1);
-    if (insn.opcode == 23 && uint_id != 0 && arg(2) == uint_id && arg(3) == 3 && uvec3_id == 0) uvec3_id = arg(1);
-    if ((insn.opcode == 44 || insn.opcode == 51) && insn.words >= 4) composites[arg(2)] = {insn.opcode, arg(3)};
-    if (globals_begin == words.size() && !is_preamble(insn.opcode)) globals_begin = insn.pos;
-    if (insn.opcode == 54 && functions_begin == words.size()) functions_begin = insn.pos;
+    const uint32_t op = insn.opcode;
+    if (op == spv::OpExecutionMode && arg(2) == spv::ExecutionModeLocalSize && insn.words >= 6)
+      local_size = {{w[3], w[4], w[5]}};
+    if (op == spv::OpDecorate && arg(2) == spv::DecorationBuiltIn && arg(3) == spv::BuiltInWorkgroupSize)
+      builtin_id = arg(1);
+    if (op == spv::OpDecorate && arg(2) == spv::DecorationSpecId) spec_ids[arg(1)] = arg(3);
+    if (op == spv::OpTypeInt && arg(2) == 32 && arg(3) == 0 && uint_id == 0) uint_id = arg(1);  // 32-bit unsigned
+    if (op == spv::OpTypeVector && uint_id != 0 && arg(2) == uint_id && arg(3) == 3 && uvec3_id == 0) uvec3_id = arg(1);
+    if ((op == spv::OpConstantComposite || op == spv::OpSpecConstantComposite) && insn.words >= 4)
+      composites[arg(2)] = {op, arg(3)};
+    if (globals_begin == words.size() && !is_preamble(op)) globals_begin = insn.pos;
+    if (op == spv::OpFunction && functions_begin == words.size()) functions_begin = insn.pos;
   }
   if (builtin_id != 0) {
     auto it = composites.find(builtin_id);
-    if (it != composites.end() && it->second.first == 51) {
+    if (it != composites.end() && it->second.first == spv::OpSpecConstantComposite) {
       auto spec = spec_ids.find(it->second.second);
       if (spec != spec_ids.end() && spec->second == spec_id) return words;
     }
@@ -274,19 +280,20 @@ std::vector<uint32_t> make_workgroup_size_x_specializable(const std::vector<uint
   std::vector<uint32_t> globals;
   if (uint_id == 0) {
     uint_id = bound++;
-    globals.insert(globals.end(), {(4u << 16) | 21u, uint_id, 32u, 0u});  // OpTypeInt 32 0
+    globals.insert(globals.end(), {first_word(4, spv::OpTypeInt), uint_id, 32u, 0u});  // 32-bit unsigned
   }
   if (uvec3_id == 0) {
     uvec3_id = bound++;
-    globals.insert(globals.end(), {(4u << 16) | 23u, uvec3_id, uint_id, 3u});  // OpTypeVector
+    globals.insert(globals.end(), {first_word(4, spv::OpTypeVector), uvec3_id, uint_id, 3u});
   }
   const uint32_t x = bound++, y = bound++, z = bound++, size = bound++;
-  globals.insert(globals.end(), {(4u << 16) | 50u, uint_id, x, (*local_size)[0]});  // OpSpecConstant
-  globals.insert(globals.end(), {(4u << 16) | 43u, uint_id, y, (*local_size)[1]});  // OpConstant
-  globals.insert(globals.end(), {(4u << 16) | 43u, uint_id, z, (*local_size)[2]});
-  globals.insert(globals.end(), {(6u << 16) | 51u, uvec3_id, size, x, y, z});       // OpSpecConstantComposite
-  const std::vector<uint32_t> decorations = {(4u << 16) | 71u, x,    1u,  spec_id,  // OpDecorate SpecId
-                                             (4u << 16) | 71u, size, 11u, 25u};     // BuiltIn WorkgroupSize
+  globals.insert(globals.end(), {first_word(4, spv::OpSpecConstant), uint_id, x, (*local_size)[0]});
+  globals.insert(globals.end(), {first_word(4, spv::OpConstant), uint_id, y, (*local_size)[1]});
+  globals.insert(globals.end(), {first_word(4, spv::OpConstant), uint_id, z, (*local_size)[2]});
+  globals.insert(globals.end(), {first_word(6, spv::OpSpecConstantComposite), uvec3_id, size, x, y, z});
+  const std::vector<uint32_t> decorations = {
+      first_word(4, spv::OpDecorate), x,    spv::DecorationSpecId,  spec_id,
+      first_word(4, spv::OpDecorate), size, spv::DecorationBuiltIn, spv::BuiltInWorkgroupSize};
 
   std::vector<uint32_t> out(words.begin(), words.begin() + static_cast<std::ptrdiff_t>(globals_begin));
   out.insert(out.end(), decorations.begin(), decorations.end());
