@@ -82,9 +82,4 @@ GpuKernels make_gpu_kernels(VulkanContext& ctx, GpuPrograms programs, uint32_t w
   return out;
 }
 
-GpuKernels build_gpu_kernels(VulkanContext& ctx, const spec::Term& term, spec::Profile profile,
-                             const SourceMutator& mutate, uint32_t workgroup_size) {
-  return make_gpu_kernels(ctx, compile_gpu_programs(term, profile, mutate), workgroup_size);
-}
-
 }  // namespace brdf::verify

@@ -39,7 +39,7 @@ struct GpuKernels {
   ComputeKernel& kernel(size_t variant) { return *kernels[module_of[variant]]; }
 };
 
-// The part of build_gpu_kernels that needs no device, so another thread may do it: every variant's
+// The part of a term's kernels that needs no device, so another thread may do it: every variant's
 // validated SPIR-V (glslang runs once per language and form; the optimized variant is spirv-opt of the
 // emitted one) and which earlier variant's program each one is.
 struct GpuPrograms {
@@ -52,10 +52,5 @@ struct GpuPrograms {
 GpuPrograms compile_gpu_programs(const spec::Term& term, spec::Profile profile, const SourceMutator& mutate);
 // The kernels of compiled programs (lavapipe compiles each at its first dispatch).
 GpuKernels make_gpu_kernels(VulkanContext& ctx, GpuPrograms programs, uint32_t workgroup_size);
-
-// Both: emits |term| (and its helpers) for each variant, compiles and validates it, and builds its
-// kernels. Throws CompileError naming the term, the backend and the line.
-GpuKernels build_gpu_kernels(VulkanContext& ctx, const spec::Term& term, spec::Profile profile,
-                             const SourceMutator& mutate, uint32_t workgroup_size);
 
 }  // namespace brdf::verify

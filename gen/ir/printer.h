@@ -1,4 +1,5 @@
-// gen/ir/printer.h — the IR as text, one node a line, for --print-all and pass tests:
+// gen/ir/printer.h — the IR as text, one node a line, for PassManager::run's dump after each pass
+// (gen/passes/pass.h) and for pass tests:
 //   func D_GGX(float %Roughness, float %NoH) -> float
 //     %2 = mul %0, %0 : float  ; a
 //     ...
