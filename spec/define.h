@@ -2,6 +2,7 @@
 // takes the parameter types from the definition's own signature (so no type is written twice).
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "spec/dsl.h"
@@ -22,6 +23,27 @@ inline ParamInfo cosine(const char* name, Semantic s) { return {name, {}, s, {Do
 // A tangent-frame projection (XoH, YoV, ...): any sign.
 inline ParamInfo projection(const char* name, Semantic s) { return {name, {}, s, {Domain::Geometric, -1, 1}}; }
 inline ParamInfo unit_vector(const char* name, Semantic s) { return {name, {}, s, {Domain::UnitVector, -1, 1}}; }
+
+// The metadata of a term of one family, built the same way in every spec file:
+//   const TermFamily vis{Family::Visibility, "Vis_SmithJoint"};
+//   define_term(vis("Vis_Schlick", {Profile::Ue4}, {roughness("Roughness"), kNoV, kNoL}, schlick), &vis_schlick_ue4);
+// A term approximates the family's reference model (TERMS.md's last table) unless it names its own
+// ("" for none); its result type comes from the definition (define_term).
+struct TermFamily {
+  Family family;
+  const char* reference = "";
+
+  TermInfo operator()(const char* name, std::vector<Profile> profiles, std::vector<ParamInfo> params,
+                      const char* citation = "", const char* own_reference = nullptr) const {
+    return TermInfo{.name = name,
+                    .family = family,
+                    .profiles = std::move(profiles),
+                    .citation = citation,
+                    .params = std::move(params),
+                    .result = {},
+                    .reference = own_reference ? own_reference : reference};
+  }
+};
 
 // Declares a term from |info| (name, family, profiles, citation, parameters, reference) and |body|.
 template <class R, class... A>

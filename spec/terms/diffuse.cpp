@@ -54,32 +54,19 @@ const ParamInfo kVoH = cosine("VoH", Semantic::VoH);
 
 void add_diffuse_terms(std::vector<Term>& terms) {
   const std::vector<Profile> both{Profile::Ue4, Profile::Ue5};
-  auto lobe = [&](const char* name, const char* citation, const char* reference) {
-    return TermInfo{.name = name,
-                    .family = Family::Diffuse,
-                    .profiles = both,
-                    .citation = citation,
-                    .params = {colour("DiffuseColor"), roughness("Roughness"), kNoV, kNoL, kVoH},
-                    .result = {},
-                    .reference = reference};
-  };
-  terms.push_back(define_term({.name = "Diffuse_Lambert",
-                               .family = Family::Diffuse,
-                               .profiles = both,
-                               .citation = "",
-                               .params = {colour("DiffuseColor")},
-                               .result = {},
-                               .reference = ""},
-                              &diffuse_lambert));
-  terms.push_back(define_term(lobe("Diffuse_Burley", "[Burley 2012, \"Physically-Based Shading at Disney\"]", ""),
-                              &diffuse_burley));
+  const TermFamily diffuse{Family::Diffuse};
+  const std::vector<ParamInfo> lobe = {colour("DiffuseColor"), roughness("Roughness"), kNoV, kNoL, kVoH};
+  terms.push_back(define_term(diffuse("Diffuse_Lambert", both, {colour("DiffuseColor")}), &diffuse_lambert));
   terms.push_back(define_term(
-      lobe("Diffuse_OrenNayar", "[Gotanda 2012, \"Beyond a Simple Physically Based Blinn-Phong Model in Real-Time\"]",
-           "Oren-Nayar qualitative model"),
-      &diffuse_oren_nayar));
+      diffuse("Diffuse_Burley", both, lobe, "[Burley 2012, \"Physically-Based Shading at Disney\"]"), &diffuse_burley));
   terms.push_back(
-      define_term(lobe("Diffuse_Gotanda", "[Gotanda 2014, \"Designing Reflectance Models for New Consoles\"]", ""),
-                  &diffuse_gotanda));
+      define_term(diffuse("Diffuse_OrenNayar", both, lobe,
+                          "[Gotanda 2012, \"Beyond a Simple Physically Based Blinn-Phong Model in Real-Time\"]",
+                          "Oren-Nayar qualitative model"),
+                  &diffuse_oren_nayar));
+  terms.push_back(define_term(
+      diffuse("Diffuse_Gotanda", both, lobe, "[Gotanda 2014, \"Designing Reflectance Models for New Consoles\"]"),
+      &diffuse_gotanda));
 }
 
 }  // namespace brdf::spec

@@ -32,23 +32,12 @@ Float env_brdf_approx_nonmetal(Float Roughness, Float NoV) {
 void add_environment_terms(std::vector<Term>& terms) {
   const std::vector<Profile> both{Profile::Ue4, Profile::Ue5};
   const char* lazarov = "[Lazarov 2013, \"Getting More Physical in Call of Duty: Black Ops II\"]";
-  const char* reference = "split-sum pre-integrated GGX Smith Schlick";
+  const TermFamily environment{Family::Environment, "split-sum pre-integrated GGX Smith Schlick"};
   const ParamInfo NoV = cosine("NoV", Semantic::NoV);
-  terms.push_back(define_term({.name = "EnvBRDFApprox",
-                               .family = Family::Environment,
-                               .profiles = both,
-                               .citation = lazarov,
-                               .params = {colour("SpecularColor"), roughness("Roughness"), NoV},
-                               .result = {},
-                               .reference = reference},
-                              &env_brdf_approx));
-  terms.push_back(define_term({.name = "EnvBRDFApproxNonmetal",
-                               .family = Family::Environment,
-                               .profiles = both,
-                               .citation = lazarov,
-                               .params = {roughness("Roughness"), NoV},
-                               .result = {},
-                               .reference = reference},
+  terms.push_back(
+      define_term(environment("EnvBRDFApprox", both, {colour("SpecularColor"), roughness("Roughness"), NoV}, lazarov),
+                  &env_brdf_approx));
+  terms.push_back(define_term(environment("EnvBRDFApproxNonmetal", both, {roughness("Roughness"), NoV}, lazarov),
                               &env_brdf_approx_nonmetal));
 }
 

@@ -41,16 +41,7 @@ void add_fresnel_terms(std::vector<Term>& terms) {
   const std::vector<Profile> both{Profile::Ue4, Profile::Ue5};
   const char* schlick = "[Schlick 1994, \"An Inexpensive BRDF Model for Physically-Based Rendering\"]";
   const char* exact = "F_Fresnel without the 0.99 clamp";
-  auto fresnel = [](const char* name, std::vector<Profile> p, std::vector<ParamInfo> params, const char* citation,
-                    const char* reference) {
-    return TermInfo{.name = name,
-                    .family = Family::Fresnel,
-                    .profiles = std::move(p),
-                    .citation = citation,
-                    .params = std::move(params),
-                    .result = {},
-                    .reference = reference};
-  };
+  const TermFamily fresnel{Family::Fresnel};
   const ParamInfo VoH = cosine("VoH", Semantic::VoH);
   terms.push_back(define_term(fresnel("F_None", both, {colour("SpecularColor")}, "", exact), &f_none));
   terms.push_back(define_term(fresnel("F_Schlick", both, {colour("SpecularColor"), VoH}, schlick, exact), &f_schlick));

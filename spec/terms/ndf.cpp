@@ -88,16 +88,7 @@ const ParamInfo kNoH = cosine("NoH", Semantic::NoH);
 }  // namespace
 
 void add_ndf_terms(std::vector<Term>& terms) {
-  auto ndf = [](const char* name, Profile p, std::vector<ParamInfo> params, const char* citation,
-                const char* reference = "") {
-    return TermInfo{.name = name,
-                    .family = Family::Ndf,
-                    .profiles = {p},
-                    .citation = citation,
-                    .params = std::move(params),
-                    .result = {},
-                    .reference = reference};
-  };
+  const TermFamily ndf{Family::Ndf};
   const char* walter = "[Walter et al. 2007, \"Microfacet models for refraction through rough surfaces\"]";
   const char* blinn = "[Blinn 1977, \"Models of light reflection for computer synthesized pictures\"]";
   const char* beckmann = "[Beckmann 1963, \"The scattering of electromagnetic waves from rough surfaces\"]";
@@ -106,28 +97,28 @@ void add_ndf_terms(std::vector<Term>& terms) {
   for (Profile p : {Profile::Ue4, Profile::Ue5}) {
     bool ue4 = p == Profile::Ue4;
     ParamInfo r = ue4 ? roughness("Roughness") : alpha2("a2");
-    terms.push_back(define_term(ndf("D_GGX", p, {r, kNoH}, walter), ue4 ? &d_ggx_ue4 : &d_ggx));
-    terms.push_back(define_term(ndf("D_Blinn", p, {r, kNoH}, blinn, "D_Beckmann"), ue4 ? &d_blinn_ue4 : &d_blinn));
-    terms.push_back(define_term(ndf("D_Beckmann", p, {r, kNoH}, beckmann), ue4 ? &d_beckmann_ue4 : &d_beckmann));
+    terms.push_back(define_term(ndf("D_GGX", {p}, {r, kNoH}, walter), ue4 ? &d_ggx_ue4 : &d_ggx));
+    terms.push_back(define_term(ndf("D_Blinn", {p}, {r, kNoH}, blinn, "D_Beckmann"), ue4 ? &d_blinn_ue4 : &d_blinn));
+    terms.push_back(define_term(ndf("D_Beckmann", {p}, {r, kNoH}, beckmann), ue4 ? &d_beckmann_ue4 : &d_beckmann));
     if (ue4) {
       terms.push_back(define_term(
-          ndf("D_GGXaniso", p,
+          ndf("D_GGXaniso", {p},
               {roughness("RoughnessX"), roughness("RoughnessY"), kNoH, unit_vector("H", Semantic::HalfVector),
                unit_vector("X", Semantic::TangentX), unit_vector("Y", Semantic::TangentY)},
               burley),
           &d_ggx_aniso_ue4));
     } else {
       terms.push_back(define_term(
-          ndf("D_GGXaniso", p,
+          ndf("D_GGXaniso", {p},
               {alpha("ax"), alpha("ay"), kNoH, projection("XoH", Semantic::XoH), projection("YoH", Semantic::YoH)},
               burley),
           &d_ggx_aniso_ue5));
     }
-    terms.push_back(define_term(ndf("D_InvBlinn", p, {r, kNoH}, ""), ue4 ? &d_inv_blinn_ue4 : &d_inv_blinn));
-    terms.push_back(define_term(ndf("D_InvBeckmann", p, {r, kNoH}, ""), ue4 ? &d_inv_beckmann_ue4 : &d_inv_beckmann));
-    terms.push_back(define_term(ndf("D_InvGGX", p, {r, kNoH}, ""), ue4 ? &d_inv_ggx_ue4 : &d_inv_ggx));
+    terms.push_back(define_term(ndf("D_InvBlinn", {p}, {r, kNoH}, ""), ue4 ? &d_inv_blinn_ue4 : &d_inv_blinn));
+    terms.push_back(define_term(ndf("D_InvBeckmann", {p}, {r, kNoH}, ""), ue4 ? &d_inv_beckmann_ue4 : &d_inv_beckmann));
+    terms.push_back(define_term(ndf("D_InvGGX", {p}, {r, kNoH}, ""), ue4 ? &d_inv_ggx_ue4 : &d_inv_ggx));
   }
-  terms.push_back(define_term(ndf("D_Charlie", Profile::Ue5, {roughness("Roughness"), kNoH}, charlie), &d_charlie));
+  terms.push_back(define_term(ndf("D_Charlie", {Profile::Ue5}, {roughness("Roughness"), kNoH}, charlie), &d_charlie));
 }
 
 }  // namespace brdf::spec

@@ -96,16 +96,7 @@ const ParamInfo kNoL = cosine("NoL", Semantic::NoL);
 
 void add_visibility_terms(std::vector<Term>& terms) {
   const std::vector<Profile> both{Profile::Ue4, Profile::Ue5};
-  auto vis = [](const char* name, std::vector<Profile> p, std::vector<ParamInfo> params, const char* citation,
-                const char* reference = "Vis_SmithJoint") {
-    return TermInfo{.name = name,
-                    .family = Family::Visibility,
-                    .profiles = std::move(p),
-                    .citation = citation,
-                    .params = std::move(params),
-                    .result = {},
-                    .reference = reference};
-  };
+  const TermFamily vis{Family::Visibility, "Vis_SmithJoint"};
   const char* schlick = "[Schlick 1994, \"An Inexpensive BRDF Model for Physically-Based Rendering\"]";
   const char* smith = "[Smith 1967, \"Geometrical shadowing of a random rough surface\"]";
   const char* heitz = "[Heitz 2014, \"Understanding the Masking-Shadowing Function in Microfacet-Based BRDFs\"]";
