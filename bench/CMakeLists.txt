@@ -1,12 +1,15 @@
 # bench/CMakeLists.txt — the benchmarks behind README's figures: emit wall time, SPIR-V size, C++ speed (see bench/README.md).
 set(BENCH_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
-# The terms compared against hand-written ports (bench/reference/): ue4 profile.
+# The terms compared against hand-written ports (bench/reference/): ue4 profile. The one list of them:
+# bench_spirv_size takes their signatures from the registry, and bench_cpp_speed checks that its calls
+# of the ports are these (BRDFGEN_BENCH_TERMS, space-separated).
 set(BENCH_TERMS
   D_GGX D_Blinn D_Beckmann D_GGXaniso
   Diffuse_Lambert Diffuse_Burley Diffuse_OrenNayar
   Vis_Schlick Vis_SmithJointApprox Vis_Kelemen
   F_Schlick F_SchlickSG F_Fresnel EnvBRDFApprox)
+list(JOIN BENCH_TERMS " " BENCH_TERMS_STRING)
 
 # ---- 1. emit wall time: `ninja bench-emit` --------------------------------------------------------
 add_executable(bench_emit_wall emit_wall_bench.cpp)
@@ -34,7 +37,8 @@ add_executable(bench_spirv_size spirv_size_bench.cpp)
 target_link_libraries(bench_spirv_size PRIVATE brdfgen_verify)
 target_compile_definitions(bench_spirv_size PRIVATE
   BRDFGEN_BENCH_GLSL_DIR="${BENCH_GENERATED}/glsl"
-  BRDFGEN_BENCH_REFERENCE_GLSL="${CMAKE_CURRENT_SOURCE_DIR}/reference/brdf_reference.glsl")
+  BRDFGEN_BENCH_REFERENCE_GLSL="${CMAKE_CURRENT_SOURCE_DIR}/reference/brdf_reference.glsl"
+  BRDFGEN_BENCH_TERMS="${BENCH_TERMS_STRING}")
 add_dependencies(bench_spirv_size bench_spirv_inputs)
 add_custom_target(bench-spirv
   COMMAND bench_spirv_size
@@ -55,6 +59,7 @@ if(benchmark_FOUND)
   # Emitted and reference code share this one translation unit, so these flags hold for both. -O2 comes
   # after the build type's flags and wins; -ffp-contract=off is also set project-wide.
   target_compile_options(bench_cpp_speed PRIVATE -O2 -ffp-contract=off)
+  target_compile_definitions(bench_cpp_speed PRIVATE BRDFGEN_BENCH_TERMS="${BENCH_TERMS_STRING}")
   target_link_libraries(bench_cpp_speed PRIVATE benchmark::benchmark)
   add_custom_target(bench-cpp
     COMMAND bench_cpp_speed --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

@@ -145,37 +145,37 @@ size_t mismatches(FE fe, FR fr) {
     using V3 [[maybe_unused]] = brdf_ref::vec3; \
     return brdf_ref::NAME ARGS;                 \
   }
-#define BRDF_BENCH_TERM(NAME, LOOP, ARGS)                                                   \
-  void NAME##_emitted(benchmark::State& s) { LOOP(s, BRDF_BENCH_EMITTED(NAME, ARGS)); }     \
-  void NAME##_reference(benchmark::State& s) { LOOP(s, BRDF_BENCH_REFERENCE(NAME, ARGS)); } \
-  size_t NAME##_mismatches() { return mismatches(BRDF_BENCH_EMITTED(NAME, ARGS), BRDF_BENCH_REFERENCE(NAME, ARGS)); }
-
 #define COLOR \
   V3 { g_in.cx[i], g_in.cy[i], g_in.cz[i] }
 #define SHADE g_in.rough[i], g_in.nov[i], g_in.nol[i], g_in.voh[i]
 
-BRDF_BENCH_TERM(D_GGX, scalar_loop, (g_in.rough[i], g_in.noh[i]))
-BRDF_BENCH_TERM(D_Blinn, scalar_loop, (g_in.rough[i], g_in.noh[i]))
-BRDF_BENCH_TERM(D_Beckmann, scalar_loop, (g_in.rough[i], g_in.noh[i]))
-BRDF_BENCH_TERM(D_GGXaniso, scalar_loop,
-                (g_in.rough[i], g_in.rough_y[i], g_in.noh[i], V3{g_in.hx[i], g_in.hy[i], g_in.hz[i]},
-                 V3{g_in.xx[i], g_in.xy[i], g_in.xz[i]}, V3{g_in.yx[i], g_in.yy[i], g_in.yz[i]}))
-BRDF_BENCH_TERM(Diffuse_Lambert, vec3_loop, (COLOR))
-BRDF_BENCH_TERM(Diffuse_Burley, vec3_loop, (COLOR, SHADE))
-BRDF_BENCH_TERM(Diffuse_OrenNayar, vec3_loop, (COLOR, SHADE))
-BRDF_BENCH_TERM(Vis_Schlick, scalar_loop, (g_in.rough[i], g_in.nov[i], g_in.nol[i]))
-BRDF_BENCH_TERM(Vis_SmithJointApprox, scalar_loop, (g_in.rough[i], g_in.nov[i], g_in.nol[i]))
-BRDF_BENCH_TERM(Vis_Kelemen, scalar_loop, (g_in.voh[i]))
-BRDF_BENCH_TERM(F_Schlick, vec3_loop, (COLOR, g_in.voh[i]))
-BRDF_BENCH_TERM(F_SchlickSG, vec3_loop, (COLOR, g_in.voh[i]))
-BRDF_BENCH_TERM(F_Fresnel, vec3_loop, (COLOR, g_in.voh[i]))
-BRDF_BENCH_TERM(EnvBRDFApprox, vec3_loop, (COLOR, g_in.rough[i], g_in.nov[i]))
+// The hand-written ports of bench/reference, each with the loop and the call arguments of its signature:
+// X(NAME, LOOP, ARGS). They are written here, not taken from the registry, because both calls are
+// compiled into this translation unit; main() checks that they are bench/CMakeLists.txt's BENCH_TERMS.
+#define BRDF_BENCH_TERMS(X)                                                               \
+  X(D_GGX, scalar_loop, (g_in.rough[i], g_in.noh[i]))                                     \
+  X(D_Blinn, scalar_loop, (g_in.rough[i], g_in.noh[i]))                                   \
+  X(D_Beckmann, scalar_loop, (g_in.rough[i], g_in.noh[i]))                                \
+  X(D_GGXaniso, scalar_loop,                                                              \
+    (g_in.rough[i], g_in.rough_y[i], g_in.noh[i], V3{g_in.hx[i], g_in.hy[i], g_in.hz[i]}, \
+     V3{g_in.xx[i], g_in.xy[i], g_in.xz[i]}, V3{g_in.yx[i], g_in.yy[i], g_in.yz[i]}))     \
+  X(Diffuse_Lambert, vec3_loop, (COLOR))                                                  \
+  X(Diffuse_Burley, vec3_loop, (COLOR, SHADE))                                            \
+  X(Diffuse_OrenNayar, vec3_loop, (COLOR, SHADE))                                         \
+  X(Vis_Schlick, scalar_loop, (g_in.rough[i], g_in.nov[i], g_in.nol[i]))                  \
+  X(Vis_SmithJointApprox, scalar_loop, (g_in.rough[i], g_in.nov[i], g_in.nol[i]))         \
+  X(Vis_Kelemen, scalar_loop, (g_in.voh[i]))                                              \
+  X(F_Schlick, vec3_loop, (COLOR, g_in.voh[i]))                                           \
+  X(F_SchlickSG, vec3_loop, (COLOR, g_in.voh[i]))                                         \
+  X(F_Fresnel, vec3_loop, (COLOR, g_in.voh[i]))                                           \
+  X(EnvBRDFApprox, vec3_loop, (COLOR, g_in.rough[i], g_in.nov[i]))
 
-#undef SHADE
-#undef COLOR
+#define BRDF_BENCH_TERM(NAME, LOOP, ARGS)                                                   \
+  void NAME##_emitted(benchmark::State& s) { LOOP(s, BRDF_BENCH_EMITTED(NAME, ARGS)); }     \
+  void NAME##_reference(benchmark::State& s) { LOOP(s, BRDF_BENCH_REFERENCE(NAME, ARGS)); } \
+  size_t NAME##_mismatches() { return mismatches(BRDF_BENCH_EMITTED(NAME, ARGS), BRDF_BENCH_REFERENCE(NAME, ARGS)); }
+BRDF_BENCH_TERMS(BRDF_BENCH_TERM)
 #undef BRDF_BENCH_TERM
-#undef BRDF_BENCH_REFERENCE
-#undef BRDF_BENCH_EMITTED
 
 struct Term {
   const char* name;
@@ -183,13 +183,22 @@ struct Term {
   void (*reference)(benchmark::State&);
   size_t (*mismatches)();
 };
-#define T(NAME) \
-  { #NAME, NAME##_emitted, NAME##_reference, NAME##_mismatches }
-const Term kTerms[] = {
-    T(D_GGX),          T(D_Blinn),           T(D_Beckmann),  T(D_GGXaniso),           T(Diffuse_Lambert),
-    T(Diffuse_Burley), T(Diffuse_OrenNayar), T(Vis_Schlick), T(Vis_SmithJointApprox), T(Vis_Kelemen),
-    T(F_Schlick),      T(F_SchlickSG),       T(F_Fresnel),   T(EnvBRDFApprox)};
-#undef T
+#define BRDF_BENCH_ENTRY(NAME, LOOP, ARGS) {#NAME, NAME##_emitted, NAME##_reference, NAME##_mismatches},
+const Term kTerms[] = {BRDF_BENCH_TERMS(BRDF_BENCH_ENTRY)};
+#undef BRDF_BENCH_ENTRY
+
+#undef BRDF_BENCH_TERMS
+#undef SHADE
+#undef COLOR
+#undef BRDF_BENCH_REFERENCE
+#undef BRDF_BENCH_EMITTED
+
+// The ports' names, space-separated, as BENCH_TERMS lists them (BRDFGEN_BENCH_TERMS).
+std::string port_names() {
+  std::string names;
+  for (const Term& t : kTerms) names += (names.empty() ? "" : " ") + std::string(t.name);
+  return names;
+}
 
 // Console output as usual, plus each benchmark's ns/eval: the "median" aggregate when repetitions are
 // reported as aggregates, else the median of its individual runs.
@@ -227,6 +236,11 @@ class SummaryReporter : public benchmark::ConsoleReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (port_names() != BRDFGEN_BENCH_TERMS) {
+    std::fprintf(stderr, "the ports in bench/cpp_speed_bench.cpp (%s) are not BENCH_TERMS (%s)\n", port_names().c_str(),
+                 BRDFGEN_BENCH_TERMS);
+    return 2;
+  }
   fill_inputs();
   for (const Term& t : kTerms) {
     benchmark::RegisterBenchmark((std::string(t.name) + "/emitted").c_str(), t.emitted)->Unit(benchmark::kNanosecond);

@@ -1,6 +1,8 @@
 // bench/spirv_size_bench.cpp — SPIR-V size of emitted vs hand-written GLSL per term, inside one compute wrapper.
 //
-// For each term the same compute shader is built twice: once around the GLSL that `brdfgen emit
+// The terms are bench/CMakeLists.txt's BENCH_TERMS (those bench/reference ports), their parameters and
+// results as the spec's registry gives them. For each term the same compute shader is built twice: once around the GLSL
+// that `brdfgen emit
 // --target glsl --terms T` wrote into the build dir, once around bench/reference/brdf_reference.glsl.
 // Each is compiled with glslang, passed through spirv-opt's performance passes (optimize_spirv), validated,
 // and its instructions counted. The claim checked: emitted <= reference (instructions in functions).
@@ -14,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "spec/registry.h"
 #include "verify/shader_compiler.h"
 
 namespace {
@@ -22,27 +25,35 @@ using brdf::verify::ShaderLanguage;
 
 // One term of the ue4 profile: its name, parameter kinds ('f' float, 'v' vec3) and result kind.
 struct Term {
-  const char* name;
-  const char* params;
+  std::string name;
+  std::string params;
   char result;
 };
 
-constexpr Term kTerms[] = {
-    {"D_GGX", "ff", 'f'},
-    {"D_Blinn", "ff", 'f'},
-    {"D_Beckmann", "ff", 'f'},
-    {"D_GGXaniso", "fffvvv", 'f'},
-    {"Diffuse_Lambert", "v", 'v'},
-    {"Diffuse_Burley", "vffff", 'v'},
-    {"Diffuse_OrenNayar", "vffff", 'v'},
-    {"Vis_Schlick", "fff", 'f'},
-    {"Vis_SmithJointApprox", "fff", 'f'},
-    {"Vis_Kelemen", "f", 'f'},
-    {"F_Schlick", "vf", 'v'},
-    {"F_SchlickSG", "vf", 'v'},
-    {"F_Fresnel", "vf", 'v'},
-    {"EnvBRDFApprox", "vff", 'v'},
-};
+// The terms named in BRDFGEN_BENCH_TERMS (space-separated), in that order, from the registry; an error
+// message instead when a name is not one term of the ue4 profile or a type is neither float nor float3.
+std::vector<Term> bench_terms(std::string& error) {
+  std::vector<Term> terms;
+  std::istringstream names(BRDFGEN_BENCH_TERMS);
+  for (std::string name; names >> name;) {
+    const std::vector<const brdf::spec::Term*> found = brdf::spec::find_terms(brdf::spec::Profile::Ue4, name);
+    if (found.size() != 1) {
+      error = "BENCH_TERMS names " + name + ", which is not one term of the ue4 profile";
+      return {};
+    }
+    auto kind = [](brdf::ir::Type t) {
+      return t == brdf::ir::Type::f32() ? 'f' : t == brdf::ir::Type::f32(3) ? 'v' : '?';
+    };
+    Term t{name, "", kind(found[0]->info.result)};
+    for (const brdf::spec::ParamInfo& p : found[0]->info.params) t.params += kind(p.type);
+    if (t.result == '?' || t.params.find('?') != std::string::npos) {
+      error = name + ": a parameter or the result is neither float nor float3";
+      return {};
+    }
+    terms.push_back(std::move(t));
+  }
+  return terms;
+}
 
 bool read_file(const std::string& path, std::string& out) {
   std::ifstream in(path, std::ios::binary);
@@ -65,7 +76,7 @@ std::string make_wrapper(const Term& t, const std::string& functions) {
             ";\n";
     return "buf" + std::to_string(binding++) + ".v[bench_i]";
   };
-  for (size_t p = 0; t.params[p]; ++p) {
+  for (size_t p = 0; p < t.params.size(); ++p) {
     std::string var = "bench_p" + std::to_string(p);
     if (t.params[p] == 'f') {
       body += "\tfloat " + var + " = " + buffer("readonly") + ";\n";
@@ -76,10 +87,10 @@ std::string make_wrapper(const Term& t, const std::string& functions) {
     args += (p ? ", " : "") + var;
   }
   if (t.result == 'f') {
-    body += "\tfloat bench_r = " + std::string(t.name) + "(" + args + ");\n";
+    body += "\tfloat bench_r = " + t.name + "(" + args + ");\n";
     body += "\t" + buffer("writeonly") + " = bench_r;\n";
   } else {
-    body += "\tvec3 bench_r = " + std::string(t.name) + "(" + args + ");\n";
+    body += "\tvec3 bench_r = " + t.name + "(" + args + ");\n";
     for (const char* c : {"x", "y", "z"}) body += "\t" + buffer("writeonly") + " = bench_r." + c + ";\n";
   }
   return "#version 450\n"
@@ -126,6 +137,12 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  std::string error;
+  const std::vector<Term> terms = bench_terms(error);
+  if (!error.empty()) {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 2;
+  }
   std::string reference;
   if (!read_file(reference_path, reference)) {
     std::fprintf(stderr, "cannot read %s\n", reference_path.c_str());
@@ -141,23 +158,24 @@ int main(int argc, char** argv) {
   int failed = 0;
   bool found_disasm = disasm.empty();
   try {
-    for (const Term& t : kTerms) {
+    for (const Term& t : terms) {
       std::string emitted;
       std::string path = glsl_dir + "/" + t.name + ".glsl";
       if (!read_file(path, emitted)) {
         std::fprintf(stderr, "cannot read %s (build the bench_spirv_inputs target)\n", path.c_str());
         return 2;
       }
-      Measured e = measure(make_wrapper(t, emitted), std::string(t.name) + " (emitted)");
-      Measured r = measure(make_wrapper(t, reference), std::string(t.name) + " (reference)");
+      Measured e = measure(make_wrapper(t, emitted), t.name + " (emitted)");
+      Measured r = measure(make_wrapper(t, reference), t.name + " (reference)");
       bool pass = e.count.in_functions <= r.count.in_functions;
       failed += pass ? 0 : 1;
-      std::printf("%-22s %10zu %10zu %10zu %10zu %10zu %10zu  %s\n", t.name, e.count.in_functions, r.count.in_functions,
-                  e.count.total, r.count.total, e.unopt.in_functions, r.unopt.in_functions, pass ? "pass" : "FAIL");
+      std::printf("%-22s %10zu %10zu %10zu %10zu %10zu %10zu  %s\n", t.name.c_str(), e.count.in_functions,
+                  r.count.in_functions, e.count.total, r.count.total, e.unopt.in_functions, r.unopt.in_functions,
+                  pass ? "pass" : "FAIL");
       if (disasm == t.name) {
         found_disasm = true;
-        std::printf("\n---- %s emitted ----\n%s\n---- %s reference ----\n%s\n", t.name,
-                    brdf::verify::disassemble_spirv(e.words).c_str(), t.name,
+        std::printf("\n---- %s emitted ----\n%s\n---- %s reference ----\n%s\n", t.name.c_str(),
+                    brdf::verify::disassemble_spirv(e.words).c_str(), t.name.c_str(),
                     brdf::verify::disassemble_spirv(r.words).c_str());
       }
     }
@@ -166,7 +184,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (!found_disasm) std::fprintf(stderr, "--disasm: no term named %s in the bench list\n", disasm.c_str());
-  size_t n = sizeof(kTerms) / sizeof(kTerms[0]);
+  const size_t n = terms.size();
   std::printf("%zu/%zu terms: emitted <= reference (instructions in functions)\n", n - failed, n);
   return failed ? 1 : 0;
 }
