@@ -29,7 +29,7 @@ std::vector<std::pair<size_t, size_t>> ranges_of(size_t n, size_t min_range) {
 }
 }  // namespace
 
-TEST_CASE("parallel_test: ranges are contiguous, cover [0, n) once, one per worker") {
+TEST_CASE("parallel_test: ranges are contiguous and cover 0 to n once, one per worker") {
   const size_t k = worker_count();
   REQUIRE(k >= 1);
   const size_t n = 1000 * k + 7;
@@ -43,7 +43,7 @@ TEST_CASE("parallel_test: ranges are contiguous, cover [0, n) once, one per work
   }
 }
 
-TEST_CASE("parallel_test: fewer workers than ranges of min_range fit; a small n runs as one range") {
+TEST_CASE("parallel_test: no more workers than ranges of min_range fit, and a small n runs as one range") {
   CHECK(ranges_of(8191, 4096) == std::vector<std::pair<size_t, size_t>>{{0, 8191}});
   CHECK(ranges_of(0, 1) == std::vector<std::pair<size_t, size_t>>{{0, 0}});
   if (worker_count() >= 2)
