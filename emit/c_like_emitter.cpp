@@ -115,14 +115,13 @@ class CLikeEmitter::FunctionPrinter {
         call_arg_(g_.size(), 0) {}
 
   std::string body() {
-    std::vector<char> live(g_.size(), 0);
-    std::vector<int> uses(g_.size(), 0);
-    live[f_.result] = 1;
+    const std::vector<char> live = ir::live_nodes(g_, f_.result);
+    std::vector<int> uses(g_.size(), 0);  // per live node: how many live operands name it (the result: 1)
     uses[f_.result] = 1;
-    for (size_t i = g_.size(); i-- > 0;)
+    for (size_t i = 0; i < g_.size(); ++i)
       if (live[i])
         for (NodeId a : g_.node(static_cast<NodeId>(i)).operands()) {
-          live[a] = 1, ++uses[a];
+          ++uses[a];
           if (g_.node(static_cast<NodeId>(i)).op == Op::Call) call_arg_[a] = 1;
         }
     for (const ir::Parameter& p : f_.params) taken_.insert(p.name);

@@ -93,9 +93,4 @@ GpuKernels make_gpu_kernels(VulkanContext& ctx, GpuPrograms programs, uint32_t w
   return out;
 }
 
-GpuKernels build_gpu_kernels(VulkanContext& ctx, const spec::Term& term, spec::Profile profile,
-                             const SourceMutator& mutate, uint32_t workgroup_size, bool exact_ops) {
-  return make_gpu_kernels(ctx, compile_gpu_programs(term, profile, mutate, exact_ops), workgroup_size);
-}
-
 }  // namespace brdf::verify

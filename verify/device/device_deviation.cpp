@@ -43,7 +43,7 @@ constexpr const char* kBuiltin = R"({
 })";
 
 constexpr ir::Op kAllOps[] = {
-#define BRDF_OP(name, token, prec, arity, flags) ir::Op::name,
+#define BRDF_OP(name, token, prec, arity, flags, eval, member) ir::Op::name,
 #include "gen/ir/ops.def"
 #undef BRDF_OP
 };

@@ -25,6 +25,7 @@
 #include "verify/run/deviation_waiver.h"
 #include "verify/run/input_generator.h"
 #include "verify/run/interval_selection.h"
+#include "verify/run/parallel.h"
 #include "verify/run/reference_pipeline.h"
 #include "verify/run/reproducer.h"
 #include "verify/run/run_cache.h"
@@ -339,7 +340,7 @@ RunResult run_conformance_chunk(const VerifyOptions& o) {
     ScanReference ref{n, &tc.cpp, &tc.exact, &tc.allowed, &bound, &defined, &computed, &term_inputs.classes};
     ScanReference own_ref = ref;  // the C++ is held to the IEEE semantics of its own operations
     own_ref.cpp = &own;
-    // Every backend's batch scanned on two threads; reproducers (which run kernels) come after, in order.
+    // Every backend's batch scanned on every core; reproducers (which run kernels) come after, in order.
     // The checks of a variant with an earlier one's results (same_as) under the same check are that
     // variant's (scan_of): they are a function of the results alone. The statistics are one pass per
     // distinct batch whatever its checks, and none for a batch equal to the C++ bit for bit: its
@@ -390,15 +391,7 @@ RunResult run_conformance_chunk(const VerifyOptions& o) {
         scan_checks(check_for(variants[v]), term.info.ulp_budget, gpu_of(v), ref, o.max_failures, scans[v]);
       });
     }
-    {
-      std::atomic<size_t> next{0};
-      auto worker = [&] {
-        for (size_t j; (j = next++) < jobs.size();) jobs[j]();
-      };
-      std::thread helper(worker);
-      worker();
-      helper.join();
-    }
+    parallel_jobs(jobs.size(), [&](size_t j) { jobs[j](); });
     // Where the exact-op C++ is the C++'s computation (no helper call), its statistics are the C++'s.
     const size_t exact_stats = exact_calls[k] ? cpp_exact_scan : cpp_scan;
     for (size_t v = 0; v < variants.size(); ++v) {
