@@ -12,26 +12,16 @@
 #include "emit/emit.h"
 #include "gen/ir/float_evaluator.h"
 #include "spec/registry.h"
+#include "tests/support/reproducer_lines.h"
 #include "tests/support/test_support.h"
 #include "verify/report/report.h"
 #include "verify/run/conformance_run.h"
 
 using namespace brdf;
+using test::field;
+using test::inputs_of;
 
 namespace {
-float field(const std::string& line, const std::string& name) {
-  std::smatch m;
-  REQUIRE(std::regex_search(line, m, std::regex(" " + name + "=0x([0-9a-f]{8})")));
-  return std::bit_cast<float>(static_cast<uint32_t>(std::stoul(m[1], nullptr, 16)));
-}
-std::vector<float> inputs_of(const std::string& line) {
-  std::vector<float> v;
-  std::regex re(R"(([A-Za-z0-9_.]+)=0x([0-9a-f]{8}))");
-  std::string head = line.substr(0, line.find(" |"));
-  for (std::sregex_iterator it(head.begin(), head.end(), re), end; it != end; ++it)
-    v.push_back(std::bit_cast<float>(static_cast<uint32_t>(std::stoul((*it)[2], nullptr, 16))));
-  return v;
-}
 const verify::BackendResult& backend(const verify::TermResult& t, const std::string& name) {
   for (const verify::BackendResult& b : t.backends)
     if (b.backend == name) return b;

@@ -6,11 +6,14 @@
 
 #include "gen/ir/float_evaluator.h"
 #include "spec/registry.h"
+#include "tests/support/reproducer_lines.h"
 #include "verify/numbers/exact_reference.h"
 #include "verify/report/report.h"
 #include "verify/run/conformance_run.h"
 
 using namespace brdf;
+using test::field;
+using test::inputs_of;
 
 namespace {
 
@@ -29,21 +32,6 @@ std::string inject(const std::string& text, const Fault& f) {
   }
   FAIL("no fault site in " << f.term);
   return text;
-}
-
-// The hex inputs of a reproducer line, in stream order.
-std::vector<float> inputs_of(const std::string& line) {
-  std::vector<float> v;
-  std::regex re(R"(([A-Za-z0-9_.]+)=0x([0-9a-f]{8}))");
-  std::string head = line.substr(0, line.find(" |"));
-  for (std::sregex_iterator it(head.begin(), head.end(), re), end; it != end; ++it)
-    v.push_back(std::bit_cast<float>(static_cast<uint32_t>(std::stoul((*it)[2], nullptr, 16))));
-  return v;
-}
-float field(const std::string& line, const std::string& name) {
-  std::smatch m;
-  REQUIRE(std::regex_search(line, m, std::regex(" " + name + "=0x([0-9a-f]{8})")));
-  return std::bit_cast<float>(static_cast<uint32_t>(std::stoul(m[1], nullptr, 16)));
 }
 
 }  // namespace
