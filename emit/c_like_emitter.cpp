@@ -35,44 +35,9 @@ enum class Folding {
   OneExact,   // folded alone, gives the float result; in a chain, may not
   Inexact,    // folded even alone, may not give the float result
 };
-Folding folding(Op op) {
-  switch (op) {
-    case Op::Param:
-    case Op::Const:
-    case Op::Call:  // (never part of a literal expression)
-    case Op::Swizzle:
-    case Op::Construct: return Folding::Structure;
-    case Op::Neg:
-    case Op::Add:
-    case Op::Sub:
-    case Op::Mul:
-    case Op::Div:
-    case Op::Lt:
-    case Op::Le:
-    case Op::Gt:
-    case Op::Ge:
-    case Op::Eq:
-    case Op::Ne:
-    case Op::Select:
-    case Op::Min:
-    case Op::Max:
-    case Op::Clamp:
-    case Op::Saturate:
-    case Op::Abs:
-    case Op::Sqrt:
-    case Op::Rcp: return Folding::OneExact;
-    case Op::Rsqrt:
-    case Op::Pow:
-    case Op::Exp:
-    case Op::Exp2:
-    case Op::Log:
-    case Op::Log2:
-    case Op::Dot:
-    case Op::Length:
-    case Op::Normalize:
-    case Op::Lerp: return Folding::Inexact;
-  }
-  return Folding::Inexact;
+Folding folding(Op op) {  // (from the op's flags in ops.def)
+  if (ir::has_flag(op, ir::kLeaf) || ir::has_flag(op, ir::kStructure)) return Folding::Structure;
+  return ir::has_flag(op, ir::kOnce) ? Folding::OneExact : Folding::Inexact;
 }
 }  // namespace
 

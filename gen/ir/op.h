@@ -8,7 +8,14 @@ namespace brdf::ir {
 // C-like precedence classes, loosest first. Emitters parenthesise from these.
 enum class Prec : uint8_t { Conditional, Equality, Relational, Additive, Multiplicative, Unary, Postfix, Primary };
 
-enum OpFlags : unsigned { kLeaf = 1, kArith = 2, kCompare = 4, kIntrinsic = 8 };
+enum OpFlags : unsigned {
+  kLeaf = 1,
+  kArith = 2,
+  kCompare = 4,
+  kIntrinsic = 8,
+  kOnce = 16,
+  kStructure = 32
+};  // (ops.def)
 
 enum class Op : uint8_t {
 #define BRDF_OP(name, token, prec, arity, flags, eval, member) name,
