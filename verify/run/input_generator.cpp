@@ -387,11 +387,8 @@ std::string input_key(const spec::TermInfo& term) {
 }
 
 bool in_domain(const ParamInfo& p, const float* v) {
-  float lo = p.domain.lo, hi = p.domain.hi;
-  if (p.domain.kind == spec::Domain::Color) lo = 0, hi = 1;
-  if (p.domain.kind == spec::Domain::UnitVector) lo = -1, hi = 1;
-  for (int c = 0; c < p.type.width; ++c)
-    if (!(v[c] >= lo && v[c] <= hi)) return false;
+  for (int c = 0; c < p.type.width; ++c)  // (a colour's domain is [0, 1], a unit vector's [-1, 1]: spec/define.h)
+    if (!(v[c] >= p.domain.lo && v[c] <= p.domain.hi)) return false;
   return true;
 }
 

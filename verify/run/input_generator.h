@@ -33,8 +33,8 @@ struct InputOptions {
 enum class SampleKind : uint8_t { Uniform, LogUniform, BitPattern, Geometric, Extreme };
 std::string_view to_string(SampleKind k);
 
-// Whether the components |v| of parameter |p| lie in its declared domain: [lo, hi] for an interval or a
-// geometric parameter, [0, 1] per component for a colour, [-1, 1] per component for a unit vector.
+// Whether every component |v| of parameter |p| lies in its declared domain [lo, hi] (per component: a
+// colour's is [0, 1], a unit vector's [-1, 1]).
 bool in_domain(const spec::ParamInfo& p, const float* v);
 
 struct InputSet {
