@@ -163,6 +163,7 @@ void scan_statistics(const std::vector<std::vector<float>>& got, const ScanRefer
     r.worst_to_exact[k] = worst[k], r.worst_index[k] = worst_index[k];
     r.to_cpp[k] = to_cpp[k].summary();
     r.to_exact[k] = to_exact[k].summary();
+    if (!ref.keep_histograms) continue;
     r.cpp_stats[k] = std::make_shared<const UlpStats>(to_cpp[k]);
     r.exact_stats[k] = std::make_shared<const UlpStats>(to_exact[k]);
   }

@@ -43,6 +43,7 @@ struct ScanReference {
   const std::vector<char>* defined = nullptr;                 // per sample (see derive_bounds)
   const std::vector<char>* computed = nullptr;                // per sample: the interval exists (null: all)
   const std::vector<InputClass>* classes = nullptr;           // per sample (null: all in-domain)
+  bool keep_histograms = false;  // scan_statistics keeps its histograms (a run streamed in chunks merges them)
 };
 
 // The statistics are split by input class (ulp_stats.h); the checks count every sample.
@@ -51,7 +52,7 @@ struct ScanResult {
   ByClass<size_t> failures_by_class{};
   ByClass<size_t> defined{};
   ByClass<UlpSummary> to_cpp, to_exact;                             // over defined samples
-  ByClass<std::shared_ptr<const UlpStats>> cpp_stats, exact_stats;  // their histograms (scan_statistics)
+  ByClass<std::shared_ptr<const UlpStats>> cpp_stats, exact_stats;  // their histograms (keep_histograms)
   std::vector<size_t> failing;                                      // the first max_failures failing samples
   ByClass<uint64_t> worst_to_exact{};                               // the defined sample farthest from the exact value
   ByClass<size_t> worst_index{SIZE_MAX, SIZE_MAX};                  //   (SIZE_MAX: no defined sample)

@@ -338,6 +338,7 @@ RunResult run_conformance_chunk(const VerifyOptions& o) {
     std::vector<char> defined;
     derive_bounds(tc.allowed, tc.cpp, n, bound, defined, &computed, &tc.exact);
     ScanReference ref{n, &tc.cpp, &tc.exact, &tc.allowed, &bound, &defined, &computed, &term_inputs.classes};
+    ref.keep_histograms = o.keep_statistics;
     ScanReference own_ref = ref;  // the C++ is held to the IEEE semantics of its own operations
     own_ref.cpp = &own;
     // Every backend's batch scanned on every core; reproducers (which run kernels) come after, in order.
