@@ -37,6 +37,11 @@ set_source_files_properties(numbers/exact_reference.cpp numbers/interval_lanes.c
 target_sources(brdfgen_verify PRIVATE
   run/input_generator.cpp run/reference_pipeline.cpp run/interval_selection.cpp run/backend_scan.cpp
   run/reproducer.cpp run/run_cache.cpp run/deviation_waiver.cpp run/conformance_run.cpp run/chunked_run.cpp)
+# The stages of one run, in order (conformance_run.cpp lists what each does).
+target_sources(brdfgen_verify PRIVATE
+  run/stages/term_state.cpp run/stages/plan.cpp run/stages/compile.cpp run/stages/cpp_run.cpp
+  run/stages/dispatch.cpp run/stages/intervals.cpp run/stages/scan.cpp run/stages/reproducer_lines.cpp
+  run/stages/judge.cpp run/stages/judge_exact_op.cpp run/stages/term_report.cpp)
 # The probe of the device's + - * / sqrt at start-up (exact-op mode).
 target_sources(brdfgen_verify PRIVATE device/op_probe.cpp)
 

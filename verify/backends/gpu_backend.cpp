@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 #include "emit/emit.h"
 #include "gen/ir/diagnostics.h"
@@ -30,6 +31,13 @@ const std::vector<GpuVariant>& gpu_variants() {
     return out;
   }();
   return v;
+}
+
+size_t variant_index(std::string_view name) {
+  const auto& variants = gpu_variants();
+  for (size_t v = 0; v < variants.size(); ++v)
+    if (variants[v].name() == name) return v;
+  throw std::out_of_range(fmt::format("no GPU variant named '{}'", name));
 }
 
 GpuPrograms compile_gpu_programs(const spec::Term& term, spec::Profile profile, const SourceMutator& mutate,

@@ -5,6 +5,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "spec/term.h"
@@ -29,6 +30,9 @@ struct GpuVariant {
 // `precise` (NoContraction), which spirv-opt's performance passes keep, so the optimized program would
 // be held to the same bits at the cost of another compile and dispatch per language.
 const std::vector<GpuVariant>& gpu_variants();
+// The index in gpu_variants() of the variant named |name| ("hlsl/pinned/emitted"); throws
+// std::out_of_range naming it when there is none.
+size_t variant_index(std::string_view name);
 
 // Rewrites an emitted library before it is wrapped (fault injection in tests); identity by default.
 using SourceMutator = std::function<std::string(const spec::TermInfo&, ShaderLanguage, Form, std::string)>;

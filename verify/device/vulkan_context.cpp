@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstring>
+#include <optional>
 
 namespace brdf::verify {
 namespace {
@@ -240,6 +241,28 @@ VulkanContext::VulkanContext(const DeviceSelector& selector, bool enable_validat
 
 VulkanContext::~VulkanContext() { destroy(); }
 
+namespace {
+
+std::vector<VkQueueFamilyProperties> queue_families(VkPhysicalDevice device) {
+  uint32_t count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(count);
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
+  return families;
+}
+
+// A queue family with compute, preferably one with timestamps; none when there is no compute family.
+std::optional<uint32_t> compute_queue_family(VkPhysicalDevice device) {
+  const auto families = queue_families(device);
+  for (int pass = 0; pass < 2; ++pass)
+    for (uint32_t i = 0; i < families.size(); ++i)
+      if ((families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) && (pass == 1 || families[i].timestampValidBits != 0))
+        return i;
+  return std::nullopt;
+}
+
+}  // namespace
+
 void VulkanContext::create(const DeviceSelector& selector, bool enable_validation) {
   auto messenger_info =
       vk_struct<VkDebugUtilsMessengerCreateInfoEXT>(VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT);
@@ -272,19 +295,10 @@ void VulkanContext::create(const DeviceSelector& selector, bool enable_validatio
   limits_ = props.limits;
   vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_);
 
-  uint32_t family_count = 0;
-  vkGetPhysicalDeviceQueueFamilyProperties(physical_device_, &family_count, nullptr);
-  std::vector<VkQueueFamilyProperties> families(family_count);
-  vkGetPhysicalDeviceQueueFamilyProperties(physical_device_, &family_count, families.data());
-  bool found = false;
-  for (int pass = 0; pass < 2 && !found; ++pass)  // prefer a compute family with timestamps
-    for (uint32_t i = 0; i < family_count && !found; ++i)
-      if ((families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) && (pass == 1 || families[i].timestampValidBits != 0)) {
-        queue_family_ = i;
-        timestamp_valid_bits_ = families[i].timestampValidBits;
-        found = true;
-      }
-  if (!found) throw VulkanUnavailable(fmt::format("device \"{}\" has no compute queue", info_.name));
+  const std::optional<uint32_t> family = compute_queue_family(physical_device_);
+  if (!family) throw VulkanUnavailable(fmt::format("device \"{}\" has no compute queue", info_.name));
+  queue_family_ = *family;
+  timestamp_valid_bits_ = queue_families(physical_device_)[*family].timestampValidBits;
 
   VkPhysicalDeviceFeatures features{};
   vkGetPhysicalDeviceFeatures(physical_device_, &features);

@@ -6,16 +6,14 @@
 #include <mpfr.h>
 
 #include <algorithm>
-#include <chrono>
 #include <stdexcept>
 
 #include "gen/ir/float_evaluator.h"
 #include "verify/numbers/exact_reference.h"
+#include "verify/run/phase_timer.h"
 
 namespace brdf::verify {
 namespace {
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 std::string input_key_of(const PipelineTerm& t) {
   return fmt::format("{}|{} {} {} {} {}", input_key(*t.info), t.inputs.seed, t.inputs.random, t.inputs.max_extremes,
@@ -78,7 +76,7 @@ void ReferencePipeline::prepare_all() {
       changed_.wait(lock, [&] { return stop_ || k < released_ + 1 + kAhead; });
       if (stop_) break;
     }
-    const auto t = Clock::now();
+    PhaseTimer timer;
     auto slot = std::make_unique<Slot>();
     const std::string& key = input_keys_[k];
     if (auto shared = shared_inputs_.find(key); shared != shared_inputs_.end()) {
@@ -91,15 +89,15 @@ void ReferencePipeline::prepare_all() {
     const size_t n = slot->inputs->n, width = module_.at(terms_[k].fn).result_type.width;
     slot->values.exact.resize(width), slot->values.ieee.resize(width);  // (zeroed in place, not copied)
     for (size_t c = 0; c < width; ++c) slot->values.exact[c].resize(n), slot->values.ieee[c].resize(n);
-    add_seconds(inputs_seconds_, since(t));
+    add_seconds(inputs_seconds_, timer.stop());
     {
       std::lock_guard lock(mutex_);
       if (stop_) break;
       slots_.push_back(std::move(slot));
     }
     changed_.notify_all();
-    const auto tp = Clock::now();
-    if (compile_programs(k)) add_seconds(programs_seconds_, since(tp));
+    PhaseTimer programs_timer;
+    if (compile_programs(k)) add_seconds(programs_seconds_, programs_timer.stop());
     work_on(k);
   }
 }
@@ -112,7 +110,7 @@ void ReferencePipeline::work_on(size_t k) {
     if (!slot) return;  // released already: the caller took every chunk while this thread was away
     ++slot->workers;    // release() frees the slot only once no thread is left in here
   }
-  const auto t = Clock::now();
+  PhaseTimer timer;
   const InputSet& inputs = *slot->inputs;
   const size_t n = inputs.n;
   ExactReference ref(module_);
@@ -126,7 +124,7 @@ void ReferencePipeline::work_on(size_t k) {
     }
     changed_.notify_all();
   }
-  add_seconds(exact_seconds_, since(t));
+  add_seconds(exact_seconds_, timer.stop());
   {
     std::lock_guard lock(mutex_);
     --slot->workers;

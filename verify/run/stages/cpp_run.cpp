@@ -1,0 +1,31 @@
+// verify/run/stages/cpp_run.cpp — the C++ stage (see cpp_run.h).
+#include "verify/run/stages/cpp_run.h"
+
+#include "emit/emit.h"
+
+namespace brdf::verify {
+
+CompiledCpp::CompiledCpp(const RunPlan& plan, const VerifyOptions& o) : fresh_(plan.fresh.size()) {
+  if (plan.fresh.empty()) return;
+  const emit::EmitOptions emitted{emit::Target::Cpp, o.profile, emit::Frame::Standalone, false};
+  std::vector<CppUnit> units{{emit::emit_terms(plan.fresh, emitted), &plan.traced.module, plan.fresh_functions, ""}};
+  if (plan.exact_ops)
+    units.push_back({emit::emit_terms(plan.fresh, exact_cpp_options(o.profile)), &plan.exact.module,
+                     plan.fresh_exact_functions, "exact_op"});
+  CppBackendOptions cpp_options;
+  cpp_options.work_dir = o.cpp_work_dir;
+  backend_ = std::make_unique<CppBackend>(std::move(units), cpp_options);
+}
+
+void CompiledCpp::run_term(TermState& s) {
+  const size_t slot = s.planned.slot;
+  if (s.plan.exact_ops && s.planned.calls_exact_helpers) {
+    auto both = backend_->run_many({slot, fresh_ + slot}, s.inputs.streams, s.n());
+    s.cpp = std::move(both[0]), s.cpp_exact_op = std::move(both[1]);
+    return;
+  }
+  s.cpp = run(slot, s.inputs.streams, s.n());
+  if (s.plan.exact_ops) s.cpp_exact_op = s.cpp;
+}
+
+}  // namespace brdf::verify
