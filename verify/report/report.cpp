@@ -26,7 +26,7 @@ std::string xml_escape(const std::string& s) {
   return out;
 }
 // Exact-op rows measure the distance to the exact value only where it is another backend's (see
-// conformance_run.cpp): "-" (JSON null) where it was not measured.
+// verify/run/stages/scan.h): "-" (JSON null) where it was not measured.
 bool exact_op_row(const BackendResult& b) { return b.check == "exact" || b.backend == "cpp/exact-op"; }
 bool measured(const BackendResult& b, size_t c) { return b.to_exact[c].count > 0 || !exact_op_row(b); }
 nlohmann::json summary_json(const UlpSummary& s) {

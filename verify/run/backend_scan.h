@@ -30,7 +30,7 @@ bool sample_fails(Check check, uint32_t budget, std::span<const float> got, std:
                   std::span<const FloatInterval> allowed);
 
 // Everything a batch is checked against, one stream per result component. A run evaluates intervals only
-// where they can matter (see conformance_run.cpp): |computed| marks those samples; elsewhere every pinned
+// where they can matter (see interval_selection.h): |computed| marks those samples; elsewhere every pinned
 // GPU result equals the C++ value bit for bit, every as-shipped one is within the budget of it, and the
 // C++ equals the IEEE semantics of its own operations, each within its Vulkan per-operation bound, so
 // every check passes there without the interval.

@@ -15,9 +15,7 @@ class CompiledCpp {
 
   // The term in slot |slot| on |n| samples of |inputs|: as emitted, and its exact-op emission.
   Streams run(size_t slot, const Streams& inputs, size_t n) { return backend_->run(slot, inputs, n); }
-  Streams run_exact_op(size_t slot, const Streams& inputs, size_t n) {
-    return backend_->run(fresh_ + slot, inputs, n);
-  }
+  Streams run_exact_op(size_t slot, const Streams& inputs, size_t n) { return backend_->run(fresh_ + slot, inputs, n); }
 
   // The C++ stage of one term: sets state.cpp, and state.cpp_exact_op in exact-op mode (both emissions on
   // one copy of the inputs where the exact-op form calls a software helper; else the same results).

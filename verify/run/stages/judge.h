@@ -12,8 +12,7 @@ namespace brdf::verify {
 void take_scan(BackendResult& b, const ScanResult& scan, size_t n, bool keep_statistics);
 
 // The checked GPU variants (interval, budget), then the C++ (ieee), appended to |tr|.
-void judge_checked(TermState& state, const TermScans& scans, CompiledCpp& cpp, TermWaivers& waivers,
-                   TermResult& tr);
+void judge_checked(TermState& state, const TermScans& scans, CompiledCpp& cpp, TermWaivers& waivers, TermResult& tr);
 
 // Exact-op mode: each exact-op GPU result bit for bit the exact-op C++, and that C++ the IR's float
 // evaluation of the rewritten term; or, where the mode is skipped, those backends as skipped.

@@ -74,8 +74,7 @@ std::vector<size_t> picked_samples(const TermState& s, const TermScans& t) {
   return picked;
 }
 
-BackendResult judge_exact_cpp(TermState& s, const TermScans& t, ReproducerLines& lines,
-                              ir::FloatEvaluator& exact_ir) {
+BackendResult judge_exact_cpp(TermState& s, const TermScans& t, ReproducerLines& lines, ir::FloatEvaluator& exact_ir) {
   BackendResult xb;
   xb.backend = "cpp/exact-op";
   xb.check = std::string(to_string(Check::Ieee));

@@ -22,8 +22,8 @@ struct PlannedTerm {
   // to the same bits), so its C++ results are the emitted C++'s and are not computed again; the IR's
   // evaluation of the rewritten term still checks them (cpp/exact-op).
   bool calls_exact_helpers = false;
-  std::string cache_key;          // RunCache::key; empty when not caching
-  size_t slot = kReused;          // in the reference pipeline and the compiled C++
+  std::string cache_key;                       // RunCache::key; empty when not caching
+  size_t slot = kReused;                       // in the reference pipeline and the compiled C++
   static constexpr size_t kReused = SIZE_MAX;  // an earlier run's result is taken instead
   bool reused() const { return slot == kReused; }
 };

@@ -34,7 +34,7 @@ std::string ReproducerLines::head(const std::string& backend, const std::string&
 Line ReproducerLines::format(const std::string& backend, const std::string& label, const std::vector<float>& inputs,
                              const std::vector<float>& gpu_out, const std::vector<float>& cpp_out,
                              const std::vector<float>& exact_out, const std::vector<FloatInterval>& allowed) const {
-  const std::vector<size_t> shown = checked_variants();
+  const std::vector<size_t>& shown = checked_variants();
   const int width = s_.width();
   Line line;
   line.full = line.brief = head(backend, label, inputs);
@@ -89,7 +89,7 @@ std::string ReproducerLines::exact_op(const std::string& backend, const std::str
   std::string line = head(backend, label, inputs);
   const Streams one = streams_of({inputs});
   std::vector<Streams> gpu_out;
-  const std::vector<size_t> exact_variants = exact_op_variants();
+  const std::vector<size_t>& exact_variants = exact_op_variants();
   for (size_t v : exact_variants) gpu_out.push_back(s_.kernels.kernel(v).run(one, 1));
   const Streams cpp_out = cpp_.run_exact_op(s_.planned.slot, one, 1);
   const std::vector<float> ir_out = ir::evaluate_float(exact_ir, s_.planned.exact_fn, inputs);

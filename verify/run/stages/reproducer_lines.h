@@ -33,8 +33,8 @@ class ReproducerLines {
   std::string head(const std::string& backend, const std::string& label, const std::vector<float>& inputs) const;
   // |gpu_out| holds each checked variant's result components in turn.
   Line format(const std::string& backend, const std::string& label, const std::vector<float>& inputs,
-              const std::vector<float>& gpu_out, const std::vector<float>& cpp_out,
-              const std::vector<float>& exact_out, const std::vector<FloatInterval>& allowed) const;
+              const std::vector<float>& gpu_out, const std::vector<float>& cpp_out, const std::vector<float>& exact_out,
+              const std::vector<FloatInterval>& allowed) const;
 
   TermState& s_;
   CompiledCpp& cpp_;

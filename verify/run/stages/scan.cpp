@@ -22,9 +22,9 @@ void make_references(TermState& s, TermScans& t) {
 // Which scans run: the checks once per distinct (results, check), the statistics once per distinct batch
 // that is not the C++'s (or, exact-op, the exact-op C++'s) bit for bit.
 struct ScanJobs {
-  std::vector<size_t> scan_of;             // per variant: the variant whose checks it takes
-  std::vector<char> like_cpp;              // per distinct batch: bit for bit the C++
-  std::vector<ScanResult> statistics;      // per distinct batch that is not
+  std::vector<size_t> scan_of;               // per variant: the variant whose checks it takes
+  std::vector<char> like_cpp;                // per distinct batch: bit for bit the C++
+  std::vector<ScanResult> statistics;        // per distinct batch that is not
   std::vector<ScanResult> exact_statistics;  // per exact-op variant not bit for bit the exact-op C++
   std::vector<std::function<void()>> jobs;
 };

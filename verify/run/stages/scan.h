@@ -6,9 +6,9 @@
 namespace brdf::verify {
 
 struct TermScans {
-  ScanReference ref;        // what every GPU result of the interval and budget checks is held to
-  ScanReference own_ref;    // the same with the C++ replaced by its operations' IEEE values: the C++'s
-  ScanReference exact_ref;  // the same with the exact-op C++: the exact-op GPU results'
+  ScanReference ref;                 // what every GPU result of the interval and budget checks is held to
+  ScanReference own_ref;             // the same with the C++ replaced by its operations' IEEE values: the C++'s
+  ScanReference exact_ref;           // the same with the exact-op C++: the exact-op GPU results'
   std::vector<ScanResult> variants;  // per variant; empty for one not run
   ScanResult cpp;                    // the C++ (the ieee check), with its statistics
   // The exact-op C++'s distances to the exact value where it calls a software helper: not measured (a

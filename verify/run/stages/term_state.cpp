@@ -30,8 +30,14 @@ std::vector<size_t> variants_where(bool exact_op) {
 }
 }  // namespace
 
-std::vector<size_t> checked_variants() { return variants_where(false); }
-std::vector<size_t> exact_op_variants() { return variants_where(true); }
+const std::vector<size_t>& checked_variants() {
+  static const std::vector<size_t> v = variants_where(false);
+  return v;
+}
+const std::vector<size_t>& exact_op_variants() {
+  static const std::vector<size_t> v = variants_where(true);
+  return v;
+}
 
 Check check_for(const GpuVariant& v) {
   return v.form == Form::Pinned ? Check::Interval : v.form == Form::Shipped ? Check::Budget : Check::Exact;

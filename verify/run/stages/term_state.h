@@ -69,8 +69,8 @@ struct TermState {
 
 // The variants whose results the interval and budget checks hold (pinned and as shipped), and the
 // exact-op ones, each in report order.
-std::vector<size_t> checked_variants();
-std::vector<size_t> exact_op_variants();
+const std::vector<size_t>& checked_variants();
+const std::vector<size_t>& exact_op_variants();
 
 // Pinned results are held to the Vulkan interval, as-shipped ones to the derived bound plus the budget,
 // exact-op ones to the exact-op C++ bit for bit.
