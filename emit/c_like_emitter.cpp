@@ -54,12 +54,14 @@ bool CLikeEmitter::defines_symbols_impl(const EmitOptions&) const { return true;
 
 bool CLikeEmitter::try_emit_swizzle_impl(const std::string&, uint32_t, ir::Type, std::string&) const { return false; }
 
-// How a body pins its arithmetic. EachOp: every arithmetic result its own `precise` local (--precise).
-// Shaped: the locals and expressions of the plain form, each local `precise`, and the returned value and
-// every call argument a local too (so that every operation is in some precise local's expression): the
-// text a compiler sees is the as-shipped text (its literal folding included: exact-op mode must see
-// what ships), its evaluation order pinned.
-enum class Pinning { None, EachOp, Shaped };
+// How a body pins its arithmetic (--precise, and exact-op mode). Pinned: the locals and expressions of the
+// plain form, each local `precise`, and the returned value and every call argument a local too (so that
+// every operation is in some precise local's expression): the text a compiler sees is the as-shipped
+// text, its evaluation order pinned. So a term whose exact-op form calls no software helper has the same
+// pinned program as emitted and in exact-op mode (the verifier then compiles and runs it once). Until
+// 2026-12-18 --precise gave every operation a local of its own instead; on lavapipe both forms give the
+// same bits for every sample of a seed-2 run of both profiles at 2^20 samples.
+enum class Pinning { None, Pinned };
 
 // Prints one function body: decides locals, names them, and prints expressions with minimal parentheses.
 // No target sees a literal expression it could fold to another value than the IR's float evaluation:
@@ -72,8 +74,7 @@ class CLikeEmitter::FunctionPrinter {
         m_(m),
         f_(f),
         g_(f.graph),
-        precise_(pinning == Pinning::EachOp),
-        shaped_(pinning == Pinning::Shaped),
+        pinned_(pinning == Pinning::Pinned),
         local_(g_.size(), 0),
         names_(g_.size()),
         literal_ops_(g_.size(), -1),
@@ -114,8 +115,7 @@ class CLikeEmitter::FunctionPrinter {
   bool wants_local(NodeId id, const Node& n, int uses) const {
     if (is_leaf(id) || n.type == ir::Type::boolean()) return false;
     if (!g_.name(id).empty()) return true;
-    if (precise_ && n.op != Op::Swizzle && n.op != Op::Construct) return true;
-    if (shaped_ && (id == f_.result || call_arg_[id])) return true;
+    if (pinned_ && (id == f_.result || call_arg_[id])) return true;
     if (uses < 2) return false;
     if (n.op == Op::Call) return true;
     for (NodeId a : n.operands())
@@ -160,7 +160,7 @@ class CLikeEmitter::FunctionPrinter {
     std::string value = expr(id).text;  // printed before it becomes a local
     local_[id] = 1;
     names_[id] = name;
-    bool precise = (precise_ || shaped_) && n.type.is_float();
+    const bool precise = pinned_ && n.type.is_float();
     out += fmt::format("\t{}{} {} = {};\n", precise ? e_.precise_impl() : "", e_.type_name_impl(n.type), name, value);
   }
 
@@ -239,7 +239,7 @@ class CLikeEmitter::FunctionPrinter {
   const ir::Module& m_;
   const ir::Function& f_;
   const ir::Graph& g_;
-  bool precise_, shaped_;
+  bool pinned_;
   std::vector<char> local_;
   std::vector<std::string> names_;
   std::vector<int> literal_ops_;  // per node: literal_ops() once decided; -1 before
@@ -257,10 +257,7 @@ std::string CLikeEmitter::emit_function(const ir::Module& m, uint32_t fn, const 
   for (size_t i = 0; i < f.params.size(); ++i)
     s += (i ? ", " : "") + type_name_impl(f.params[i].type) + " " + f.params[i].name;
   s += ")\n{\n";
-  const Pinning pinning = o.target == Target::Cpp ? Pinning::None
-                          : o.exact_ops           ? Pinning::Shaped
-                          : o.precise             ? Pinning::EachOp
-                                                  : Pinning::None;
+  const Pinning pinning = o.target != Target::Cpp && (o.precise || o.exact_ops) ? Pinning::Pinned : Pinning::None;
   s += FunctionPrinter(*this, m, f, pinning).body();
   return s + "}\n";
 }

@@ -3,13 +3,13 @@
 // a target overrides only type names, literal spelling, its intrinsic table, and its file frame.
 // Inline rule: a value the spec named becomes a local with that name; an unnamed value used more than
 // once becomes a local unless it is one op over leaves and locals (then it is re-printed); everything
-// else is inlined. In precise mode every arithmetic result is its own `precise` local. No target sees a
+// else is inlined. No target sees a
 // literal expression it could fold to another value than the IR's float evaluation (glslang folds in
 // double, DXC evaluates HLSL literals in 64 bits): an expression over literals and PI is at most one
 // operation that folds exactly, printed in parentheses inside a larger one (`(21.0 / 20.0) * (1.0 - F0)`);
 // a longer chain, or a transcendental of literals, gets locals (`float t0 = 21.0 / 20.0;`).
-// In exact-op mode the locals are the plain form's, each `precise`, with the returned value and every call
-// argument a local.
+// In precise mode (and exact-op mode) the locals are the plain form's, each `precise`, with the returned
+// value and every call argument a local, so that every operation is in a precise local's expression.
 #pragma once
 #include <array>
 #include <string>

@@ -173,13 +173,12 @@ TEST_CASE("literal_folding_test: the printer breaks a chain of literal operation
   CHECK(emit_glsl(&one_op).starts_with("float f(float x)\n{\n\treturn (1.0 / PI) * x;\n}"));
   // exp folded in double need not be the float library's exp: its literal operand becomes a local.
   CHECK(emit_glsl(&inexact).starts_with("float f(float x)\n{\n\tfloat t0 = 2.0;\n\treturn exp(t0) * x;\n}"));
-  // Precise output has a local per operation anyway.
+  // Precise output breaks the chain the same way, each local precise, the returned value a local too.
   CHECK(emit_glsl(&chain, true)
             .starts_with("float f(float x)\n{\n"
                          "\tprecise float t0 = 21.0 / 20.0;\n"
-                         "\tprecise float t1 = t0 * 0.96;\n"
-                         "\tprecise float t2 = t1 * x;\n"
-                         "\treturn t2;\n}"));
+                         "\tprecise float t1 = t0 * 0.96 * x;\n"
+                         "\treturn t1;\n}"));
 }
 
 TEST_CASE("literal_folding_test: every float constant of the GLSL is one of the IR's") {

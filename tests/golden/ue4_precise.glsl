@@ -10,17 +10,14 @@ const float PI = 3.1415927;
 float Pow5(float x)
 {
 	precise float xx = x * x;
-	precise float t0 = xx * xx;
-	precise float t1 = t0 * x;
-	return t1;
+	precise float t0 = xx * xx * x;
+	return t0;
 }
 
 float ClampedPow(float X, float Y)
 {
-	precise float t0 = abs(X);
-	precise float t1 = max(t0, 1e-06);
-	precise float t2 = pow(t1, Y);
-	return t2;
+	precise float t0 = pow(max(abs(X), 1e-06), Y);
+	return t0;
 }
 
 float PhongShadingPow(float X, float Y)
@@ -43,32 +40,20 @@ vec3 Square(vec3 x)
 
 vec3 Diffuse_Lambert(vec3 DiffuseColor)
 {
-	precise float t0 = 1.0 / PI;
-	precise vec3 t1 = DiffuseColor * t0;
-	return t1;
+	precise vec3 t0 = DiffuseColor * (1.0 / PI);
+	return t0;
 }
 
 // [Burley 2012, "Physically-Based Shading at Disney"]
 vec3 Diffuse_Burley(vec3 DiffuseColor, float Roughness, float NoV, float NoL, float VoH)
 {
-	precise float t0 = 2.0 * VoH;
-	precise float t1 = t0 * VoH;
-	precise float t2 = t1 * Roughness;
-	precise float FD90 = 0.5 + t2;
-	precise float t3 = 1.0 - NoV;
-	precise float t4 = Pow5(t3);
-	precise float t5 = FD90 - 1.0;
-	precise float t6 = t5 * t4;
-	precise float FdV = 1.0 + t6;
-	precise float t7 = 1.0 - NoL;
-	precise float t8 = Pow5(t7);
-	precise float t9 = t5 * t8;
-	precise float FdL = 1.0 + t9;
-	precise float t10 = 1.0 / PI;
-	precise float t11 = t10 * FdV;
-	precise float t12 = t11 * FdL;
-	precise vec3 t13 = DiffuseColor * t12;
-	return t13;
+	precise float FD90 = 0.5 + 2.0 * VoH * VoH * Roughness;
+	precise float t0 = 1.0 - NoV;
+	precise float FdV = 1.0 + (FD90 - 1.0) * Pow5(t0);
+	precise float t1 = 1.0 - NoL;
+	precise float FdL = 1.0 + (FD90 - 1.0) * Pow5(t1);
+	precise vec3 t2 = DiffuseColor * ((1.0 / PI) * FdV * FdL);
+	return t2;
 }
 
 // [Gotanda 2012, "Beyond a Simple Physically Based Blinn-Phong Model in Real-Time"]
@@ -76,30 +61,12 @@ vec3 Diffuse_OrenNayar(vec3 DiffuseColor, float Roughness, float NoV, float NoL,
 {
 	precise float a = Roughness * Roughness;
 	precise float s2 = a * a;
-	precise float t0 = 2.0 * VoH;
-	precise float t1 = t0 * VoH;
-	precise float VoL = t1 - 1.0;
-	precise float t2 = NoV * NoL;
-	precise float Cosri = VoL - t2;
-	precise float t3 = s2 + 0.33;
-	precise float t4 = 0.5 * s2;
-	precise float t5 = t4 / t3;
-	precise float C1 = 1.0 - t5;
-	precise float t6 = max(NoL, NoV);
-	precise float t7 = (1.0 / t6);
-	precise float t8 = Cosri >= 0.0 ? t7 : 1.0;
-	precise float t9 = s2 + 0.09;
-	precise float t10 = 0.45 * s2;
-	precise float t11 = t10 / t9;
-	precise float t12 = t11 * Cosri;
-	precise float C2 = t12 * t8;
-	precise float t13 = Roughness * 0.5;
-	precise float t14 = 1.0 + t13;
-	precise float t15 = C1 + C2;
-	precise vec3 t16 = DiffuseColor / PI;
-	precise vec3 t17 = t16 * t15;
-	precise vec3 t18 = t17 * t14;
-	return t18;
+	precise float VoL = 2.0 * VoH * VoH - 1.0;
+	precise float Cosri = VoL - NoV * NoL;
+	precise float C1 = 1.0 - 0.5 * s2 / (s2 + 0.33);
+	precise float C2 = 0.45 * s2 / (s2 + 0.09) * Cosri * (Cosri >= 0.0 ? (1.0 / max(NoL, NoV)) : 1.0);
+	precise vec3 t0 = DiffuseColor / PI * (C1 + C2) * (1.0 + Roughness * 0.5);
+	return t0;
 }
 
 // [Gotanda 2014, "Designing Reflectance Models for New Consoles"]
@@ -108,82 +75,17 @@ vec3 Diffuse_Gotanda(vec3 DiffuseColor, float Roughness, float NoV, float NoL, f
 	precise float a = Roughness * Roughness;
 	precise float a2 = a * a;
 	precise float F0 = 0.04;
-	precise float t0 = 2.0 * VoH;
-	precise float t1 = t0 * VoH;
-	precise float VoL = t1 - 1.0;
-	precise float t2 = NoV * NoL;
-	precise float Cosri = VoL - t2;
+	precise float VoL = 2.0 * VoH * VoH - 1.0;
+	precise float Cosri = VoL - NoV * NoL;
 	precise float a2_13 = a2 + 1.36053;
-	precise float t3 = 39.0 * a2;
-	precise float t4 = t3 * a2;
-	precise float t5 = t4 + 1.0;
-	precise float t6 = (1.0 / t5);
-	precise float t7 = 1.0 + t6;
-	precise float t8 = 1.0 - NoV;
-	precise float t9 = pow(t8, t7);
-	precise float t10 = 1.16402 * a;
-	precise float t11 = 1.50912 * a2;
-	precise float t12 = -0.733996 * a2;
-	precise float t13 = t12 * a;
-	precise float t14 = t13 + t11;
-	precise float t15 = t14 - t10;
-	precise float t16 = t15 * t9;
-	precise float t17 = t16 + 1.0;
-	precise float t18 = 4.0 * a2;
-	precise float t19 = 5.0 - t18;
-	precise float t20 = pow(t8, t19);
-	precise float t21 = t20 / a2_13;
-	precise float t22 = 1.0 - t21;
-	precise float t23 = 0.303573 * a;
-	precise float t24 = 0.542026 * a2;
-	precise float t25 = t24 + t23;
-	precise float t26 = t25 / a2_13;
-	precise float t27 = 1.0 - t26;
-	precise float t28 = t27 * t22;
-	precise float Fr = t28 * t17;
-	precise float t29 = NoL - 1.0;
-	precise float t30 = 0.5 * a;
-	precise float t31 = t30 * t29;
-	precise float t32 = 1.0 - t31;
-	precise float t33 = 2.0 * a;
-	precise float t34 = min(t33, 1.0);
-	precise float t35 = 1.0 - NoL;
-	precise float t36 = Pow5(t35);
-	precise float t37 = 1.0 - t36;
-	precise float t38 = 1.0 - t33;
-	precise float t39 = max(t38, 0.0);
-	precise float t40 = t39 * t37;
-	precise float t41 = t40 + t34;
-	precise float t42 = t41 * t32;
-	precise float Lm = t42 * NoL;
-	precise float t43 = 0.38841 * NoV;
-	precise float t44 = 0.188566 + t43;
-	precise float t45 = 0.3726732 * NoV;
-	precise float t46 = t45 * NoV;
-	precise float t47 = 1.0 - t46;
-	precise float t48 = t47 / t44;
-	precise float t49 = pow(t35, t48);
-	precise float t50 = 1.0 - t49;
-	precise float t51 = 0.995584 * NoV;
-	precise float t52 = 1.31072 + t51;
-	precise float t53 = a2 + 0.09;
-	precise float t54 = t53 * t52;
-	precise float t55 = a2 / t54;
-	precise float Vd = t55 * t50;
-	precise float t56 = 1.4 * NoV;
-	precise float t57 = t56 * NoL;
-	precise float t58 = t57 * Cosri;
-	precise float Bp = Cosri < 0.0 ? t58 : Cosri;
-	precise float t59 = Fr * Lm;
-	precise float t60 = t59 + Vd;
-	precise float t61 = t60 + Bp;
-	precise float t62 = 1.0 - F0;
-	precise float t63 = 21.0 / 20.0;
-	precise float t64 = t63 * t62;
-	precise float Lr = t64 * t61;
-	precise vec3 t65 = DiffuseColor / PI;
-	precise vec3 t66 = t65 * Lr;
-	return t66;
+	precise float Fr = (1.0 - (0.542026 * a2 + 0.303573 * a) / a2_13) * (1.0 - pow(1.0 - NoV, 5.0 - 4.0 * a2) / a2_13) * ((-0.733996 * a2 * a + 1.50912 * a2 - 1.16402 * a) * pow(1.0 - NoV, 1.0 + (1.0 / (39.0 * a2 * a2 + 1.0))) + 1.0);
+	precise float t0 = 1.0 - NoL;
+	precise float Lm = (max(1.0 - 2.0 * a, 0.0) * (1.0 - Pow5(t0)) + min(2.0 * a, 1.0)) * (1.0 - 0.5 * a * (NoL - 1.0)) * NoL;
+	precise float Vd = a2 / ((a2 + 0.09) * (1.31072 + 0.995584 * NoV)) * (1.0 - pow(t0, (1.0 - 0.3726732 * NoV * NoV) / (0.188566 + 0.38841 * NoV)));
+	precise float Bp = Cosri < 0.0 ? 1.4 * NoV * NoL * Cosri : Cosri;
+	precise float Lr = (21.0 / 20.0) * (1.0 - F0) * (Fr * Lm + Vd + Bp);
+	precise vec3 t1 = DiffuseColor / PI * Lr;
+	return t1;
 }
 
 // [Walter et al. 2007, "Microfacet models for refraction through rough surfaces"]
@@ -191,14 +93,9 @@ float D_GGX(float Roughness, float NoH)
 {
 	precise float a = Roughness * Roughness;
 	precise float a2 = a * a;
-	precise float t0 = NoH * a2;
-	precise float t1 = t0 - NoH;
-	precise float t2 = t1 * NoH;
-	precise float d = t2 + 1.0;
-	precise float t3 = PI * d;
-	precise float t4 = t3 * d;
-	precise float t5 = a2 / t4;
-	return t5;
+	precise float d = (NoH * a2 - NoH) * NoH + 1.0;
+	precise float t0 = a2 / (PI * d * d);
+	return t0;
 }
 
 // [Blinn 1977, "Models of light reflection for computer synthesized pictures"]
@@ -206,14 +103,9 @@ float D_Blinn(float Roughness, float NoH)
 {
 	precise float a = Roughness * Roughness;
 	precise float a2 = a * a;
-	precise float t0 = 2.0 / a2;
-	precise float n = t0 - 2.0;
-	precise float t1 = PhongShadingPow(NoH, n);
-	precise float t2 = 2.0 * PI;
-	precise float t3 = n + 2.0;
-	precise float t4 = t3 / t2;
-	precise float t5 = t4 * t1;
-	return t5;
+	precise float n = 2.0 / a2 - 2.0;
+	precise float t0 = (n + 2.0) / (2.0 * PI) * PhongShadingPow(NoH, n);
+	return t0;
 }
 
 // [Beckmann 1963, "The scattering of electromagnetic waves from rough surfaces"]
@@ -222,15 +114,8 @@ float D_Beckmann(float Roughness, float NoH)
 	precise float a = Roughness * Roughness;
 	precise float a2 = a * a;
 	precise float NoH2 = NoH * NoH;
-	precise float t0 = PI * a2;
-	precise float t1 = t0 * NoH2;
-	precise float t2 = t1 * NoH2;
-	precise float t3 = a2 * NoH2;
-	precise float t4 = NoH2 - 1.0;
-	precise float t5 = t4 / t3;
-	precise float t6 = exp(t5);
-	precise float t7 = t6 / t2;
-	return t7;
+	precise float t0 = exp((NoH2 - 1.0) / (a2 * NoH2)) / (PI * a2 * NoH2 * NoH2);
+	return t0;
 }
 
 // [Burley 2012, "Physically-Based Shading at Disney"]
@@ -240,21 +125,9 @@ float D_GGXaniso(float RoughnessX, float RoughnessY, float NoH, vec3 H, vec3 X, 
 	precise float ay = RoughnessY * RoughnessY;
 	precise float XoH = dot(X, H);
 	precise float YoH = dot(Y, H);
-	precise float t0 = NoH * NoH;
-	precise float t1 = ay * ay;
-	precise float t2 = YoH * YoH;
-	precise float t3 = t2 / t1;
-	precise float t4 = ax * ax;
-	precise float t5 = XoH * XoH;
-	precise float t6 = t5 / t4;
-	precise float t7 = t6 + t3;
-	precise float d = t7 + t0;
-	precise float t8 = PI * ax;
-	precise float t9 = t8 * ay;
-	precise float t10 = t9 * d;
-	precise float t11 = t10 * d;
-	precise float t12 = 1.0 / t11;
-	return t12;
+	precise float d = XoH * XoH / (ax * ax) + YoH * YoH / (ay * ay) + NoH * NoH;
+	precise float t0 = 1.0 / (PI * ax * ay * d * d);
+	return t0;
 }
 
 float D_InvBlinn(float Roughness, float NoH)
@@ -263,17 +136,8 @@ float D_InvBlinn(float Roughness, float NoH)
 	precise float m2 = m * m;
 	precise float A = 4.0;
 	precise float Cos2h = NoH * NoH;
-	precise float t0 = -Cos2h;
-	precise float t1 = t0 / m2;
-	precise float t2 = exp(t1);
-	precise float t3 = A * t2;
-	precise float t4 = 1.0 + t3;
-	precise float t5 = A * m2;
-	precise float t6 = 1.0 + t5;
-	precise float t7 = PI * t6;
-	precise float t8 = (1.0 / t7);
-	precise float t9 = t8 * t4;
-	return t9;
+	precise float t0 = (1.0 / (PI * (1.0 + A * m2))) * (1.0 + A * exp(-Cos2h / m2));
+	return t0;
 }
 
 float D_InvBeckmann(float Roughness, float NoH)
@@ -284,19 +148,8 @@ float D_InvBeckmann(float Roughness, float NoH)
 	precise float Cos2h = NoH * NoH;
 	precise float Sin2h = 1.0 - Cos2h;
 	precise float Sin4h = Sin2h * Sin2h;
-	precise float t0 = m2 * Sin2h;
-	precise float t1 = -Cos2h;
-	precise float t2 = t1 / t0;
-	precise float t3 = exp(t2);
-	precise float t4 = A * t3;
-	precise float t5 = Sin4h + t4;
-	precise float t6 = A * m2;
-	precise float t7 = 1.0 + t6;
-	precise float t8 = PI * t7;
-	precise float t9 = t8 * Sin4h;
-	precise float t10 = (1.0 / t9);
-	precise float t11 = t10 * t5;
-	return t11;
+	precise float t0 = (1.0 / (PI * (1.0 + A * m2) * Sin4h)) * (Sin4h + A * exp(-Cos2h / (m2 * Sin2h)));
+	return t0;
 }
 
 float D_InvGGX(float Roughness, float NoH)
@@ -304,20 +157,9 @@ float D_InvGGX(float Roughness, float NoH)
 	precise float a = Roughness * Roughness;
 	precise float a2 = a * a;
 	precise float A = 4.0;
-	precise float t0 = a2 * NoH;
-	precise float t1 = NoH - t0;
-	precise float t2 = t1 * NoH;
-	precise float d = t2 + a2;
-	precise float t3 = d * d;
-	precise float t4 = A * a2;
-	precise float t5 = t4 * a2;
-	precise float t6 = t5 / t3;
-	precise float t7 = 1.0 + t6;
-	precise float t8 = 1.0 + t4;
-	precise float t9 = PI * t8;
-	precise float t10 = (1.0 / t9);
-	precise float t11 = t10 * t7;
-	return t11;
+	precise float d = (NoH - a2 * NoH) * NoH + a2;
+	precise float t0 = (1.0 / (PI * (1.0 + A * a2))) * (1.0 + A * a2 * a2 / (d * d));
+	return t0;
 }
 
 float Vis_Implicit()
@@ -328,35 +170,25 @@ float Vis_Implicit()
 // [Neumann et al. 1999, "Compact metallic reflectance models"]
 float Vis_Neumann(float NoV, float NoL)
 {
-	precise float t0 = max(NoL, NoV);
-	precise float t1 = 4.0 * t0;
-	precise float t2 = 1.0 / t1;
-	return t2;
+	precise float t0 = 1.0 / (4.0 * max(NoL, NoV));
+	return t0;
 }
 
 // [Kelemen 2001, "A microfacet based coupled specular-matte BRDF model with importance sampling"]
 float Vis_Kelemen(float VoH)
 {
-	precise float t0 = 4.0 * VoH;
-	precise float t1 = t0 * VoH;
-	precise float t2 = t1 + 1e-05;
-	precise float t3 = (1.0 / t2);
-	return t3;
+	precise float t0 = (1.0 / (4.0 * VoH * VoH + 1e-05));
+	return t0;
 }
 
 // [Schlick 1994, "An Inexpensive BRDF Model for Physically-Based Rendering"]
 float Vis_Schlick(float Roughness, float NoV, float NoL)
 {
-	precise float t0 = Square(Roughness);
-	precise float k = t0 * 0.5;
-	precise float t1 = 1.0 - k;
-	precise float t2 = NoV * t1;
-	precise float Vis_SchlickV = t2 + k;
-	precise float t3 = NoL * t1;
-	precise float Vis_SchlickL = t3 + k;
-	precise float t4 = Vis_SchlickV * Vis_SchlickL;
-	precise float t5 = 0.25 / t4;
-	return t5;
+	precise float k = Square(Roughness) * 0.5;
+	precise float Vis_SchlickV = NoV * (1.0 - k) + k;
+	precise float Vis_SchlickL = NoL * (1.0 - k) + k;
+	precise float t0 = 0.25 / (Vis_SchlickV * Vis_SchlickL);
+	return t0;
 }
 
 // [Smith 1967, "Geometrical shadowing of a random rough surface"]
@@ -364,48 +196,26 @@ float Vis_Smith(float Roughness, float NoV, float NoL)
 {
 	precise float a = Square(Roughness);
 	precise float a2 = a * a;
-	precise float t0 = NoV * a2;
-	precise float t1 = NoV - t0;
-	precise float t2 = NoV * t1;
-	precise float t3 = t2 + a2;
-	precise float t4 = sqrt(t3);
-	precise float Vis_SmithV = NoV + t4;
-	precise float t5 = NoL * a2;
-	precise float t6 = NoL - t5;
-	precise float t7 = NoL * t6;
-	precise float t8 = t7 + a2;
-	precise float t9 = sqrt(t8);
-	precise float Vis_SmithL = NoL + t9;
-	precise float t10 = Vis_SmithV * Vis_SmithL;
-	precise float t11 = (1.0 / t10);
-	return t11;
+	precise float Vis_SmithV = NoV + sqrt(NoV * (NoV - NoV * a2) + a2);
+	precise float Vis_SmithL = NoL + sqrt(NoL * (NoL - NoL * a2) + a2);
+	precise float t0 = (1.0 / (Vis_SmithV * Vis_SmithL));
+	return t0;
 }
 
 // [Heitz 2014, "Understanding the Masking-Shadowing Function in Microfacet-Based BRDFs"]
 float Vis_SmithJointApprox(float Roughness, float NoV, float NoL)
 {
 	precise float a = Square(Roughness);
-	precise float t0 = 1.0 - a;
-	precise float t1 = NoV * t0;
-	precise float t2 = t1 + a;
-	precise float Vis_SmithV = NoL * t2;
-	precise float t3 = NoL * t0;
-	precise float t4 = t3 + a;
-	precise float Vis_SmithL = NoV * t4;
-	precise float t5 = Vis_SmithV + Vis_SmithL;
-	precise float t6 = (1.0 / t5);
-	precise float t7 = 0.5 * t6;
-	return t7;
+	precise float Vis_SmithV = NoL * (NoV * (1.0 - a) + a);
+	precise float Vis_SmithL = NoV * (NoL * (1.0 - a) + a);
+	precise float t0 = 0.5 * (1.0 / (Vis_SmithV + Vis_SmithL));
+	return t0;
 }
 
 float Vis_Cloth(float NoV, float NoL)
 {
-	precise float t0 = NoL * NoV;
-	precise float t1 = NoL + NoV;
-	precise float t2 = t1 - t0;
-	precise float t3 = 4.0 * t2;
-	precise float t4 = (1.0 / t3);
-	return t4;
+	precise float t0 = (1.0 / (4.0 * (NoL + NoV - NoL * NoV)));
+	return t0;
 }
 
 vec3 F_None(vec3 SpecularColor)
@@ -418,57 +228,27 @@ vec3 F_Schlick(vec3 SpecularColor, float VoH)
 {
 	precise float t0 = 1.0 - VoH;
 	precise float Fc = Pow5(t0);
-	precise float t1 = 1.0 - Fc;
-	precise vec3 t2 = t1 * SpecularColor;
-	precise float t3 = 50.0 * SpecularColor.y;
-	precise float t4 = clamp(t3, 0.0, 1.0);
-	precise float t5 = t4 * Fc;
-	precise vec3 t6 = t5 + t2;
-	return t6;
+	precise vec3 t1 = clamp(50.0 * SpecularColor.y, 0.0, 1.0) * Fc + (1.0 - Fc) * SpecularColor;
+	return t1;
 }
 
 // [Lagarde 2012, "Spherical Gaussian approximation for Blinn-Phong, Phong and Fresnel"]
 vec3 F_SchlickSG(vec3 SpecularColor, float VoH)
 {
-	precise float t0 = -5.55473 * VoH;
-	precise float t1 = t0 - 6.98316;
-	precise float t2 = t1 * VoH;
-	precise float Fc = exp2(t2);
-	precise float t3 = 1.0 - Fc;
-	precise vec3 t4 = t3 * SpecularColor;
-	precise float t5 = 50.0 * SpecularColor.y;
-	precise float t6 = clamp(t5, 0.0, 1.0);
-	precise float t7 = t6 * Fc;
-	precise vec3 t8 = t7 + t4;
-	return t8;
+	precise float Fc = exp2((-5.55473 * VoH - 6.98316) * VoH);
+	precise vec3 t0 = clamp(50.0 * SpecularColor.y, 0.0, 1.0) * Fc + (1.0 - Fc) * SpecularColor;
+	return t0;
 }
 
 vec3 F_Fresnel(vec3 SpecularColor, float VoH)
 {
-	precise vec3 t0 = clamp(SpecularColor, 0.0, 0.99);
-	precise vec3 SpecularColorSqrt = sqrt(t0);
-	precise vec3 t1 = 1.0 - SpecularColorSqrt;
-	precise vec3 t2 = 1.0 + SpecularColorSqrt;
-	precise vec3 n = t2 / t1;
-	precise float t3 = VoH * VoH;
-	precise vec3 t4 = n * n;
-	precise vec3 t5 = t4 + t3;
-	precise vec3 t6 = t5 - 1.0;
-	precise vec3 g = sqrt(t6);
-	precise vec3 t7 = g - VoH;
-	precise vec3 t8 = t7 * VoH;
-	precise vec3 t9 = t8 + 1.0;
-	precise vec3 t10 = g + VoH;
-	precise vec3 t11 = t10 * VoH;
-	precise vec3 t12 = t11 - 1.0;
-	precise vec3 t13 = t12 / t9;
-	precise vec3 t14 = Square(t13);
-	precise vec3 t15 = 1.0 + t14;
-	precise vec3 t16 = t7 / t10;
-	precise vec3 t17 = Square(t16);
-	precise vec3 t18 = 0.5 * t17;
-	precise vec3 t19 = t18 * t15;
-	return t19;
+	precise vec3 SpecularColorSqrt = sqrt(clamp(SpecularColor, 0.0, 0.99));
+	precise vec3 n = (1.0 + SpecularColorSqrt) / (1.0 - SpecularColorSqrt);
+	precise vec3 g = sqrt(n * n + VoH * VoH - 1.0);
+	precise vec3 t0 = ((g + VoH) * VoH - 1.0) / ((g - VoH) * VoH + 1.0);
+	precise vec3 t1 = (g - VoH) / (g + VoH);
+	precise vec3 t2 = 0.5 * Square(t1) * (1.0 + Square(t0));
+	return t2;
 }
 
 // [Lazarov 2013, "Getting More Physical in Call of Duty: Black Ops II"]
@@ -476,22 +256,12 @@ vec3 EnvBRDFApprox(vec3 SpecularColor, float Roughness, float NoV)
 {
 	precise vec4 c0 = vec4(-1.0, -0.0275, -0.572, 0.022);
 	precise vec4 c1 = vec4(1.0, 0.0425, 1.04, -0.04);
-	precise vec4 t0 = Roughness * c0;
-	precise vec4 r = t0 + c1;
-	precise float t1 = -9.28 * NoV;
-	precise float t2 = exp2(t1);
-	precise float t3 = r.x * r.x;
-	precise float t4 = min(t3, t2);
-	precise float t5 = t4 * r.x;
-	precise float a004 = t5 + r.y;
-	precise vec2 t6 = vec2(-1.04, 1.04) * a004;
-	precise vec2 AB = t6 + r.zw;
-	precise float t7 = 50.0 * SpecularColor.y;
-	precise float t8 = clamp(t7, 0.0, 1.0);
-	precise float ABy = AB.y * t8;
-	precise vec3 t9 = SpecularColor * AB.x;
-	precise vec3 t10 = t9 + ABy;
-	return t10;
+	precise vec4 r = Roughness * c0 + c1;
+	precise float a004 = min(r.x * r.x, exp2(-9.28 * NoV)) * r.x + r.y;
+	precise vec2 AB = vec2(-1.04, 1.04) * a004 + r.zw;
+	precise float ABy = AB.y * clamp(50.0 * SpecularColor.y, 0.0, 1.0);
+	precise vec3 t0 = SpecularColor * AB.x + ABy;
+	return t0;
 }
 
 // [Lazarov 2013, "Getting More Physical in Call of Duty: Black Ops II"]
@@ -499,15 +269,9 @@ float EnvBRDFApproxNonmetal(float Roughness, float NoV)
 {
 	precise vec2 c0 = vec2(-1.0, -0.0275);
 	precise vec2 c1 = vec2(1.0, 0.0425);
-	precise vec2 t0 = Roughness * c0;
-	precise vec2 r = t0 + c1;
-	precise float t1 = -9.28 * NoV;
-	precise float t2 = exp2(t1);
-	precise float t3 = r.x * r.x;
-	precise float t4 = min(t3, t2);
-	precise float t5 = t4 * r.x;
-	precise float t6 = t5 + r.y;
-	return t6;
+	precise vec2 r = Roughness * c0 + c1;
+	precise float t0 = min(r.x * r.x, exp2(-9.28 * NoV)) * r.x + r.y;
+	return t0;
 }
 
 #endif // BRDFGEN_BRDF_GLSL
