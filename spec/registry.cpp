@@ -14,6 +14,7 @@ const std::vector<Term>& all_terms() {
     add_visibility_terms(t);
     add_fresnel_terms(t);
     add_environment_terms(t);
+    add_gltf_terms(t);
     return t;
   }();
   return terms;

@@ -8,7 +8,7 @@
 
 namespace brdf::spec {
 
-// Every term definition, in spec order (family by family, as TERMS.md lists them).
+// Every term definition, in spec order (family by family, as TERMS.md lists them; the gltf profile's last).
 const std::vector<Term>& all_terms();
 
 // The terms of |profile|, in spec order.
@@ -34,5 +34,6 @@ void add_ndf_terms(std::vector<Term>& terms);
 void add_visibility_terms(std::vector<Term>& terms);
 void add_fresnel_terms(std::vector<Term>& terms);
 void add_environment_terms(std::vector<Term>& terms);
+void add_gltf_terms(std::vector<Term>& terms);  // the gltf profile's terms, of several families
 
 }  // namespace brdf::spec

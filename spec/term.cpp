@@ -1,4 +1,4 @@
-// spec/term.cpp — names of families, profiles and semantics; term keys and signatures.
+// spec/term.cpp — names of families, profiles and semantics; which profiles are Unreal's; term keys and signatures.
 #include "spec/term.h"
 
 #include <algorithm>
@@ -16,7 +16,23 @@ std::string_view to_string(Family f) {
   return "?";
 }
 
-std::string_view to_string(Profile p) { return p == Profile::Ue4 ? "ue4" : "ue5"; }
+std::string_view to_string(Profile p) {
+  switch (p) {
+    case Profile::Ue4: return "ue4";
+    case Profile::Ue5: return "ue5";
+    case Profile::Gltf: return "gltf";
+  }
+  return "?";
+}
+
+bool is_unreal(Profile p) {
+  switch (p) {
+    case Profile::Ue4:
+    case Profile::Ue5: return true;
+    case Profile::Gltf: return false;
+  }
+  return false;
+}
 
 std::string_view to_string(Semantic s) {
   switch (s) {

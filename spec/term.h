@@ -10,11 +10,17 @@
 namespace brdf::spec {
 
 enum class Family { Diffuse, Ndf, Visibility, Fresnel, Environment };
-enum class Profile { Ue4, Ue5 };
+// The API profiles: ue4 and ue5 are Unreal's signatures (the .ush is a drop-in for BRDF.ush); gltf holds
+// the profile-independent terms glTF 2.0 scenes need (TERMS.md's last term table).
+enum class Profile { Ue4, Ue5, Gltf };
+// Every profile, in the order the outputs list them.
+inline constexpr Profile kProfiles[] = {Profile::Ue4, Profile::Ue5, Profile::Gltf};
 enum class Precision { Fp32, Fp16 };
 
 std::string_view to_string(Family f);
 std::string_view to_string(Profile p);
+// Whether |p|'s signatures are Unreal's, so that its HLSL belongs inside Unreal after Common.ush.
+bool is_unreal(Profile p);
 
 // What a parameter means; the input generator derives geometric ones from sampled N, V, L, X, Y.
 enum class Semantic {

@@ -98,11 +98,12 @@ TEST_CASE("dsl_test: type errors are numbered diagnostics") {
 }
 
 TEST_CASE("dsl_test: every term's metadata matches its definition and its key is unique per profile") {
-  for (auto p : {spec::Profile::Ue4, spec::Profile::Ue5}) {
+  for (auto p : spec::kProfiles) {
     std::set<std::string> keys;
     for (const spec::Term* t : spec::terms_in_profile(p))
       CHECK_MESSAGE(keys.insert(t->info.key()).second, t->info.key());
   }
   CHECK(spec::terms_in_profile(spec::Profile::Ue4).size() == 24);
   CHECK(spec::terms_in_profile(spec::Profile::Ue5).size() == 30);
+  CHECK(spec::terms_in_profile(spec::Profile::Gltf).size() == 12);
 }
