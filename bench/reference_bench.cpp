@@ -27,10 +27,10 @@ int main(int argc, char** argv) {
   double t_inputs = 0, t_exact = 0, t_interval = 0, t_float = 0, total = 0;
   fmt::print("{:<34} {:>9} {:>9} {:>9} {:>9} {:>8} {:>8} {:>8}\n", "term (M samples/s, one thread)", "inputs", "exact",
              "interval", "float", "tier 2 %", "dd %", "mpfr %");
-  for (auto profile : {spec::Profile::Ue4, spec::Profile::Ue5})
+  for (auto profile : spec::kProfiles)
     for (const spec::Term* term : spec::terms_in_profile(profile)) {
       if (!only.empty() && std::find(only.begin(), only.end(), term->info.name) == only.end()) continue;
-      if (profile == spec::Profile::Ue5 && term->info.in_profile(spec::Profile::Ue4)) continue;  // once
+      if (term->info.profiles.front() != profile) continue;  // once, in its first profile
       spec::TracedModule tm = spec::trace_terms({term});
       const uint32_t fn = tm.term_functions[0];
       const int w = tm.module.at(fn).result_type.width;

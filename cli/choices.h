@@ -1,10 +1,12 @@
-// cli/choices.h — a CLI11 validator for an option that takes one of a fixed set of names; on a comma
-// list (->delimiter(',')) CLI11 applies it to each element. A bad value is a CLI::ValidationError, which
-// main() reports as a one-line usage error (exit status 2).
+// cli/choices.h — a CLI11 validator for an option that takes one of a fixed set of names, and the API
+// profiles' names for its messages; on a comma list (->delimiter(',')) CLI11 applies it to each element.
+// A bad value is a CLI::ValidationError, which main() reports as a one-line usage error (exit status 2).
 #pragma once
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 #include <string>
+
+#include "spec/term.h"
 
 namespace brdf::cli {
 
@@ -17,6 +19,15 @@ CLI::Validator one_of(Parse parse, std::string expected) {
         return parse(s) ? std::string() : fmt::format("unknown value '{}' (expected {})", s, expected);
       },
       expected);
+}
+
+// The API profiles' names for messages and help texts: "ue4, ue5 or gltf".
+inline std::string profile_choices() {
+  std::string s;
+  const size_t n = std::size(spec::kProfiles);
+  for (size_t i = 0; i < n; ++i)
+    s += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + std::string(to_string(spec::kProfiles[i]));
+  return s;
 }
 
 }  // namespace brdf::cli

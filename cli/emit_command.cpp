@@ -18,13 +18,14 @@ CLI::App* add_emit_command(CLI::App& app, EmitArgs& a) {
       ->delimiter(',')
       ->check(one_of(emit::parse_target, "hlsl, glsl or cpp"))
       ->capture_default_str();
-  cmd->add_option("--api", a.api, "API profile: ue4 (Unreal 4.19 signatures) or ue5 (4.27 / 5.x)")
-      ->check(one_of(emit::parse_profile, "ue4 or ue5"))
+  cmd->add_option("--api", a.api,
+                  "API profile: ue4 (Unreal 4.19 signatures), ue5 (4.27 / 5.x) or gltf (the glTF 2.0 terms)")
+      ->check(one_of(emit::parse_profile, profile_choices()))
       ->capture_default_str();
   cmd->add_option("--frame", a.frame,
-                  "HLSL frame: unreal (use Common.ush's helpers and PI) or standalone (own prelude)")
-      ->check(one_of(emit::parse_frame, "unreal or standalone"))
-      ->capture_default_str();
+                  "HLSL frame: unreal (use Common.ush's helpers and PI) or standalone (own prelude); default: "
+                  "unreal for ue4 and ue5, standalone for gltf")
+      ->check(one_of(emit::parse_frame, "unreal or standalone"));
   cmd->add_option("--terms", a.terms, "comma list of term names (default: every term of the profile)")->delimiter(',');
   cmd->add_option("-o,--output", a.output,
                   "output file; a directory (brdf.ush, brdf.glsl, brdf.h inside) when it is one, ends in '/', "
@@ -43,7 +44,7 @@ int run_emit(const EmitArgs& a) {
   std::vector<emit::Target> targets;
   for (const std::string& t : a.targets) targets.push_back(*emit::parse_target(t));
   base.profile = profile;
-  base.frame = *emit::parse_frame(a.frame);
+  base.frame = a.frame.empty() ? emit::default_frame(profile) : *emit::parse_frame(a.frame);
   base.precise = a.precise;
   base.exact_ops = a.exact_ops;
   std::vector<const spec::Term*> terms = select_terms(profile, a.terms);

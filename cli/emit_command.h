@@ -9,7 +9,7 @@ namespace brdf::cli {
 struct EmitArgs {
   std::vector<std::string> targets{"hlsl"};
   std::string api = "ue4";
-  std::string frame = "unreal";
+  std::string frame;  // empty: the profile's default (emit::default_frame)
   std::vector<std::string> terms;
   std::string output;  // empty: stdout (one target only)
   bool precise = false;

@@ -12,8 +12,8 @@ namespace brdf::cli {
 
 CLI::App* add_list_command(CLI::App& app, ListArgs& a) {
   CLI::App* cmd = app.add_subcommand("list", "List every term: family, signature, API profiles, citation");
-  cmd->add_option("--api", a.api, "only the terms of this profile (ue4 or ue5)")
-      ->check(one_of(emit::parse_profile, "ue4 or ue5"));
+  cmd->add_option("--api", a.api, "only the terms of this profile (" + profile_choices() + ")")
+      ->check(one_of(emit::parse_profile, profile_choices()));
   return cmd;
 }
 

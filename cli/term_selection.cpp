@@ -15,11 +15,12 @@ std::vector<const spec::Term*> select_terms(spec::Profile profile, const std::ve
   std::set<std::string> wanted;
   for (const std::string& n : names) {
     if (spec::find_terms(profile, n).empty()) {
-      spec::Profile other = profile == spec::Profile::Ue4 ? spec::Profile::Ue5 : spec::Profile::Ue4;
-      if (!spec::find_terms(other, n).empty())
-        throw CliError{kBadInput,
-                       fmt::format("term '{}' is not in the {} profile (it is in {}: use --api {})", n,
-                                   spec::to_string(profile), spec::to_string(other), spec::to_string(other))};
+      std::vector<std::string_view> others;  // the profiles that do have it
+      for (spec::Profile other : spec::kProfiles)
+        if (!spec::find_terms(other, n).empty()) others.push_back(spec::to_string(other));
+      if (!others.empty())
+        throw CliError{kBadInput, fmt::format("term '{}' is not in the {} profile (it is in {}: use --api {})", n,
+                                              spec::to_string(profile), fmt::join(others, ", "), others[0])};
       throw CliError{kBadInput,
                      fmt::format("unknown term '{}'; closest: {}", n, fmt::join(spec::closest_names(n), ", "))};
     }

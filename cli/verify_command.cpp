@@ -29,10 +29,11 @@ CLI::App* add_verify_command(CLI::App& app, VerifyArgs& a) {
       "Run the emitted GLSL and HLSL on a Vulkan device and compare with the compiled C++ and the exact value");
   cmd->add_option("--terms", a.terms, "comma list of term names (default: every term of the profile)")->delimiter(',');
   cmd->add_option("--api", a.api,
-                  "API profile: ue4 or ue5, or a comma list (ue4,ue5): one run each in one process; a term the "
-                  "same in both is verified once")
+                  "API profile: " + profile_choices() +
+                      ", or a comma list (ue4,ue5): one run each in one process; a term the same in several is "
+                      "verified once")
       ->delimiter(',')
-      ->check(one_of(emit::parse_profile, "ue4 or ue5"))
+      ->check(one_of(emit::parse_profile, profile_choices()))
       ->capture_default_str();
   cmd->add_option("--samples", a.samples, "random inputs per term (the extreme set comes on top)")
       ->check(CLI::Validator(

@@ -27,10 +27,11 @@ std::optional<Frame> parse_frame(std::string_view s) {
   return std::nullopt;
 }
 std::optional<spec::Profile> parse_profile(std::string_view s) {
-  for (spec::Profile p : {spec::Profile::Ue4, spec::Profile::Ue5})
+  for (spec::Profile p : spec::kProfiles)
     if (s == spec::to_string(p)) return p;
   return std::nullopt;
 }
+Frame default_frame(spec::Profile p) { return spec::is_unreal(p) ? Frame::Unreal : Frame::Standalone; }
 std::string_view file_extension(Target t) {
   switch (t) {
     case Target::Hlsl: return "ush";

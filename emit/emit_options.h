@@ -31,6 +31,9 @@ std::string_view to_string(Frame f);
 std::optional<Target> parse_target(std::string_view s);
 std::optional<Frame> parse_frame(std::string_view s);
 std::optional<spec::Profile> parse_profile(std::string_view s);
+// The HLSL frame |p|'s output gets unless one is asked for: unreal for Unreal's profiles, standalone for
+// the others (gltf's terms are not Unreal's: nothing says they sit beside Common.ush).
+Frame default_frame(spec::Profile p);
 // The conventional file extension: "ush", "glsl", "h".
 std::string_view file_extension(Target t);
 

@@ -45,7 +45,7 @@ TEST_CASE("cli_test: unknown target, profile and frame are one-line errors with 
         "brdfgen: error: --target: unknown value 'metal' (expected hlsl, glsl or cpp) (see brdfgen --help)\n");
   auto p = brdfgen({"emit", "--api", "ue3"});
   CHECK(p.status == 2);
-  CHECK(p.output == "brdfgen: error: --api: unknown value 'ue3' (expected ue4 or ue5) (see brdfgen --help)\n");
+  CHECK(p.output == "brdfgen: error: --api: unknown value 'ue3' (expected ue4, ue5 or gltf) (see brdfgen --help)\n");
   auto f = brdfgen({"emit", "--frame", "godot"});
   CHECK(f.status == 2);
   CHECK(f.output ==
@@ -117,6 +117,34 @@ TEST_CASE("cli_test: --help on every subcommand, --version, list") {
   CHECK(none.status == 2);
 }
 
+TEST_CASE("cli_test: --api gltf: emit's HLSL is standalone by default, list and errors name the profile") {
+  TempDir dir;
+  auto e = brdfgen({"emit", "--api", "gltf", "--target", "hlsl,glsl,cpp", "-o", dir.path.string()});
+  CHECK(e.status == 0);
+  CHECK(lines(e.output) == 3);
+  CHECK(e.output.find("(12 terms, ") != std::string::npos);
+  for (const char* f : {"brdf.ush:gltf_standalone.ush", "brdf.glsl:gltf.glsl", "brdf.h:gltf.h"}) {
+    const std::string pair = f, out = pair.substr(0, pair.find(':')), golden = pair.substr(pair.find(':') + 1);
+    CAPTURE(out);
+    CHECK(test::read_file((dir.path / out).string()) == test::read_file(test::source_path("tests/golden/" + golden)));
+  }
+  auto unreal = brdfgen({"emit", "--api", "gltf", "--frame", "unreal", "--terms", "Fd_Wrap"});
+  CHECK(unreal.status == 0);
+  CHECK(unreal.output.find("api profile gltf, frame unreal.") != std::string::npos);
+  CHECK(unreal.output.find("float Square(") == std::string::npos);  // Common.ush's, in that frame
+  auto l = brdfgen({"list", "--api", "gltf"});
+  CHECK(l.status == 0);
+  CHECK(lines(l.output) == 13);  // the header and the twelve terms
+  CHECK(l.output.find("visibility   gltf     float V_Sheen(float NoL, float NoV, float sheenRoughness)") !=
+        std::string::npos);
+  auto wrong = brdfgen({"emit", "--api", "ue5", "--terms", "V_Sheen"});
+  CHECK(wrong.status == 2);
+  CHECK(wrong.output == "brdfgen: error: term 'V_Sheen' is not in the ue5 profile (it is in gltf: use --api gltf)\n");
+  auto bad = brdfgen({"list", "--api", "ue6"});
+  CHECK(bad.status == 2);
+  CHECK(bad.output.find("unknown value 'ue6' (expected ue4, ue5 or gltf)") != std::string::npos);
+}
+
 TEST_CASE("cli_test: verify writes JSON and JUnit, and exits 0 when every check passes") {
   TempDir dir;
   std::string json = (dir.path / "r.json").string(), junit = (dir.path / "r.xml").string();
@@ -155,7 +183,8 @@ TEST_CASE("cli_test: verify --api ue4,ue5 runs both profiles, verifies a shared 
   CHECK(twice.output == "brdfgen: error: --api names 'ue4' twice\n");
   auto unknown = brdfgen({"verify", "--api", "ue4,ue6"});
   CHECK(unknown.status == 2);
-  CHECK(unknown.output == "brdfgen: error: --api: unknown value 'ue6' (expected ue4 or ue5) (see brdfgen --help)\n");
+  CHECK(unknown.output ==
+        "brdfgen: error: --api: unknown value 'ue6' (expected ue4, ue5 or gltf) (see brdfgen --help)\n");
 }
 
 TEST_CASE("cli_test: verify's environment and usage errors are one line with their statuses") {
