@@ -1,4 +1,4 @@
-// tests/emit/golden_test.cpp — the default set (every ue4 term; every ue5 term) in each target and frame,
+// tests/emit/golden_test.cpp — the default set (every term of ue4, ue5 and gltf) in each target and frame,
 // compared byte for byte with tests/golden/. Refresh after an intended change with
 //   BRDFGEN_GOLDEN=collect build/tests/brdfgen_tests -tc='golden_test*'
 // and review the diff. Emitting twice gives identical bytes.
@@ -29,6 +29,10 @@ const Golden kGoldens[] = {
     {"ue5_unreal.ush", {emit::Target::Hlsl, spec::Profile::Ue5, emit::Frame::Unreal, false}},
     {"ue5.glsl", {emit::Target::Glsl, spec::Profile::Ue5, emit::Frame::Unreal, false}},
     {"ue5.h", {emit::Target::Cpp, spec::Profile::Ue5, emit::Frame::Unreal, false}},
+    // gltf: standalone HLSL, its default frame (emit::default_frame).
+    {"gltf_standalone.ush", {emit::Target::Hlsl, spec::Profile::Gltf, emit::Frame::Standalone, false}},
+    {"gltf.glsl", {emit::Target::Glsl, spec::Profile::Gltf, emit::Frame::Standalone, false}},
+    {"gltf.h", {emit::Target::Cpp, spec::Profile::Gltf, emit::Frame::Standalone, false}},
 };
 
 }  // namespace

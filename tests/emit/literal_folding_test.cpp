@@ -183,7 +183,7 @@ TEST_CASE("literal_folding_test: the printer breaks a chain of literal operation
 }
 
 TEST_CASE("literal_folding_test: every float constant of the GLSL is one of the IR's") {
-  for (auto p : {spec::Profile::Ue4, spec::Profile::Ue5})
+  for (auto p : spec::kProfiles)
     for (bool precise : {false, true}) check_no_foreign_constants(p, {emit::Target::Glsl, precise});
 }
 
@@ -193,7 +193,7 @@ TEST_CASE("literal_folding_test: every float constant of the GLSL is one of the 
 // non-precise arithmetic there, x - c to x + (-c) and x / c to x * (1 / c), the as-shipped reordering
 // the verifier holds to the term's budget, which is no front end folding literals.)
 TEST_CASE("literal_folding_test: every float constant of the HLSL is one of the IR's") {
-  for (auto p : {spec::Profile::Ue4, spec::Profile::Ue5}) {
+  for (auto p : spec::kProfiles) {
     check_no_foreign_constants(p, {emit::Target::Hlsl, false});
     check_no_foreign_constants(p, {emit::Target::Hlsl, true});
     check_no_foreign_constants(p, {emit::Target::Hlsl, true, true});

@@ -45,17 +45,16 @@ void compile_all(spec::Profile profile, Variant v) {
 }  // namespace
 
 TEST_CASE("shader_compile_test: every GLSL term compiles and validates") {
-  for (auto p : {spec::Profile::Ue4, spec::Profile::Ue5})
+  for (auto p : spec::kProfiles)
     for (bool precise : {false, true}) compile_all(p, {emit::Target::Glsl, emit::Frame::Standalone, precise});
 }
 
 TEST_CASE("shader_compile_test: every HLSL term compiles in the unreal frame after Common.ush") {
-  for (auto p : {spec::Profile::Ue4, spec::Profile::Ue5})
-    compile_all(p, {emit::Target::Hlsl, emit::Frame::Unreal, false});
+  for (auto p : spec::kProfiles) compile_all(p, {emit::Target::Hlsl, emit::Frame::Unreal, false});
 }
 
 TEST_CASE("shader_compile_test: every HLSL term compiles standalone, plain and precise") {
-  for (auto p : {spec::Profile::Ue4, spec::Profile::Ue5})
+  for (auto p : spec::kProfiles)
     for (bool precise : {false, true}) compile_all(p, {emit::Target::Hlsl, emit::Frame::Standalone, precise});
 }
 

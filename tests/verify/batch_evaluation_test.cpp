@@ -24,7 +24,7 @@ struct AllTerms {
   spec::TracedModule tm;
   explicit AllTerms(spec::Profile p) : terms(spec::terms_in_profile(p)), tm(spec::trace_terms(terms)) {}
 };
-const spec::Profile kProfiles[] = {spec::Profile::Ue4, spec::Profile::Ue5};
+using spec::kProfiles;
 verify::InputSet inputs_for(const spec::Term& term) {
   verify::InputOptions io;
   io.random = 1000;  // not a multiple of the lane count: the last group is partial

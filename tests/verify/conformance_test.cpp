@@ -1,9 +1,13 @@
-// tests/verify/conformance_test.cpp — `brdfgen verify`'s run on lavapipe: every term of both profiles
-// passes with the Khronos validation layer on (>= 2^16 random inputs per term plus the extreme set), and
+// tests/verify/conformance_test.cpp — `brdfgen verify`'s run on lavapipe: every term of the three profiles
+// passes with the Khronos validation layer on (>= 2^16 random inputs per term plus the extreme set; gltf's
+// twelve 2^14), and
 // two runs with the same seed give identical JSON. BRDFGEN_TEST_SAMPLES lowers the sample count (the
 // sanitizer preset sets it; the release run uses the full 2^16).
 #include <doctest/doctest.h>
+#include <algorithm>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "spec/registry.h"
 #include "verify/report/report.h"
@@ -18,32 +22,56 @@ size_t test_samples() {
 }
 }  // namespace
 
-TEST_CASE("conformance_test: every term of both profiles passes on lavapipe with validation on") {
-  for (auto profile : {spec::Profile::Ue4, spec::Profile::Ue5}) {
-    verify::VerifyOptions o;
-    o.profile = profile;
-    o.terms = spec::terms_in_profile(profile);
-    o.samples = test_samples();
-    o.validation = true;
-    verify::RunResult r = verify::run_conformance(o);
-    CAPTURE(verify::format_table(r));
-    MESSAGE(verify::format_times(r));
-    CHECK(r.validation_messages.empty());
-    REQUIRE(r.terms.size() == o.terms.size());
-    CHECK(r.op_probe.correctly_rounded);  // lavapipe: so the exact-op backends run
-    for (const verify::TermResult& t : r.terms) {
-      CAPTURE(t.key);
-      CHECK(t.samples > o.samples);      // the extreme set comes on top
-      REQUIRE(t.backends.size() == 12);  // 8 GPU variants, cpp, glsl/exact-op, hlsl/exact-op, cpp/exact-op
-      for (const verify::BackendResult& b : t.backends) {
-        CAPTURE(b.backend);
-        CHECK_FALSE(b.skipped);
-        CHECK(b.pass);
-        CHECK(b.samples == t.samples);
-      }
+namespace {
+// Every term of |profile| passes in all twelve backends, with the Khronos validation layer on; a term
+// named in |shipped_extreme_failures| instead fails its four as-shipped variants, on extreme samples only.
+void check_profile_passes(spec::Profile profile, size_t samples,
+                          const std::vector<std::string>& shipped_extreme_failures = {}) {
+  verify::VerifyOptions o;
+  o.profile = profile;
+  o.terms = spec::terms_in_profile(profile);
+  o.samples = samples;
+  o.validation = true;
+  verify::RunResult r = verify::run_conformance(o);
+  CAPTURE(verify::format_table(r));
+  MESSAGE(verify::format_times(r));
+  CHECK(r.validation_messages.empty());
+  REQUIRE(r.terms.size() == o.terms.size());
+  CHECK(r.op_probe.correctly_rounded);  // lavapipe: so the exact-op backends run
+  for (size_t k = 0; k < r.terms.size(); ++k) {
+    const verify::TermResult& t = r.terms[k];
+    CAPTURE(t.key);
+    const std::string& name = o.terms[k]->info.name;
+    const bool known = std::find(shipped_extreme_failures.begin(), shipped_extreme_failures.end(), name) !=
+                       shipped_extreme_failures.end();
+    CHECK(t.samples > o.samples);      // the extreme set comes on top
+    REQUIRE(t.backends.size() == 12);  // 8 GPU variants, cpp, glsl/exact-op, hlsl/exact-op, cpp/exact-op
+    for (const verify::BackendResult& b : t.backends) {
+      CAPTURE(b.backend);
+      CHECK_FALSE(b.skipped);
+      CHECK(b.samples == t.samples);
+      const bool shipped = b.backend.find("/shipped/") != std::string::npos;
+      CHECK(b.pass == !(known && shipped));
+      CHECK(verify::of(b.failures_by_class, verify::InputClass::InDomain) == 0);
     }
-    CHECK(r.pass);
+    CHECK(t.pass == !known);
   }
+  CHECK(r.pass == shipped_extreme_failures.empty());
+}
+}  // namespace
+
+TEST_CASE("conformance_test: every term of both profiles passes on lavapipe with validation on") {
+  for (auto profile : {spec::Profile::Ue4, spec::Profile::Ue5}) check_profile_passes(profile, test_samples());
+}
+
+// Its own case (ctest runs it beside the other), at a quarter of the samples: the glTF terms. glTF's
+// D_GGXalpha, f = NoH·NoH·(a2 − 1) + 1, is rewritten without `precise` (legally) so that f cancels to 0
+// and the result is inf at NoH = 65504, a2 = 1, where the C++ and the pinned form give 1/π (the values fit
+// a lerp, (1 − NoH²) + a2·NoH²: 1 − 65504² rounds to −65504²): its four as-shipped variants fail on
+// those extreme samples (fp16's largest value, far outside the cosine domain) and pass on every
+// in-domain sample. A finding about the term as glTF writes it, asserted so that a change is seen.
+TEST_CASE("conformance_test: the gltf profile on lavapipe: every term passes but D_GGXalpha as shipped, on extremes") {
+  check_profile_passes(spec::Profile::Gltf, std::max<size_t>(test_samples() / 4, 1), {"D_GGXalpha"});
 }
 
 TEST_CASE("conformance_test: two runs with the same seed give identical JSON; another seed differs") {

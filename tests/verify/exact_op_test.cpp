@@ -121,6 +121,32 @@ TEST_CASE("exact_op_test: un-mutated, exact-op GLSL and HLSL equal the C++ bit f
   CHECK(json["terms"][1]["backends"][9]["check"] == "exact");
 }
 
+TEST_CASE("exact_op_test: the gltf profile's pow and exp terms: exact-op GLSL and HLSL equal the C++ bit for bit") {
+  // V_Sheen (pow, exp) and D_CharlieSheen (pow): the terms whose Vulkan interval the software ops tighten.
+  verify::VerifyOptions o;
+  o.profile = spec::Profile::Gltf;
+  for (const char* name : {"V_Sheen", "D_CharlieSheen"})
+    for (const spec::Term* t : spec::find_terms(spec::Profile::Gltf, name)) o.terms.push_back(t);
+  REQUIRE(o.terms.size() == 2);
+  o.samples = 8192;
+  const verify::RunResult r = verify::run_conformance(o);
+  CAPTURE(verify::format_table(r));
+  REQUIRE(r.op_probe.correctly_rounded);
+  for (const verify::TermResult& t : r.terms) {
+    CAPTURE(t.key);
+    for (const char* name : {"glsl/exact-op", "hlsl/exact-op", "cpp/exact-op"}) {
+      const verify::BackendResult& b = backend(t, name);
+      CAPTURE(b.backend);
+      CHECK_FALSE(b.skipped);
+      if (b.backend != "cpp/exact-op") CHECK(b.check == "exact");
+      CHECK(b.samples == t.samples);
+      CHECK(b.pass);
+      CHECK(b.failures == 0);
+      CHECK(b.to_cpp[0].max == 0);
+    }
+  }
+}
+
 TEST_CASE("exact_op_test: skipped exact-op backends are reported skipped, not passed, in every output") {
   // A device whose basic operations are not correctly rounded takes this path too (its probe summary
   // in place of "not requested"); lavapipe's are, so the option stands in for such a device here.

@@ -21,7 +21,7 @@
 using namespace brdf;
 
 TEST_CASE("interval_premise_test: the IEEE evaluation and the exact value of every term lie in its Vulkan interval") {
-  for (spec::Profile p : {spec::Profile::Ue4, spec::Profile::Ue5}) {
+  for (spec::Profile p : spec::kProfiles) {
     const std::vector<const spec::Term*> terms = spec::terms_in_profile(p);
     spec::TracedModule tm = spec::trace_terms(terms);
     ir::FloatEvaluator ieee(tm.module);

@@ -45,7 +45,7 @@ TEST_CASE("pinned_bit_exact_test: exactly rounded terms match the C++ bit for bi
   constexpr size_t kSamples = 1 << 14;
   verify::VulkanContext ctx(verify::DeviceSelector::lavapipe(), /*enable_validation=*/true);
   size_t checked = 0;
-  for (auto profile : {spec::Profile::Ue4, spec::Profile::Ue5}) {
+  for (auto profile : spec::kProfiles) {
     auto terms = spec::terms_in_profile(profile);
     spec::TracedModule tm = spec::trace_terms(terms);
     std::string header = emit::emit_terms(terms, {emit::Target::Cpp, profile, emit::Frame::Standalone, false});

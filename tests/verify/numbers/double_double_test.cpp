@@ -265,7 +265,7 @@ TEST_CASE(
 
 TEST_CASE("double_double_test: on the cancellation-heavy terms' inputs every sample it decides is MPFR's value") {
   size_t decided = 0;
-  for (spec::Profile p : {spec::Profile::Ue4, spec::Profile::Ue5})
+  for (spec::Profile p : spec::kProfiles)
     for (const char* name : {"Diffuse_Gotanda", "F_Fresnel", "F_SchlickSG", "F_Schlick", "D_Charlie"}) {
       const auto found = spec::find_terms(p, name);
       if (found.empty()) continue;

@@ -234,7 +234,7 @@ TEST_CASE("midpoint_radius_test: the rounding verdict") {
 
 TEST_CASE("midpoint_radius_test: on every term's own inputs the tier decides most samples, each to MPFR's value") {
   size_t decided = 0, total = 0;
-  for (spec::Profile p : {spec::Profile::Ue4, spec::Profile::Ue5}) {
+  for (spec::Profile p : spec::kProfiles) {
     const auto terms = spec::terms_in_profile(p);
     const spec::TracedModule tm = spec::trace_terms(terms);
     for (size_t k = 0; k < terms.size(); ++k) {

@@ -97,7 +97,7 @@ TEST_CASE("input generator: one stream per parameter component, named after it")
 }
 
 TEST_CASE("input generator: random samples lie in their domains, for every term") {
-  for (Profile profile : {Profile::Ue4, Profile::Ue5})
+  for (Profile profile : spec::kProfiles)
     for (const spec::Term* t : spec::terms_in_profile(profile)) {
       INFO(t->info.key());
       InputSet s = generate(t->info, 4000);
