@@ -63,6 +63,7 @@ add_subdirectory(spec)
 add_subdirectory(emit)
 add_subdirectory(verify)
 add_subdirectory(cli)
+add_subdirectory(package)  # cmake --install: the executable and find_package(brdfgen)
 
 include(CTest)
 if(BUILD_TESTING)
