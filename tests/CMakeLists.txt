@@ -12,3 +12,6 @@ add_dependencies(brdfgen_tests brdfgen)
 target_include_directories(brdfgen_tests PRIVATE ${PROJECT_BINARY_DIR}/generated)
 include(doctest)
 doctest_discover_tests(brdfgen_tests)
+
+# The CMake package: installed, found and used by a consumer project.
+add_subdirectory(package)
