@@ -1,7 +1,8 @@
 # package/CMakeLists.txt — the CMake package: `cmake --install` puts the brdfgen executable, the package
 # config (find_package(brdfgen)), brdfgen_generate, brdfgen_add_conformance_tests and the CTest GPU wrapper
-# under the prefix. brdfgen needs nothing else of its own at run time: `verify` compiles the emitted C++
-# with $BRDFGEN_CXX or the compiler it was built with (else c++) and opens the system's Vulkan loader.
+# under the prefix. brdfgen needs no other file of its own at run time, only system ones (README, "Using
+# brdfgen from CMake"): its shared libraries, and for `verify` a Vulkan driver and the C++ compiler
+# ($BRDFGEN_CXX, else the one it was built with, else c++) that compiles the emitted C++.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
