@@ -14,6 +14,7 @@
 #     allots it, from `ctest --resource-spec-file FILE` (brdfgen-verify-on-allotted-gpu passes its id as
 #     --device); without a resource spec file, brdfgen's default device.
 # Sets <prefix>_TESTS to the names of the tests it registers (for set_tests_properties).
+# (_brdfgen_profile_argument, shared with brdfgen_generate, is in brdfgen_generate.cmake.)
 
 function(brdfgen_add_conformance_tests prefix)
   cmake_parse_arguments(PARSE_ARGV 1 arg "ONE_GPU_EACH" "SCENE;PROFILE;SHARDS;SAMPLES;SEED;JUNIT_DIR"

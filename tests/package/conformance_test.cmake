@@ -2,7 +2,7 @@
 # by generate_test.cmake) registered with brdfgen_add_conformance_tests, with CTest's resource allocation,
 # and checks their JUnit files; then checks the allotted GPU really is the device brdfgen runs on (a
 # resource spec naming an unknown GPU fails), and which tests a whole profile registers.
-# -D: WORK_DIR, SOURCE_DIR (consumer/), BINDIR, VERIFY_SCENE (ON/OFF).
+# -D: WORK_DIR, SOURCE_DIR (consumer/), BINDIR, LIBEXECDIR, VERIFY_SCENE (ON/OFF).
 include(${CMAKE_CURRENT_LIST_DIR}/package_test_support.cmake)
 set(build ${WORK_DIR}/consumer-build)
 set(brdfgen ${WORK_DIR}/prefix/${BINDIR}/brdfgen)
@@ -55,6 +55,12 @@ endif()
 package_run("ctest on a GPU brdfgen does not have" 8 out COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${build}
   -R "^sharded\\.shard0of2$" --resource-spec-file ${SOURCE_DIR}/resources_unknown_gpu.json --output-on-failure)
 package_expect("ctest on an unknown GPU" "${out}" CONTAINS "brdfgen: error: device \"nosuchgpu\" not found")
+
+# Asked for a GPU but given no allocation CTest would make, the wrapper says so (exit status 2).
+package_run("the wrapper without CTEST_RESOURCE_GROUP_0_GPUS" 2 out COMMAND ${CMAKE_COMMAND} -E env
+  CTEST_RESOURCE_GROUP_COUNT=1 ${WORK_DIR}/prefix/${LIBEXECDIR}/brdfgen/brdfgen-verify-on-allotted-gpu ${brdfgen})
+package_expect("the wrapper" "${out}" CONTAINS
+  "brdfgen-verify-on-allotted-gpu: CTEST_RESOURCE_GROUP_0_GPUS is '', not 'id:ID,slots:N'")
 
 # A whole profile: a test per term name of `brdfgen list --api` (ue4: one per row; ue5 has two F_Schlick
 # and one test for them), each in its own profile.
