@@ -2,7 +2,7 @@
 #   LANGUAGES hlsl|glsl|cpp... OUTPUT_DIR dir [TERMS name...]): a custom command that runs
 # `brdfgen emit` at build time into OUTPUT_DIR and adds the files to <target> (and OUTPUT_DIR to its
 # include path when cpp is among the LANGUAGES). Generation reruns when the brdfgen executable, the scene
-# or the profile file changes, or when the arguments do (the build tool tracks the command line).
+# or the profile file changes (with Ninja also when the arguments do: it tracks the command line).
 # SCENE and PROFILE are passed on as `emit --scene` / `--profile`; brdfgen checks every value.
 
 function(brdfgen_generate target)

@@ -28,5 +28,5 @@ brdfgen_add_conformance_tests(sharded API ue4 TERMS D_GGX Vis_SmithJointApprox F
                               SAMPLES ${CONSUMER_SAMPLES} SEED 7)
 brdfgen_add_conformance_tests(all API ue4 ue5)
 if(CONSUMER_VERIFY_SCENE)
-  brdfgen_add_conformance_tests(scene SCENE scene.gltf PROFILE profile.json SAMPLES ${CONSUMER_SAMPLES})
+  brdfgen_add_conformance_tests(scene SCENE scene.gltf PROFILE unreal SAMPLES ${CONSUMER_SAMPLES})
 endif()
