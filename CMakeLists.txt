@@ -62,6 +62,7 @@ add_subdirectory(gen)
 add_subdirectory(spec)
 add_subdirectory(emit)
 add_subdirectory(verify)
+add_subdirectory(scene)
 add_subdirectory(cli)
 
 include(CTest)

@@ -1,0 +1,53 @@
+// scene/json_source.h — a JSON text and the name of the file it came from: parsing whose errors carry the
+// line and column, and errors about a value that name its path and the line and column where it is written.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace brdf::scene {
+
+// Where a value sits in the document: object keys and array indices, outermost first.
+class JsonPath {
+ public:
+  JsonPath operator/(std::string key) const;
+  JsonPath operator[](size_t index) const;
+  const std::vector<std::variant<std::string, size_t>>& parts() const { return parts_; }
+  std::string str() const;  // "materials[0].pbrMetallicRoughness.roughnessFactor"; "(top level)" when empty
+
+ private:
+  std::vector<std::variant<std::string, size_t>> parts_;
+};
+
+// 1-based line and column (in bytes) of byte |offset| of |text|.
+struct TextPosition {
+  size_t line = 1, column = 1;
+};
+TextPosition position_at(std::string_view text, size_t offset);
+
+// The byte offset where the value at |path| begins (for an object member: its key), or npos when the
+// text has no such value. Re-reads the text: meant for error messages, not for every value.
+size_t locate(std::string_view text, const JsonPath& path);
+
+class JsonSource {
+ public:
+  // |text| must outlive this object.
+  JsonSource(std::string name, std::string_view text) : name_(std::move(name)), text_(text) {}
+
+  const std::string& name() const { return name_; }
+
+  // The document; malformed JSON throws SceneError("NAME:LINE:COLUMN: invalid JSON: ...").
+  nlohmann::json parse() const;
+
+  // Throws SceneError("NAME:LINE:COLUMN: PATH: WHAT"), the position that of |path| (NAME: PATH: WHAT
+  // when it cannot be found).
+  [[noreturn]] void fail(const JsonPath& path, const std::string& what) const;
+
+ private:
+  std::string name_;
+  std::string_view text_;
+};
+
+}  // namespace brdf::scene

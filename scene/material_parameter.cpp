@@ -1,0 +1,82 @@
+// scene/material_parameter.cpp — the table of material parameters, from the glTF 2.0 specification
+// (material.pbrMetallicRoughness) and the KHR_materials_* extension schemas.
+#include "scene/material_parameter.h"
+
+namespace brdf::scene {
+
+const std::array<ParameterInfo, kParameterCount>& parameter_table() {
+  static const std::array<ParameterInfo, kParameterCount> table = {{
+      {Parameter::BaseColor, "baseColor", "", "baseColorFactor", 4, 1, {0, 1}, false, "baseColorTexture"},
+      {Parameter::Metallic, "metallic", "", "metallicFactor", 1, 1, {0, 1}, false, "metallicRoughnessTexture"},
+      {Parameter::Roughness, "roughness", "", "roughnessFactor", 1, 1, {0, 1}, false, "metallicRoughnessTexture"},
+      {Parameter::SheenColor,
+       "sheenColor",
+       "KHR_materials_sheen",
+       "sheenColorFactor",
+       3,
+       0,
+       {0, 1},
+       false,
+       "sheenColorTexture"},
+      {Parameter::SheenRoughness,
+       "sheenRoughness",
+       "KHR_materials_sheen",
+       "sheenRoughnessFactor",
+       1,
+       0,
+       {0, 1},
+       false,
+       "sheenRoughnessTexture"},
+      {Parameter::AnisotropyStrength,
+       "anisotropyStrength",
+       "KHR_materials_anisotropy",
+       "anisotropyStrength",
+       1,
+       0,
+       {0, 1},
+       false,
+       "anisotropyTexture"},
+      {Parameter::Clearcoat,
+       "clearcoat",
+       "KHR_materials_clearcoat",
+       "clearcoatFactor",
+       1,
+       0,
+       {0, 1},
+       false,
+       "clearcoatTexture"},
+      {Parameter::ClearcoatRoughness,
+       "clearcoatRoughness",
+       "KHR_materials_clearcoat",
+       "clearcoatRoughnessFactor",
+       1,
+       0,
+       {0, 1},
+       false,
+       "clearcoatRoughnessTexture"},
+      {Parameter::Ior, "ior", "KHR_materials_ior", "ior", 1, 1.5, {1, kUnbounded}, true, ""},
+      {Parameter::Specular,
+       "specular",
+       "KHR_materials_specular",
+       "specularFactor",
+       1,
+       1,
+       {0, 1},
+       false,
+       "specularTexture"},
+      {Parameter::SpecularColor,
+       "specularColor",
+       "KHR_materials_specular",
+       "specularColorFactor",
+       3,
+       1,
+       {0, kUnbounded},
+       false,
+       "specularColorTexture"},
+  }};
+  return table;
+}
+
+const ParameterInfo& info(Parameter p) { return parameter_table()[static_cast<size_t>(p)]; }
+
+}  // namespace brdf::scene
