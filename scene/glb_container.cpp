@@ -33,9 +33,11 @@ std::string_view glb_json_chunk(std::string_view bytes, const std::string& sourc
     return fail(fmt::format("truncated .glb header: {} bytes (the header is 12 bytes)", bytes.size()));
   if (u32(bytes, 0) != kMagic)
     return fail(fmt::format("bad .glb magic 0x{:08x} (expected 0x{:08x}, \"glTF\")", u32(bytes, 0), kMagic));
-  if (u32(bytes, 4) != 2) return fail(fmt::format(".glb container version {} (brdfgen reads version 2)", u32(bytes, 4)));
+  if (u32(bytes, 4) != 2)
+    return fail(fmt::format(".glb container version {} (brdfgen reads version 2)", u32(bytes, 4)));
   if (u32(bytes, 8) != bytes.size())
-    return fail(fmt::format("wrong .glb length: the header says {} bytes, the file has {}", u32(bytes, 8), bytes.size()));
+    return fail(
+        fmt::format("wrong .glb length: the header says {} bytes, the file has {}", u32(bytes, 8), bytes.size()));
   std::string_view json;
   for (size_t at = 12, index = 0; at < bytes.size(); ++index) {
     if (bytes.size() - at < 8)
@@ -43,8 +45,8 @@ std::string_view glb_json_chunk(std::string_view bytes, const std::string& sourc
                               bytes.size() - at));
     const uint32_t length = u32(bytes, at), type = u32(bytes, at + 4);
     if (length > bytes.size() - at - 8)
-      return fail(fmt::format("truncated chunk {} at byte {}: its length is {} bytes, {} follow its header", index,
-                              at, length, bytes.size() - at - 8));
+      return fail(fmt::format("truncated chunk {} at byte {}: its length is {} bytes, {} follow its header", index, at,
+                              length, bytes.size() - at - 8));
     if (index == 0 && type != kJsonChunk)
       return fail(fmt::format("the first chunk has type 0x{:08x}, not JSON (0x{:08x})", type, kJsonChunk));
     if (index == 0) json = bytes.substr(at + 8, length);

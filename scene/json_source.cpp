@@ -162,7 +162,8 @@ Locator read_with_locator(std::string_view text, std::optional<JsonPath> target)
 std::string without_prefix(std::string what) {
   if (what.rfind("[json.exception.", 0) == 0 && what.find("] ") != std::string::npos)
     what = what.substr(what.find("] ") + 2);
-  if (what.rfind("parse error", 0) == 0 && what.find(": ") != std::string::npos) what = what.substr(what.find(": ") + 2);
+  if (what.rfind("parse error", 0) == 0 && what.find(": ") != std::string::npos)
+    what = what.substr(what.find(": ") + 2);
   return what;
 }
 

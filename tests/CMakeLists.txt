@@ -12,3 +12,23 @@ add_dependencies(brdfgen_tests brdfgen)
 target_include_directories(brdfgen_tests PRIVATE ${PROJECT_BINARY_DIR}/generated)
 include(doctest)
 doctest_discover_tests(brdfgen_tests)
+
+# The scene reader's fuzz target (tests/fuzz): built with clang in its own small build and run for 20 s.
+# Not under the sanitizer preset: the target carries ASan + UBSan itself.
+if(NOT BRDFGEN_SANITIZE)
+  find_program(BRDFGEN_FUZZ_CXX NAMES clang++-14 clang++)
+  if(BRDFGEN_FUZZ_CXX)
+    add_test(NAME scene_reader_fuzz
+             COMMAND ${CMAKE_COMMAND} -DFUZZ_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/fuzz
+                     -DFUZZ_BINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz -DFUZZ_CXX=${BRDFGEN_FUZZ_CXX}
+                     -DFUZZ_SECONDS=20 -DSCENES_DIR=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/scenes
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.cmake
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(scene_reader_fuzz PROPERTIES TIMEOUT 900)
+  else()
+    # No clang: a test that fails and says why, rather than a fuzz run silently missing.
+    add_test(NAME scene_reader_fuzz COMMAND ${CMAKE_COMMAND} -E echo
+             "scene_reader_fuzz needs clang++ (Debian clang-14, libclang-rt-14-dev; scripts/setup.sh installs them)")
+    set_tests_properties(scene_reader_fuzz PROPERTIES WILL_FAIL ON)
+  endif()
+endif()
