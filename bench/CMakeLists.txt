@@ -96,3 +96,12 @@ add_custom_target(bench-exp2-probe
   DEPENDS bench_exp2_probe
   COMMENT "exp2 and exp on the device vs 3 + 2|x| ULP, every float with 2^-8 <= |x| < 8"
   USES_TERMINAL VERBATIM)
+
+# ---- 7. reading a large scene: `ninja bench-scene` ----------------------------------------------------
+add_executable(bench_scene scene_bench.cpp large_scene_generator.cpp)
+target_link_libraries(bench_scene PRIVATE brdfgen_scene)
+add_custom_target(bench-scene
+  COMMAND bench_scene 11
+  DEPENDS bench_scene
+  COMMENT "read a generated 5 MB .gltf with 1,000 materials and compute its needs (11 runs)"
+  USES_TERMINAL VERBATIM)

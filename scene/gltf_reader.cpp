@@ -35,7 +35,7 @@ class Reader {
   Reader(std::string_view text, const std::string& source) : src_(source, text) {}
 
   Scene read() {
-    const json doc = src_.parse();
+    const json doc = src_.parse_members({"asset", "extensionsUsed", "extensionsRequired", "materials", "meshes"});
     if (!doc.is_object()) src_.fail({}, "expected a glTF JSON object");
     check_asset(doc);
     Scene scene;

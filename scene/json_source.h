@@ -41,6 +41,11 @@ class JsonSource {
   // The document; malformed JSON throws SceneError("NAME:LINE:COLUMN: invalid JSON: ...").
   nlohmann::json parse() const;
 
+  // The same, keeping only the top-level members named in |keep|: the others are read (and checked) but
+  // never built, which halves the time of a large glTF whose bulk is nodes and accessors. A document that is
+  // not an object gives null.
+  nlohmann::json parse_members(const std::vector<std::string_view>& keep) const;
+
   // Throws SceneError("NAME:LINE:COLUMN: PATH: WHAT"), the position that of |path| (NAME: PATH: WHAT
   // when it cannot be found).
   [[noreturn]] void fail(const JsonPath& path, const std::string& what) const;

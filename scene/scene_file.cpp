@@ -5,7 +5,6 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 #include "scene/glb_container.h"
 #include "scene/gltf_reader.h"
@@ -21,11 +20,13 @@ Scene read_scene_bytes(std::string_view bytes, const std::string& source) {
 }
 
 Scene read_scene_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
+  std::ifstream f(path, std::ios::binary | std::ios::ate);
   if (!f) throw SceneError(fmt::format("{}: cannot read: {}", path, std::strerror(errno)));
-  std::stringstream s;
-  s << f.rdbuf();
-  return read_scene_bytes(s.str(), path);
+  std::string bytes(static_cast<size_t>(f.tellg()), '\0');
+  f.seekg(0);
+  if (!f.read(bytes.data(), static_cast<std::streamsize>(bytes.size())))
+    throw SceneError(fmt::format("{}: cannot read: {}", path, std::strerror(errno)));
+  return read_scene_bytes(bytes, path);
 }
 
 }  // namespace brdf::scene

@@ -140,3 +140,15 @@ TEST_CASE("gltf_reader_test: an unsupported extension in extensionsRequired is a
                            "\n";
   CHECK(scene::read_gltf(gltf_with("[{}]", fine), "ok.gltf").materials.size() == 1);
 }
+
+TEST_CASE("gltf_reader_test: members that are not built (nodes, accessors) are still checked as JSON") {
+  // The reader builds only asset, extensions*, materials and meshes; a syntax error elsewhere still stops it.
+  const std::string text = gltf_with("[]", "  \"nodes\": [{\"mesh\": 0}, {\"mesh\": 1,,}],\n");
+  CHECK(scene_error([&] { scene::read_gltf(text, "n.gltf"); }) ==
+        "n.gltf:3:37: invalid JSON: syntax error while parsing object key - unexpected ','; expected string literal");
+  CHECK(scene_error([] { scene::read_gltf("[1, 2]", "a.gltf"); }) ==
+        "a.gltf:1:1: (top level): expected a glTF JSON object");
+  CHECK(scene_error([] { scene::read_gltf("", "e.gltf"); }) ==
+        "e.gltf:1:1: invalid JSON: syntax error while parsing value - unexpected end of input; expected '[', '{', or a "
+        "literal");
+}
