@@ -3,10 +3,12 @@
 
 #include <fmt/format.h>
 #include <filesystem>
+#include <optional>
 
 #include "cli/choices.h"
 #include "cli/exit_status.h"
 #include "cli/output_files.h"
+#include "cli/scene_selection.h"
 #include "cli/term_selection.h"
 #include "emit/emit.h"
 
@@ -25,7 +27,17 @@ CLI::App* add_emit_command(CLI::App& app, EmitArgs& a) {
                   "HLSL frame: unreal (use Common.ush's helpers and PI) or standalone (own prelude)")
       ->check(one_of(emit::parse_frame, "unreal or standalone"))
       ->capture_default_str();
-  cmd->add_option("--terms", a.terms, "comma list of term names (default: every term of the profile)")->delimiter(',');
+  CLI::Option* api = cmd->get_option("--api");
+  CLI::Option* terms =
+      cmd->add_option("--terms", a.terms, "comma list of term names (default: every term of the profile)")
+          ->delimiter(',');
+  CLI::Option* scene = cmd->add_option("--scene", a.scene,
+                                       "glTF 2.0 scene (.gltf, .glb): emit only the terms its materials need, and "
+                                       "manifest.json beside the output (needs -o)");
+  scene->excludes(terms)->excludes(api);
+  cmd->add_option("--profile", a.profile, "scene profile: unreal, gltf, filament, or a profile file")
+      ->needs(scene)
+      ->capture_default_str();
   cmd->add_option("-o,--output", a.output,
                   "output file; a directory (brdf.ush, brdf.glsl, brdf.h inside) when it is one, ends in '/', "
                   "or several targets are given; default: stdout");
@@ -46,7 +58,16 @@ int run_emit(const EmitArgs& a) {
   base.frame = *emit::parse_frame(a.frame);
   base.precise = a.precise;
   base.exact_ops = a.exact_ops;
-  std::vector<const spec::Term*> terms = select_terms(profile, a.terms);
+  std::vector<const spec::Term*> terms;
+  std::optional<SceneSelection> scene;
+  if (!a.scene.empty()) {
+    if (a.output.empty()) throw CliError{kBadInput, "--scene writes manifest.json beside the output: give -o"};
+    scene = select_scene(a.scene, a.profile);
+    base.profile = scene->api;
+    terms = scene->terms;
+  } else {
+    terms = select_terms(profile, a.terms);
+  }
 
   namespace fs = std::filesystem;
   bool to_dir = targets.size() > 1 || (!a.output.empty() && (a.output.back() == '/' || fs::is_directory(a.output)));
@@ -68,6 +89,11 @@ int run_emit(const EmitArgs& a) {
   if (a.output.empty()) {
     fmt::print("{}", files[0].contents);
     return kOk;
+  }
+  if (scene) {
+    const fs::path dir = to_dir ? fs::path(a.output) : fs::path(a.output).parent_path();
+    files.push_back({(dir / "manifest.json").string(), scene->manifest});
+    fmt::print("{}\n", scene->summary);
   }
   write_files_atomically(files);
   for (const OutputFile& f : files)

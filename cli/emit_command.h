@@ -14,6 +14,8 @@ struct EmitArgs {
   std::string output;  // empty: stdout (one target only)
   bool precise = false;
   bool exact_ops = false;
+  std::string scene;               // --scene FILE: only the terms the scene needs, plus manifest.json
+  std::string profile = "unreal";  // --profile NAME|FILE: the scene profile
 };
 
 // Registers the subcommand; |args| receives its options.

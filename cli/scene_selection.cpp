@@ -1,0 +1,58 @@
+// cli/scene_selection.cpp — scene and profile errors as CliErrors; the needed terms checked against the API.
+#include "cli/scene_selection.h"
+
+#include <fmt/format.h>
+#include <algorithm>
+
+#include "cli/exit_status.h"
+#include "emit/emit.h"
+#include "scene/manifest.h"
+#include "scene/scene_error.h"
+#include "scene/scene_file.h"
+#include "scene/scene_needs.h"
+#include "spec/registry.h"
+
+namespace brdf::cli {
+
+namespace {
+
+// The needed terms' overloads in |api|, in spec order; a term the API lacks is an error.
+std::vector<const spec::Term*> needed_terms(const scene::SceneNeeds& needs, const scene::SceneProfile& profile,
+                                            spec::Profile api) {
+  std::vector<const spec::Term*> wanted;
+  for (const scene::TermNeeds& t : needs.terms) {
+    if (!t.resolution.found() || t.resolution.profile != profile.api)
+      throw CliError{kBadInput,
+                     fmt::format("profile {}: term '{}' ({}) is not in this build's {} profile{}", profile.name, t.name,
+                                 scene::info(t.roles.front()).name, profile.api,
+                                 t.resolution.found() ? fmt::format(" (it is in {})", t.resolution.profile) : "")};
+    wanted.insert(wanted.end(), t.resolution.terms.begin(), t.resolution.terms.end());
+  }
+  std::vector<const spec::Term*> out;
+  for (const spec::Term* t : spec::terms_in_profile(api))
+    if (std::find(wanted.begin(), wanted.end(), t) != wanted.end()) out.push_back(t);
+  return out;
+}
+
+}  // namespace
+
+SceneSelection select_scene(const std::string& scene_file, const std::string& profile_name) {
+  try {
+    const scene::SceneProfile profile = scene::load_scene_profile(profile_name);
+    const scene::Scene s = scene::read_scene_file(scene_file);
+    const std::optional<spec::Profile> api = emit::parse_profile(profile.api);
+    if (!api)
+      throw CliError{kBadInput, fmt::format("profile {}: API profile '{}' is not in this build (ue4, ue5)",
+                                            profile.name, profile.api)};
+    const scene::SceneNeeds needs = scene::compute_needs(s, profile);
+    SceneSelection sel{*api, needed_terms(needs, profile, *api), scene::manifest_json(s, profile, needs).dump(2) + "\n",
+                       ""};
+    sel.summary = fmt::format("scene {}: {} materials, profile {} ({}): {} terms needed, {} left out", scene_file,
+                              s.materials.size(), profile.name, profile.api, needs.terms.size(), needs.left_out.size());
+    return sel;
+  } catch (const scene::SceneError& e) {
+    throw CliError{kBadInput, e.what()};
+  }
+}
+
+}  // namespace brdf::cli

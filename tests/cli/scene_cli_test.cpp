@@ -1,0 +1,73 @@
+// tests/cli/scene_cli_test.cpp — `brdfgen emit --scene`: only the needed terms, manifest.json beside them,
+// and bad scenes and profiles as one line with exit status 2 and nothing written.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/test_support.h"
+#include "verify/backends/process.h"
+
+using namespace brdf;
+namespace fs = std::filesystem;
+
+namespace {
+verify::ProcessResult brdfgen(std::vector<std::string> args) {
+  args.insert(args.begin(), BRDFGEN_CLI_PATH);
+  return verify::run_process(args);
+}
+std::string scene(const std::string& name) { return test::source_path("tests/fixtures/scenes/" + name); }
+}  // namespace
+
+TEST_CASE("scene_cli_test: emit --scene writes only the needed terms and manifest.json beside them") {
+  test::TempDir dir;
+  const std::string out = dir.path.string() + "/";
+  auto r = brdfgen({"emit", "--scene", scene("CompareSheen.gltf"), "--target", "glsl,cpp", "-o", out});
+  CHECK(r.status == 0);
+  CHECK(r.output.find("profile unreal (ue5): 6 terms needed") != std::string::npos);
+  const std::string glsl = test::read_file(out + "brdf.glsl");
+  for (const char* needed :
+       {"D_Charlie(", "Vis_Charlie(", "D_GGX(", "Vis_SmithJointApprox(", "F_Schlick(", "Diffuse_Lambert("})
+    CHECK_MESSAGE(glsl.find(needed) != std::string::npos, needed);
+  for (const char* not_needed : {"D_GGXaniso(", "Vis_SmithJointAniso(", "D_Beckmann(", "Diffuse_Burley("})
+    CHECK_MESSAGE(glsl.find(not_needed) == std::string::npos, not_needed);
+  const auto manifest = nlohmann::json::parse(test::read_file(out + "manifest.json"));
+  CHECK(manifest["materials"].size() == 2);
+  CHECK(manifest["materials"][1]["lobes"] == nlohmann::json::parse(R"(["core", "sheen"])"));
+  CHECK(fs::exists(out + "brdf.h"));
+}
+
+TEST_CASE("scene_cli_test: a scene without sheen or anisotropy emits neither pair") {
+  test::TempDir dir;
+  const std::string out = (dir.path / "brdf.glsl").string();
+  auto r = brdfgen({"emit", "--scene", scene("ClearCoatTest.gltf"), "--target", "glsl", "-o", out});
+  CHECK(r.status == 0);
+  const std::string glsl = test::read_file(out);
+  CHECK(glsl.find("D_Charlie(") == std::string::npos);
+  CHECK(glsl.find("D_GGXaniso(") == std::string::npos);
+  CHECK(glsl.find("D_GGX(") != std::string::npos);
+  CHECK(fs::exists(dir.path / "manifest.json"));  // beside the one file
+}
+
+TEST_CASE("scene_cli_test: bad scene, bad profile, unknown role: one line, exit 2, nothing written") {
+  test::TempDir dir;
+  const std::string bad = (dir.path / "bad.gltf").string();
+  std::ofstream(bad) << "{\"asset\": {\"version\": \"2.0\"},\n \"materials\": [{\"pbrMetallicRoughness\": "
+                        "{\"metallicFactor\": 2}}]}";
+  const std::string profile = (dir.path / "p.json").string();
+  std::ofstream(profile) << "{\"api\": \"ue5\", \"roles\": {\"sheen.Q\": \"D_Charlie\"}}";
+  const std::string out = (dir.path / "out").string() + "/";
+  auto r = brdfgen({"emit", "--scene", bad, "-o", out});
+  CHECK(r.status == 2);
+  CHECK(r.output ==
+        "brdfgen: error: " + bad +
+            ":2:42: materials[0].pbrMetallicRoughness.metallicFactor: 2 is outside glTF's valid range [0, 1]\n");
+  r = brdfgen({"emit", "--scene", scene("Avocado.gltf"), "--profile", profile, "-o", out});
+  CHECK(r.status == 2);
+  CHECK(r.output.rfind("brdfgen: error: " + profile + ":1:26: roles.sheen.Q: unknown role 'sheen.Q'", 0) == 0);
+  r = brdfgen({"emit", "--scene", scene("Avocado.gltf"), "--profile", "gltf", "-o", out});
+  CHECK(r.status == 2);
+  CHECK(r.output == "brdfgen: error: profile gltf: API profile 'gltf' is not in this build (ue4, ue5)\n");
+  CHECK_FALSE(fs::exists(out));
+}
