@@ -1,9 +1,10 @@
 # scene/CMakeLists.txt — brdfgen_scene: glTF 2.0 scenes (.gltf, .glb; materials only) and scene profiles ->
 # the lobes, roles, terms and parameter ranges a scene needs, and its manifest.json. The reader half
-# (json_source, glb_container, gltf_reader, scene_file, material_parameter) depends on nothing of brdfgen, so
-# the fuzz target (tests/fuzz) builds it alone.
+# (json_location, json_source, glb_container, gltf_reader, scene_file, material_parameter) depends on
+# nothing else of brdfgen, so the fuzz target (tests/fuzz) builds it alone.
 set(BRDFGEN_SCENE_READER_SOURCES
-  ${CMAKE_CURRENT_SOURCE_DIR}/json_source.cpp ${CMAKE_CURRENT_SOURCE_DIR}/glb_container.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/json_location.cpp ${CMAKE_CURRENT_SOURCE_DIR}/json_source.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/glb_container.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gltf_reader.cpp ${CMAKE_CURRENT_SOURCE_DIR}/scene_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/material_parameter.cpp
   CACHE INTERNAL "the scene reader's sources (tests/fuzz builds them with clang)")

@@ -13,7 +13,7 @@ find_package(nlohmann_json REQUIRED)
 set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 add_executable(scene_reader_fuzz scene_reader_fuzz.cpp
-  ${root}/scene/json_source.cpp ${root}/scene/glb_container.cpp ${root}/scene/gltf_reader.cpp
+  ${root}/scene/json_location.cpp ${root}/scene/json_source.cpp ${root}/scene/glb_container.cpp ${root}/scene/gltf_reader.cpp
   ${root}/scene/scene_file.cpp ${root}/scene/material_parameter.cpp)
 target_include_directories(scene_reader_fuzz PRIVATE ${root})
 target_compile_options(scene_reader_fuzz PRIVATE ${sanitizers} -g -O1)
