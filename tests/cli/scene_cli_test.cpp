@@ -1,5 +1,6 @@
 // tests/cli/scene_cli_test.cpp — `brdfgen emit --scene`: only the needed terms, manifest.json beside them,
-// and bad scenes and profiles as one line with exit status 2 and nothing written.
+// the subset compiling (GLSL with glslang, C++ with the compiler) for every sample scene, and bad scenes
+// and profiles as one line with exit status 2 and nothing written.
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -8,6 +9,7 @@
 
 #include "tests/support/test_support.h"
 #include "verify/backends/process.h"
+#include "verify/device/shader_compiler.h"
 
 using namespace brdf;
 namespace fs = std::filesystem;
@@ -70,4 +72,25 @@ TEST_CASE("scene_cli_test: bad scene, bad profile, unknown role: one line, exit 
   CHECK(r.status == 2);
   CHECK(r.output == "brdfgen: error: profile gltf: API profile 'gltf' is not in this build (ue4, ue5)\n");
   CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("scene_cli_test: every sample scene's subset compiles: GLSL to valid SPIR-V, C++ with -Werror") {
+  for (const char* name :
+       {"AnisotropyBarnLamp.gltf", "AnisotropyStrengthTest.gltf", "Avocado.gltf", "ClearCoatTest.gltf",
+        "CompareIor.gltf", "CompareRoughness.gltf", "CompareSheen.gltf", "CompareSpecular.gltf"}) {
+    CAPTURE(name);
+    test::TempDir dir;
+    const std::string out = dir.path.string() + "/";
+    REQUIRE(brdfgen({"emit", "--scene", scene(name), "--target", "glsl,cpp", "-o", out}).status == 0);
+    // glslang parses and checks every function (it drops uncalled ones only when it writes SPIR-V).
+    const std::string glsl = test::read_file(out + "brdf.glsl") + "\nlayout(local_size_x = 1) in;\nvoid main() {}\n";
+    std::vector<uint32_t> spirv;
+    REQUIRE_NOTHROW(spirv = verify::compile_to_spirv(glsl, verify::ShaderLanguage::Glsl, name));
+    CHECK(verify::validate_spirv(spirv) == std::nullopt);
+    std::ofstream(out + "main.cpp") << "#include \"brdf.h\"\nint main() { return 0; }\n";
+    const verify::ProcessResult cxx =
+        verify::run_process({BRDFGEN_CXX_COMPILER, "-std=c++17", "-Wall", "-Wextra", "-Werror", "-ffp-contract=off",
+                             "-fsyntax-only", out + "main.cpp"});
+    CHECK_MESSAGE(cxx.status == 0, cxx.output);
+  }
 }
