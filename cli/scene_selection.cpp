@@ -42,8 +42,8 @@ SceneSelection select_scene(const std::string& scene_file, const std::string& pr
     const scene::Scene s = scene::read_scene_file(scene_file);
     const std::optional<spec::Profile> api = emit::parse_profile(profile.api);
     if (!api)
-      throw CliError{kBadInput, fmt::format("profile {}: API profile '{}' is not in this build (ue4, ue5)",
-                                            profile.name, profile.api)};
+      throw CliError{kBadInput,
+                     fmt::format("profile {}: '{}' is not an API profile of this build", profile.name, profile.api)};
     const scene::SceneNeeds needs = scene::compute_needs(s, profile);
     SceneSelection sel{*api, needed_terms(needs, profile, *api), scene::manifest_json(s, profile, needs).dump(2) + "\n",
                        ""};

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -119,7 +120,9 @@ SceneProfile load_scene_profile(const std::string& name_or_path) {
                                  fmt::join(builtin_profile_names(), ", ")));
   std::stringstream s;
   s << f.rdbuf();
-  return parse_scene_profile(s.str(), name_or_path);
+  SceneProfile p = parse_scene_profile(s.str(), name_or_path);
+  if (p.name.empty()) p.name = std::filesystem::path(name_or_path).stem().string();
+  return p;
 }
 
 }  // namespace brdf::scene

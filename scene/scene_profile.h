@@ -33,7 +33,8 @@ SceneProfile parse_scene_profile(std::string_view text, const std::string& sourc
 const std::vector<std::string_view>& builtin_profile_names();
 std::optional<std::string_view> builtin_profile_text(std::string_view name);
 
-// A built-in profile's name, else a profile file's path. Throws SceneError for neither.
+// A built-in profile's name, else a profile file's path (a file without "name" is named by its stem:
+// mine.json is "mine"). Throws SceneError for neither.
 SceneProfile load_scene_profile(const std::string& name_or_path);
 
 }  // namespace brdf::scene

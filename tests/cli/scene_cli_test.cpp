@@ -68,9 +68,20 @@ TEST_CASE("scene_cli_test: bad scene, bad profile, unknown role: one line, exit 
   r = brdfgen({"emit", "--scene", scene("Avocado.gltf"), "--profile", profile, "-o", out});
   CHECK(r.status == 2);
   CHECK(r.output.rfind("brdfgen: error: " + profile + ":1:26: roles.sheen.Q: unknown role 'sheen.Q'", 0) == 0);
-  r = brdfgen({"emit", "--scene", scene("Avocado.gltf"), "--profile", "gltf", "-o", out});
+  // A profile file without a name is named by its stem in messages. (A name no build will have: D_GGXalpha
+  // and the other glTF terms arrive with the gltf API.)
+  const std::string later = (dir.path / "later.json").string();
+  std::ofstream(later) << R"({"api": "ue5", "roles": {"diffuse": "Diffuse_Lambert", "D": "D_NotInTheSpec",
+    "visibility": "Vis_SmithJoint", "fresnel": "F_Schlick"}})";
+  r = brdfgen({"emit", "--scene", scene("Avocado.gltf"), "--profile", later, "-o", out});
   CHECK(r.status == 2);
-  CHECK(r.output == "brdfgen: error: profile gltf: API profile 'gltf' is not in this build (ue4, ue5)\n");
+  CHECK(r.output == "brdfgen: error: profile later: term 'D_NotInTheSpec' (D) is not in this build's ue5 profile\n");
+  const std::string ue9 = (dir.path / "ue9.json").string();
+  std::ofstream(ue9) << R"({"api": "ue9", "roles": {"diffuse": "Diffuse_Lambert", "D": "D_GGX",
+    "visibility": "Vis_SmithJoint", "fresnel": "F_Schlick"}})";
+  r = brdfgen({"emit", "--scene", scene("Avocado.gltf"), "--profile", ue9, "-o", out});
+  CHECK(r.status == 2);
+  CHECK(r.output == "brdfgen: error: profile ue9: 'ue9' is not an API profile of this build\n");
   CHECK_FALSE(fs::exists(out));
 }
 

@@ -38,7 +38,7 @@ TEST_CASE("manifest_test: CompareSheen under unreal: materials, terms, ranges an
 
 TEST_CASE("manifest_test: a term the build's spec lacks is marked missing, not dropped") {
   const scene::Scene s = test::sample_scene("Avocado.gltf");
-  const std::string text = R"({"name": "later", "api": "gltf", "roles": {"diffuse": "Diffuse_Lambert",
+  const std::string text = R"({"name": "later", "api": "no-such-api", "roles": {"diffuse": "Diffuse_Lambert",
     "D": "D_NotYetInTheSpec", "visibility": "Vis_SmithJointApprox", "fresnel": "F_Schlick"}})";
   const scene::SceneProfile p = scene::parse_scene_profile(text, "later.json");
   const nlohmann::ordered_json j = scene::manifest_json(s, p, scene::compute_needs(s, p));
