@@ -20,7 +20,7 @@ struct Material {
   std::string name;
   std::array<ParameterValue, kParameterCount> values;
   std::vector<std::string> extensions;   // the covered extensions it has, in kCoveredExtensions order
-  std::vector<std::string> not_covered;  // its other extensions, in file order
+  std::vector<std::string> not_covered;  // its other extensions, sorted by name
 
   const ParameterValue& operator[](Parameter p) const { return values[static_cast<size_t>(p)]; }
   bool has(std::string_view extension) const;
