@@ -110,39 +110,36 @@ void add_gltf_terms(std::vector<Term>& terms) {
   const char* heitz = "[Heitz 2014, \"Understanding the Masking-Shadowing Function in Microfacet-Based BRDFs\"]";
   const char* charlie = "[Estevez and Kulla 2017, \"Production Friendly Microfacet Sheen BRDF\"]";
   const ParamInfo at = alpha("at"), ab = alpha("ab");
-  terms.push_back(define_term(
-      fresnel("F_SchlickF90", gltf, {colour("F0"), colour("F90"), cosine("VoH", Semantic::VoH)},
-              "[Schlick 1994, \"An Inexpensive BRDF Model for Physically-Based Rendering\"]"),
-      &f_schlick_f90));
-  terms.push_back(define_term(vis("V_GGXCorrelated", gltf, {kNoL, kNoV, alpha("alpha")}, heitz, ""), &v_ggx_correlated));
+  terms.push_back(define_term(fresnel("F_SchlickF90", gltf, {colour("F0"), colour("F90"), cosine("VoH", Semantic::VoH)},
+                                      "[Schlick 1994, \"An Inexpensive BRDF Model for Physically-Based Rendering\"]"),
+                              &f_schlick_f90));
+  terms.push_back(
+      define_term(vis("V_GGXCorrelated", gltf, {kNoL, kNoV, alpha("alpha")}, heitz, ""), &v_ggx_correlated));
   terms.push_back(define_term(ndf("D_GGXalpha", gltf, {kNoH, alpha("alpha")}, walter), &d_ggx_alpha));
-  terms.push_back(define_term(ndf("D_GGXAnisotropic", gltf,
-                                  {kNoH, projection("ToH", Semantic::XoH), projection("BoH", Semantic::YoH), at, ab},
-                                  "[Burley 2012, \"Physically-Based Shading at Disney\"]"),
-                              &d_ggx_anisotropic));
   terms.push_back(define_term(
-      vis("V_GGXAnisotropic", gltf,
-          {kNoL, kNoV, projection("ToV", Semantic::XoV), projection("BoV", Semantic::YoV),
-           projection("ToL", Semantic::XoL), projection("BoL", Semantic::YoL), at, ab},
-          heitz, ""),
-      &v_ggx_anisotropic));
+      ndf("D_GGXAnisotropic", gltf, {kNoH, projection("ToH", Semantic::XoH), projection("BoH", Semantic::YoH), at, ab},
+          "[Burley 2012, \"Physically-Based Shading at Disney\"]"),
+      &d_ggx_anisotropic));
+  terms.push_back(define_term(vis("V_GGXAnisotropic", gltf,
+                                  {kNoL, kNoV, projection("ToV", Semantic::XoV), projection("BoV", Semantic::YoV),
+                                   projection("ToL", Semantic::XoL), projection("BoL", Semantic::YoL), at, ab},
+                                  heitz, ""),
+                              &v_ggx_anisotropic));
   terms.push_back(
       define_term(ndf("D_CharlieSheen", gltf, {roughness("sheenRoughness"), kNoH}, charlie), &d_charlie_sheen));
-  terms.push_back(
-      define_term(vis("V_Sheen", gltf, {kNoL, kNoV, roughness("sheenRoughness")}, charlie, ""), &v_sheen));
+  terms.push_back(define_term(vis("V_Sheen", gltf, {kNoL, kNoV, roughness("sheenRoughness")}, charlie, ""), &v_sheen));
   terms.push_back(define_term(
       vis("V_Kelemen", gltf, {cosine("LoH", Semantic::LoH)},
           "[Kelemen 2001, \"A microfacet based coupled specular-matte BRDF model with importance sampling\"]"),
       &v_kelemen));
   terms.push_back(define_term(ndf("D_GGXFilament", gltf, {alpha("alpha"), kNoH}, walter), &d_ggx_filament));
-  terms.push_back(define_term(
-      vis("V_SmithGGXCorrelatedFast", gltf, {alpha("alpha"), kNoV, kNoL},
-          "[Hammon 2017, \"PBR Diffuse Lighting for GGX+Smith Microsurfaces\"]"),
-      &v_smith_ggx_correlated_fast));
-  terms.push_back(define_term(
-      vis("V_Neubelt", gltf, {kNoV, kNoL},
-          "[Neubelt and Pettineo 2013, \"Crafting a Next-Gen Material Pipeline for The Order: 1886\"]", ""),
-      &v_neubelt));
+  terms.push_back(define_term(vis("V_SmithGGXCorrelatedFast", gltf, {alpha("alpha"), kNoV, kNoL},
+                                  "[Hammon 2017, \"PBR Diffuse Lighting for GGX+Smith Microsurfaces\"]"),
+                              &v_smith_ggx_correlated_fast));
+  terms.push_back(
+      define_term(vis("V_Neubelt", gltf, {kNoV, kNoL},
+                      "[Neubelt and Pettineo 2013, \"Crafting a Next-Gen Material Pipeline for The Order: 1886\"]", ""),
+                  &v_neubelt));
   terms.push_back(define_term(diffuse("Fd_Wrap", gltf, {kNoL, weight("w", 0, 1)}), &fd_wrap));
 }
 

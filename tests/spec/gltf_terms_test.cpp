@@ -44,8 +44,8 @@ TEST_CASE("gltf_terms_test: the gltf profile holds the twelve glTF terms, in TER
     CHECK_MESSAGE(t->info.profiles == std::vector<spec::Profile>{spec::Profile::Gltf}, t->info.name);
   }
   CHECK(names == std::vector<std::string>{"F_SchlickF90", "V_GGXCorrelated", "D_GGXalpha", "D_GGXAnisotropic",
-                                          "V_GGXAnisotropic", "D_CharlieSheen", "V_Sheen", "V_Kelemen",
-                                          "D_GGXFilament", "V_SmithGGXCorrelatedFast", "V_Neubelt", "Fd_Wrap"});
+                                          "V_GGXAnisotropic", "D_CharlieSheen", "V_Sheen", "V_Kelemen", "D_GGXFilament",
+                                          "V_SmithGGXCorrelatedFast", "V_Neubelt", "Fd_Wrap"});
   CHECK(spec::to_string(spec::Profile::Gltf) == "gltf");
   CHECK_FALSE(spec::is_unreal(spec::Profile::Gltf));
   CHECK(spec::is_unreal(spec::Profile::Ue4));
@@ -106,8 +106,7 @@ TEST_CASE("gltf_terms_test: each term's value matches a hand computation of its 
   check_close("D_GGXalpha", {1, 0.5f}, {1.2732395447351628});  // 1/(π·α²)
   check_close("D_GGXAnisotropic", {0.875f, 0.25f, -0.375f, 0.5f, 0.125f}, {0.050770799090103721});
   check_close("D_GGXAnisotropic", {1, 0, 0, 0.25f, 0.25f}, {5.0929581789406511});  // 1/(π·at·ab)
-  check_close("V_GGXAnisotropic", {0.5f, 0.75f, 0.25f, -0.5f, -0.375f, 0.625f, 0.5f, 0.125f},
-              {0.63595551005134532});
+  check_close("V_GGXAnisotropic", {0.5f, 0.75f, 0.25f, -0.5f, -0.375f, 0.625f, 0.5f, 0.125f}, {0.63595551005134532});
   check_close("D_CharlieSheen", {0.5f, 0.625f}, {0.35460156510171797});
   check_close("D_CharlieSheen", {0.875f, 0.25f}, {0.5044691276938178});
   // Both branches of Λ: NoV < 0.5 takes exp(l(cos)), NoL ≥ 0.5 takes exp(2·l(0.5) − l(1 − cos)).
