@@ -23,10 +23,12 @@ size_t test_samples() {
 }  // namespace
 
 namespace {
-// Every term of |profile| passes in all twelve backends, with the Khronos validation layer on; a term
-// named in |shipped_extreme_failures| instead fails its four as-shipped variants, on extreme samples only.
+// Every term of |profile| passes in all twelve backends, with the Khronos validation layer on. The
+// as-shipped variants of a term named in |shipped_outside_domain| would fail the budget at inputs outside
+// the declared domain, which are reported (BackendResult::outside_domain) and do not fail; no other
+// backend has such samples.
 void check_profile_passes(spec::Profile profile, size_t samples,
-                          const std::vector<std::string>& shipped_extreme_failures = {}) {
+                          const std::vector<std::string>& shipped_outside_domain = {}) {
   verify::VerifyOptions o;
   o.profile = profile;
   o.terms = spec::terms_in_profile(profile);
@@ -42,8 +44,8 @@ void check_profile_passes(spec::Profile profile, size_t samples,
     const verify::TermResult& t = r.terms[k];
     CAPTURE(t.key);
     const std::string& name = o.terms[k]->info.name;
-    const bool known = std::find(shipped_extreme_failures.begin(), shipped_extreme_failures.end(), name) !=
-                       shipped_extreme_failures.end();
+    const bool known =
+        std::find(shipped_outside_domain.begin(), shipped_outside_domain.end(), name) != shipped_outside_domain.end();
     CHECK(t.samples > o.samples);      // the extreme set comes on top
     REQUIRE(t.backends.size() == 12);  // 8 GPU variants, cpp, glsl/exact-op, hlsl/exact-op, cpp/exact-op
     for (const verify::BackendResult& b : t.backends) {
@@ -51,12 +53,14 @@ void check_profile_passes(spec::Profile profile, size_t samples,
       CHECK_FALSE(b.skipped);
       CHECK(b.samples == t.samples);
       const bool shipped = b.backend.find("/shipped/") != std::string::npos;
-      CHECK(b.pass == !(known && shipped));
-      CHECK(verify::of(b.failures_by_class, verify::InputClass::InDomain) == 0);
+      CHECK(b.pass);
+      CHECK(b.failures == 0);
+      CHECK((b.outside_domain > 0) == (known && shipped));
+      CHECK(b.outside_domain_reproducers.size() == std::min<size_t>(b.outside_domain, o.max_failures));
     }
-    CHECK(t.pass == !known);
+    CHECK(t.pass);
   }
-  CHECK(r.pass == shipped_extreme_failures.empty());
+  CHECK(r.pass);
 }
 }  // namespace
 
@@ -67,10 +71,11 @@ TEST_CASE("conformance_test: every term of both profiles passes on lavapipe with
 // Its own case (ctest runs it beside the other), at a quarter of the samples: the glTF terms. glTF's
 // D_GGXalpha, f = NoH·NoH·(a2 − 1) + 1, is rewritten without `precise` (legally) so that f cancels to 0
 // and the result is inf at NoH = 65504, a2 = 1, where the C++ and the pinned form give 1/π (the values fit
-// a lerp, (1 − NoH²) + a2·NoH²: 1 − 65504² rounds to −65504²): its four as-shipped variants fail on
-// those extreme samples (fp16's largest value, far outside the cosine domain) and pass on every
-// in-domain sample. A finding about the term as glTF writes it, asserted so that a change is seen.
-TEST_CASE("conformance_test: the gltf profile on lavapipe: every term passes but D_GGXalpha as shipped, on extremes") {
+// a lerp, (1 − NoH²) + a2·NoH²: 1 − 65504² rounds to −65504²). NoH = 65504 (fp16's largest value) lies
+// far outside the cosine domain, where the budget is not held: its four as-shipped variants report
+// those samples as outside the domain and pass. Asserted so that a change is seen.
+TEST_CASE(
+    "conformance_test: the gltf profile on lavapipe: every term passes; D_GGXalpha as shipped, outside the domain") {
   check_profile_passes(spec::Profile::Gltf, std::max<size_t>(test_samples() / 4, 1), {"D_GGXalpha"});
 }
 

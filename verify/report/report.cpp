@@ -58,6 +58,13 @@ std::string waiver_line(const Waiver& w) {
   for (const DeviceDeviation& d : w.entries) s += fmt::format(" | {} ({}): {}", describe(d), d.source, d.note);
   return s;
 }
+size_t outside_domain_samples(const RunResult& r) {
+  size_t n = 0;
+  for (const TermResult& t : r.terms)
+    for (const BackendResult& b : t.backends) n += b.outside_domain;
+  return n;
+}
+
 size_t waived_samples(const RunResult& r) {
   size_t n = 0;
   for (const TermResult& t : r.terms)
@@ -169,6 +176,18 @@ std::string format_table(const RunResult& r, bool details) {
                        b.waived > b.waivers.size() ? fmt::format(" (the first {} shown)", b.waivers.size()) : "");
       for (const Waiver& w : b.waivers) s += waiver_line(w) + "\n";
     }
+  if (outside_domain_samples(r) > 0)
+    s += "outside the domain: as-shipped results the budget would fail at inputs outside the parameters' declared "
+         "domains (legal rewriting is bounded by nothing there; reported, not failed):\n";
+  for (const TermResult& t : r.terms)
+    for (const BackendResult& b : t.backends) {
+      if (b.outside_domain == 0) continue;
+      s += fmt::format("{} {}: {} samples{}\n", t.key, b.backend, b.outside_domain,
+                       b.outside_domain > b.outside_domain_reproducers.size()
+                           ? fmt::format(" (the first {} shown)", b.outside_domain_reproducers.size())
+                           : "");
+      for (const std::string& line : b.outside_domain_reproducers) s += "  outside: " + line + "\n";
+    }
   bool header_done = false;
   for (const TermResult& t : r.terms)
     for (const BackendResult& b : t.backends)
@@ -183,6 +202,8 @@ std::string format_table(const RunResult& r, bool details) {
   for (const TermResult& t : r.terms) failed += t.pass ? 0 : 1;
   s += fmt::format("{} terms: {} passed, {} failed", r.terms.size(), r.terms.size() - failed, failed);
   if (const size_t w = waived_samples(r); w > 0) s += fmt::format("; {} samples waived (known device deviations)", w);
+  if (const size_t o = outside_domain_samples(r); o > 0)
+    s += fmt::format("; {} as-shipped results outside the domain not held to the budget", o);
   s += "\n";
   return s;
 }
@@ -252,6 +273,10 @@ nlohmann::json to_json(const RunResult& r) {
                                    {"to_cpp", summary_json(b.to_cpp[c])},
                                    {"to_exact", measured(b, c) ? summary_json(b.to_exact[c]) : nlohmann::json(nullptr)},
                                    {"worst_to_exact", b.worst_to_exact[c]}};
+      if (b.outside_domain > 0) {
+        jb["outside_domain"] = b.outside_domain;
+        jb["outside_domain_reproducers"] = b.outside_domain_reproducers;
+      }
       jt["backends"].push_back(std::move(jb));
       if (!b.same_program_as.empty()) jt["backends"].back()["same_program_as"] = b.same_program_as;
       if (b.skipped) jt["backends"].back()["skipped"] = true;

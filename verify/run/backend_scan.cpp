@@ -97,6 +97,7 @@ void checks_with(uint32_t budget, const std::vector<std::vector<float>>& got, co
   const char* defined_of = ref.defined->data();
   const char* computed_of = ref.computed ? ref.computed->data() : nullptr;
   const InputClass* class_of = ref.classes ? ref.classes->data() : nullptr;
+  const char* outside_of = kCheck == Check::Budget && ref.outside_domain ? ref.outside_domain->data() : nullptr;
   uint64_t bound_ulp = 0, beyond = 0;
   for (size_t i = 0; i < ref.n; ++i) {
     if (computed_of && !computed_of[i]) continue;
@@ -112,7 +113,10 @@ void checks_with(uint32_t budget, const std::vector<std::vector<float>>& got, co
         if (kCheck == Check::Budget && d > b) beyond = std::max(beyond, d - b);
       }
     }
-    if (fails) {
+    if (fails && outside_of && outside_of[i]) {
+      ++r.outside_domain;
+      if (r.outside_failing.size() < max_failures) r.outside_failing.push_back(i);
+    } else if (fails) {
       ++r.failures;
       ++of(r.failures_by_class, class_of ? class_of[i] : InputClass::InDomain);
       if (r.failing.size() < max_failures) r.failing.push_back(i);
@@ -126,6 +130,7 @@ void scan_checks(Check check, uint32_t budget, const std::vector<std::vector<flo
                  size_t max_failures, ScanResult& r) {
   if (got.size() > 4) throw std::invalid_argument("scan_backend: more than 4 result components");
   r.failures = 0, r.failing.clear(), r.failures_by_class = {};
+  r.outside_domain = 0, r.outside_failing.clear();
   switch (check) {
     case Check::Interval: return checks_with<Check::Interval>(budget, got, ref, max_failures, r);
     case Check::Budget: return checks_with<Check::Budget>(budget, got, ref, max_failures, r);

@@ -44,6 +44,11 @@ struct ScanReference {
   const std::vector<char>* computed = nullptr;                // per sample: the interval exists (null: all)
   const std::vector<InputClass>* classes = nullptr;           // per sample (null: all in-domain)
   bool keep_histograms = false;  // scan_statistics keeps its histograms (a run streamed in chunks merges them)
+  // Per sample: some input lies outside its parameter's declared domain (null: none does). The budget
+  // check is not held there: legal rewriting (real-arithmetic identities a compiler may use without
+  // `precise`) is bounded by nothing, and a term promises its results only over its domain. A sample that
+  // fails the budget there is counted in ScanResult::outside_domain, not as a failure.
+  const std::vector<char>* outside_domain = nullptr;
 };
 
 // The statistics are split by input class (ulp_stats.h); the checks count every sample.
@@ -56,9 +61,11 @@ struct ScanResult {
   std::vector<size_t> failing;                                      // the first max_failures failing samples
   ByClass<uint64_t> worst_to_exact{};                               // the defined sample farthest from the exact value
   ByClass<size_t> worst_index{SIZE_MAX, SIZE_MAX};                  //   (SIZE_MAX: no defined sample)
-  uint64_t bound_ulp = 0;     // the largest derived bound over defined samples with an interval
-  uint64_t beyond_bound = 0;  // budget: the most ULPs a result went past the derived bound (with an
-                              //   interval; without one it was within the budget of the C++)
+  uint64_t bound_ulp = 0;               // the largest derived bound over defined samples with an interval
+  uint64_t beyond_bound = 0;            // budget: the most ULPs a result went past the derived bound (with an
+                                        //   interval; without one it was within the budget of the C++)
+  size_t outside_domain = 0;            // budget: samples outside the domain that would fail it (ScanReference)
+  std::vector<size_t> outside_failing;  //   the first max_failures of them
 };
 
 // The per-sample derived bounds and definedness of a batch, for ScanReference. A sample with an interval

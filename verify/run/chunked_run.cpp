@@ -58,6 +58,8 @@ void merge_backend(BackendResult& t, BackendResult c, uint64_t first_sample, siz
   append_reproducers(t.reproducers, c.reproducers, max_failures);
   append_reproducers(t.brief_reproducers, c.brief_reproducers, max_failures);
   t.waived += c.waived;
+  t.outside_domain += c.outside_domain;
+  append_reproducers(t.outside_domain_reproducers, c.outside_domain_reproducers, max_failures);
   for (Waiver& w : c.waivers) {
     if (t.waivers.size() == max_failures) break;
     w.sample += first_sample;

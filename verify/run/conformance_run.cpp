@@ -73,7 +73,7 @@ TermResult run_term(RunContext& r, size_t k) {
     PhaseTimer timer(times.inputs);
     inputs = &r.pipeline.inputs(planned.slot);
   }
-  TermState s{r.options, r.plan, planned, *inputs, {}, {}, {}, {}, {}, {}, {}};
+  TermState s{r.options, r.plan, planned, *inputs, {}, {}, {}, {}, {}, {}, {}, {}};
   compile_and_dispatch(r, k, s, setup, carried);
   ahead += r.primer.prime_next(k, false, r.run.workgroup_size);  // the next term's kernels, if its programs are ready
   {

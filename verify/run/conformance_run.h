@@ -89,6 +89,10 @@ struct BackendResult {
   // not count them. |waivers| holds the first few (VerifyOptions::max_failures).
   size_t waived = 0;
   std::vector<Waiver> waivers;
+  // As shipped: samples with an input outside its declared domain whose result the budget would fail
+  // (ScanReference::outside_domain): reported, not failed; the first few as reproducer lines.
+  size_t outside_domain = 0;
+  std::vector<std::string> outside_domain_reproducers;
   // "fail"; "waived" when it passes only because of waivers; "pass".
   std::string_view verdict() const { return !pass ? "fail" : waived > 0 ? "waived" : "pass"; }
 

@@ -392,6 +392,20 @@ bool in_domain(const ParamInfo& p, const float* v) {
   return true;
 }
 
+std::vector<char> outside_domain_samples(const spec::TermInfo& term, const InputSet& inputs) {
+  std::vector<char> outside(inputs.n, 0);
+  std::vector<float> v(4);
+  size_t stream = 0;
+  for (const ParamInfo& p : term.params) {
+    for (size_t i = 0; i < inputs.n; ++i) {
+      for (int c = 0; c < p.type.width; ++c) v[c] = inputs.streams[stream + c][i];
+      if (!in_domain(p, v.data())) outside[i] = 1;
+    }
+    stream += p.type.width;
+  }
+  return outside;
+}
+
 InputSet generate_inputs(const spec::TermInfo& term, const InputOptions& options) {
   InputSet set;
   set.stream_names = stream_names(term);

@@ -48,6 +48,9 @@ struct InputSet {
   std::vector<InputClass> classes;
 };
 
+// Per sample of |inputs|: 1 where some parameter of |term| lies outside its declared domain.
+std::vector<char> outside_domain_samples(const spec::TermInfo& term, const InputSet& inputs);
+
 // "Roughness", "H.x", "H.y", "H.z", ...: one name per stream, in parameter order.
 std::vector<std::string> stream_names(const spec::TermInfo& term);
 

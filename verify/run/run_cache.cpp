@@ -39,6 +39,7 @@ TermResult RunCache::reuse(const std::string& key, spec::Profile profile) const 
     for (std::string& line : backend.worst_to_exact) fix(line);
     fix(backend.brief_worst_to_exact);
     for (Waiver& w : backend.waivers) fix(w.reproducer);
+    for (std::string& line : backend.outside_domain_reproducers) fix(line);
   }
   tr.reused_from = std::string(spec::to_string(e.profile));
   tr.seconds = tr.setup_seconds = 0;

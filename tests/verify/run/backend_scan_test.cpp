@@ -59,6 +59,26 @@ TEST_CASE("backend_scan_test: the budget check allows the derived bound plus the
   CHECK(r1.failures == 0);  // a budget of one ULP covers it
 }
 
+TEST_CASE("backend_scan_test: the budget is not held at inputs outside the domain; the interval still is") {
+  Batch b;
+  const std::vector<char> outside{0, 1, 0, 0};  // sample 1's inputs lie outside their declared domain
+  ScanReference ref = b.ref();
+  ref.outside_domain = &outside;
+  ScanResult r = scan_backend(Check::Budget, 0, b.got, ref, 3);
+  CHECK(r.failures == 0);  // the one failing sample is reported instead
+  CHECK(r.failing.empty());
+  CHECK(r.outside_domain == 1);
+  CHECK(r.outside_failing == std::vector<size_t>{1});
+  ScanResult pinned = scan_backend(Check::Interval, 0, b.got, ref, 3);  // the Vulkan rules hold everywhere
+  CHECK(pinned.failures == 1);
+  CHECK(pinned.outside_domain == 0);
+  const std::vector<char> other{1, 0, 0, 0};  // outside elsewhere: sample 1 still fails
+  ref.outside_domain = &other;
+  ScanResult r2 = scan_backend(Check::Budget, 0, b.got, ref, 3);
+  CHECK(r2.failing == std::vector<size_t>{1});
+  CHECK(r2.outside_domain == 0);
+}
+
 TEST_CASE("backend_scan_test: the ieee check fails every result that is not bit for bit the reference") {
   Batch b;
   ScanResult r = scan_backend(Check::Ieee, 0, b.got, b.ref(), 1);

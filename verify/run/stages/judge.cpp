@@ -43,6 +43,8 @@ void add_lines(TermState& s, ReproducerLines& lines, BackendResult& b, const Sca
         b.brief_worst_to_exact = fmt::format("{} ulp: {}", scan.worst_to_exact[c], line.brief);
     }
   for (Waiver& w : b.waivers) w.reproducer = lines.sample(b.backend, w.sample, cpp_column).full;
+  for (size_t i : scan.outside_failing)
+    b.outside_domain_reproducers.push_back(lines.sample(b.backend, i, cpp_column).full);
   std::vector<float> lo, hi;
   stream_domains(s.term().info, lo, hi);
   for (size_t i : scan.failing) {
@@ -87,6 +89,7 @@ void take_scan(BackendResult& b, const ScanResult& scan, size_t n, bool keep_sta
   b.to_exact = scan.to_exact;
   b.bound_ulp = scan.bound_ulp;
   b.beyond_bound = scan.beyond_bound;
+  b.outside_domain = scan.outside_domain;
   b.pass = b.failures == 0;
 }
 

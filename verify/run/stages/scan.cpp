@@ -13,6 +13,8 @@ void make_references(TermState& s, TermScans& t) {
   derive_bounds(iv.allowed, s.cpp, s.n(), iv.bound, iv.defined, &iv.computed, &s.exact);
   t.ref = {s.n(), &s.cpp, &s.exact, &iv.allowed, &iv.bound, &iv.defined, &iv.computed, &s.inputs.classes};
   t.ref.keep_histograms = s.options.keep_statistics;
+  s.outside_domain = outside_domain_samples(s.term().info, s.inputs);
+  t.ref.outside_domain = &s.outside_domain;
   t.own_ref = t.ref;
   t.own_ref.cpp = &s.own;
   t.exact_ref = t.ref;

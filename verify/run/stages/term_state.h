@@ -59,6 +59,7 @@ struct TermState {
   Streams exact;         // correctly rounded exact values
   Streams own;           // the IEEE float evaluation of the term's operations, which the C++ is held to
   TermIntervals intervals;
+  std::vector<char> outside_domain;  // per sample: some input outside its declared domain (the scan stage)
 
   const spec::Term& term() const { return *planned.term; }
   const ir::Module& module() const { return plan.traced.module; }
