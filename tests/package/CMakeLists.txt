@@ -13,10 +13,10 @@ if(BRDFGEN_SANITIZE)
 endif()
 include(GNUInstallDirs)
 
-# The scene path, off until the CLI has it: ON once `brdfgen emit --scene FILE --profile FILE` exists
-# (generation from consumer/scene.gltf and profile.json, and its reruns when either is touched), and
-# BRDFGEN_PACKAGE_TEST_VERIFY_SCENE ON once `brdfgen verify --scene FILE --profile FILE` does.
-set(BRDFGEN_PACKAGE_TEST_SCENE OFF)
+# The scene path: generation from consumer/scene.gltf and profile.json (`brdfgen emit --scene FILE
+# --profile FILE`), and its reruns when either is touched. BRDFGEN_PACKAGE_TEST_VERIFY_SCENE goes ON once
+# `brdfgen verify --scene FILE --profile FILE` exists.
+set(BRDFGEN_PACKAGE_TEST_SCENE ON)
 set(BRDFGEN_PACKAGE_TEST_VERIFY_SCENE OFF)
 
 set(consumer ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
