@@ -10,6 +10,7 @@
 #include "scene/scene_error.h"
 #include "scene/scene_file.h"
 #include "scene/scene_needs.h"
+#include "scene/term_domains.h"
 #include "spec/registry.h"
 
 namespace brdf::cli {
@@ -34,6 +35,20 @@ std::vector<const spec::Term*> needed_terms(const scene::SceneNeeds& needs, cons
   return out;
 }
 
+// |terms| narrowed to the scene: each takes the roughness range of the needed term of its name.
+std::vector<std::shared_ptr<const spec::Term>> narrowed_terms(const std::vector<const spec::Term*>& terms,
+                                                              const scene::SceneNeeds& needs) {
+  std::vector<std::shared_ptr<const spec::Term>> out;
+  for (const spec::Term* t : terms) {
+    std::optional<scene::Range> roughness;
+    for (const scene::TermNeeds& n : needs.terms)
+      if (std::find(n.resolution.terms.begin(), n.resolution.terms.end(), t) != n.resolution.terms.end())
+        roughness = n.roughness;
+    out.push_back(std::make_shared<const spec::Term>(scene::with_scene_domains(*t, roughness)));
+  }
+  return out;
+}
+
 }  // namespace
 
 SceneSelection select_scene(const std::string& scene_file, const std::string& profile_name) {
@@ -45,8 +60,9 @@ SceneSelection select_scene(const std::string& scene_file, const std::string& pr
       throw CliError{kBadInput,
                      fmt::format("profile {}: '{}' is not an API profile of this build", profile.name, profile.api)};
     const scene::SceneNeeds needs = scene::compute_needs(s, profile);
-    SceneSelection sel{*api, needed_terms(needs, profile, *api), scene::manifest_json(s, profile, needs).dump(2) + "\n",
-                       ""};
+    SceneSelection sel{
+        *api, needed_terms(needs, profile, *api), {}, scene::manifest_json(s, profile, needs).dump(2) + "\n", ""};
+    sel.narrowed = narrowed_terms(sel.terms, needs);
     sel.summary = fmt::format("scene {}: {} materials, profile {} ({}): {} terms needed, {} left out", scene_file,
                               s.materials.size(), profile.name, profile.api, needs.terms.size(), needs.left_out.size());
     return sel;

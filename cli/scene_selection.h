@@ -1,6 +1,7 @@
 // cli/scene_selection.h — `emit --scene FILE [--profile NAME|FILE]`: the terms a scene needs under a scene
 // profile (scene::compute_needs), as the list to emit in the profile's API, with its manifest.json.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,8 +12,11 @@ namespace brdf::cli {
 struct SceneSelection {
   spec::Profile api;
   std::vector<const spec::Term*> terms;  // every overload of each needed term, in spec order
-  std::string manifest;                  // manifest.json
-  std::string summary;                   // one line for people
+  // The same terms with their roughness domains narrowed to the scene (scene/term_domains.h): what
+  // `verify --scene` checks.
+  std::vector<std::shared_ptr<const spec::Term>> narrowed;
+  std::string manifest;  // manifest.json
+  std::string summary;   // one line for people
 };
 
 // Throws CliError(kBadInput) for a scene or profile that cannot be read (the reader's one line), a profile

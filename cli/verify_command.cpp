@@ -7,10 +7,12 @@
 #include <charconv>
 #include <cstdio>
 #include <new>
+#include <optional>
 
 #include "cli/choices.h"
 #include "cli/exit_status.h"
 #include "cli/output_files.h"
+#include "cli/scene_selection.h"
 #include "cli/term_selection.h"
 #include "emit/emit_options.h"
 #include "verify/backends/cpp_backend.h"
@@ -22,18 +24,42 @@
 #include "verify/run/run_cache.h"
 
 namespace brdf::cli {
+namespace {
+
+// The scene's terms, narrowed to its ranges; with --terms, those of them named there (a name the scene does
+// not need is an error).
+std::vector<const spec::Term*> scene_terms(const SceneSelection& scene, const std::vector<std::string>& names) {
+  std::vector<const spec::Term*> out;
+  for (const std::string& name : names)
+    if (std::none_of(scene.narrowed.begin(), scene.narrowed.end(), [&](const auto& t) { return t->info.name == name; }))
+      throw CliError{kBadInput, fmt::format("--terms: the scene does not need '{}'", name)};
+  for (const auto& t : scene.narrowed)
+    if (names.empty() || std::find(names.begin(), names.end(), t->info.name) != names.end()) out.push_back(t.get());
+  return out;
+}
+
+}  // namespace
 
 CLI::App* add_verify_command(CLI::App& app, VerifyArgs& a) {
   CLI::App* cmd = app.add_subcommand(
       "verify",
       "Run the emitted GLSL and HLSL on a Vulkan device and compare with the compiled C++ and the exact value");
   cmd->add_option("--terms", a.terms, "comma list of term names (default: every term of the profile)")->delimiter(',');
-  cmd->add_option("--api", a.api,
-                  "API profile: " + profile_choices() +
-                      ", or a comma list (ue4,ue5): one run each in one process; a term the same in several is "
-                      "verified once")
-      ->delimiter(',')
-      ->check(one_of(emit::parse_profile, profile_choices()))
+  CLI::Option* api =
+      cmd->add_option("--api", a.api,
+                      "API profile: " + profile_choices() +
+                          ", or a comma list (ue4,ue5): one run each in one process; a term the same in several is "
+                          "verified once")
+          ->delimiter(',')
+          ->check(one_of(emit::parse_profile, profile_choices()))
+          ->capture_default_str();
+  CLI::Option* scene =
+      cmd->add_option("--scene", a.scene,
+                      "glTF 2.0 scene (.gltf, .glb): verify only the terms its materials need (--terms narrows "
+                      "them further), with the roughness inputs drawn over the scene's ranges");
+  scene->excludes(api);
+  cmd->add_option("--profile", a.profile, "scene profile: unreal, gltf, filament, or a profile file")
+      ->needs(scene)
       ->capture_default_str();
   cmd->add_option("--samples", a.samples, "random inputs per term (the extreme set comes on top)")
       ->check(CLI::Validator(
@@ -120,7 +146,16 @@ int run_verify(const VerifyArgs& a) {
   }
   if (isatty(2)) o.progress = progress_bar;
   std::vector<std::vector<const spec::Term*>> selected;  // every profile's terms first: a bad name fails early
-  for (spec::Profile p : profiles) selected.push_back(select_terms(p, a.terms));
+  std::optional<SceneSelection> scene;
+  if (!a.scene.empty()) {
+    scene = select_scene(a.scene, a.profile);
+    profiles = {scene->api};
+    selected.push_back(scene_terms(*scene, a.terms));
+    o.reproduce_with = fmt::format("--scene {} --profile {}", a.scene, a.profile);
+    fmt::print("{}\n", scene->summary);
+  } else {
+    for (spec::Profile p : profiles) selected.push_back(select_terms(p, a.terms));
+  }
   verify::reuse_freed_memory();
   verify::RunCache cache;
   o.cache = &cache;

@@ -19,6 +19,8 @@ struct VerifyArgs {
   bool details = false;                 // a row per backend
   std::vector<std::string> deviations;  // deviations files, added to the built-in entries
   bool no_builtin_deviations = false;
+  std::string scene;               // a glTF scene: verify only the terms it needs, over its ranges
+  std::string profile = "unreal";  // the scene profile
 };
 
 CLI::App* add_verify_command(CLI::App& app, VerifyArgs& args);

@@ -105,3 +105,41 @@ TEST_CASE("scene_cli_test: every sample scene's subset compiles: GLSL to valid S
     CHECK_MESSAGE(cxx.status == 0, cxx.output);
   }
 }
+
+TEST_CASE("scene_cli_test: verify --scene checks only the needed terms, over the scene's roughness") {
+  test::TempDir dir;
+  const std::string json = (dir.path / "v.json").string();
+  auto r = brdfgen({"verify", "--scene", scene("CompareSheen.gltf"), "--samples", "2048", "--json", json});
+  CAPTURE(r.output);
+  CHECK(r.status == 0);
+  CHECK(r.output.find("profile unreal (ue5): 6 terms needed") != std::string::npos);
+  const auto j = nlohmann::json::parse(test::read_file(json));  // one run: the run itself
+  CHECK(j["profile"] == "ue5");
+  std::vector<std::string> terms;
+  for (const auto& t : j["terms"]) terms.push_back(t["term"]);
+  CHECK(terms == std::vector<std::string>{"Diffuse_Lambert(float3)", "D_GGX(float,float)", "D_Charlie(float,float)",
+                                          "Vis_SmithJointApprox(float,float,float)", "Vis_Charlie(float,float,float)",
+                                          "F_Schlick(float3,float)", "F_Schlick(float3,float3,float)"});
+  // Both materials have roughness 0.75 and no metallic-roughness texture: every in-domain D_GGX sample has
+  // a2 = 0.75^4 (0x3ea20000), and the reproducer names the scene, not the API.
+  const auto& d_ggx = j["terms"][1]["backends"];
+  bool seen = false;
+  for (const auto& b : d_ggx) {
+    const std::string line = b["in_domain"]["worst_to_exact"];
+    if (line.empty()) continue;
+    seen = true;
+    CHECK(line.find("a2=0x3ea20000 ") != std::string::npos);
+    CHECK(line.find("brdfgen verify --scene " + scene("CompareSheen.gltf") + " --profile unreal --terms D_GGX") !=
+          std::string::npos);
+  }
+  CHECK(seen);
+}
+
+TEST_CASE("scene_cli_test: verify --scene refuses --api and a term the scene does not need") {
+  auto r = brdfgen({"verify", "--scene", scene("CompareSheen.gltf"), "--terms", "D_Beckmann"});
+  CHECK(r.status == 2);
+  CHECK(r.output.find("--terms: the scene does not need 'D_Beckmann'") != std::string::npos);
+  auto r2 = brdfgen({"verify", "--scene", scene("CompareSheen.gltf"), "--api", "ue4"});
+  CHECK(r2.status == 2);
+  CHECK(r2.output.find("--api excludes --scene") != std::string::npos);
+}

@@ -14,10 +14,10 @@ endif()
 include(GNUInstallDirs)
 
 # The scene path: generation from consumer/scene.gltf and profile.json (`brdfgen emit --scene FILE
-# --profile FILE`), and its reruns when either is touched. BRDFGEN_PACKAGE_TEST_VERIFY_SCENE goes ON once
-# `brdfgen verify --scene FILE --profile FILE` exists.
+# --profile FILE`), and its reruns when either is touched; and a conformance test of the scene's terms
+# (`brdfgen verify --scene FILE --profile unreal`).
 set(BRDFGEN_PACKAGE_TEST_SCENE ON)
-set(BRDFGEN_PACKAGE_TEST_VERIFY_SCENE OFF)
+set(BRDFGEN_PACKAGE_TEST_VERIFY_SCENE ON)
 
 set(consumer ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
 set(args -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -DSOURCE_DIR=${consumer} -DBINDIR=${CMAKE_INSTALL_BINDIR}

@@ -43,6 +43,9 @@ struct VerifyOptions {
   // Exact-op mode (gpu_variants()): false leaves its backends out, reported as skipped.
   bool exact_ops = true;
   SourceMutator mutate_source;  // fault injection (tests); never cached
+  // What a reproducer line names instead of `--api PROFILE` (`--scene FILE --profile P`: the terms' domains
+  // are the scene's); empty: the profile.
+  std::string reproduce_with;
   // Known device deviations (verify/device_deviation.h): the entries that apply to the run's device waive
   // the failing samples they cover (verify/deviation_waiver.h). Default: the built-in ones.
   std::vector<DeviceDeviation> deviations = builtin_deviations();

@@ -24,8 +24,10 @@ std::vector<float> first_of_each(const Streams& s) {
 std::string ReproducerLines::head(const std::string& backend, const std::string& label,
                                   const std::vector<float>& inputs) const {
   const VerifyOptions& o = s_.options;
-  std::string line = fmt::format("brdfgen verify --api {} --terms {} --seed {}: {} {} {}:", spec::to_string(o.profile),
-                                 s_.term().info.name, o.seed, s_.term().info.key(), backend, label);
+  const std::string source =
+      o.reproduce_with.empty() ? fmt::format("--api {}", spec::to_string(o.profile)) : o.reproduce_with;
+  std::string line = fmt::format("brdfgen verify {} --terms {} --seed {}: {} {} {}:", source, s_.term().info.name,
+                                 o.seed, s_.term().info.key(), backend, label);
   for (size_t q = 0; q < inputs.size(); ++q)
     line += fmt::format(" {}={}", s_.inputs.stream_names[q], hex_and_decimal(inputs[q]));
   return line;
