@@ -6,7 +6,8 @@
 namespace brdf::cli {
 
 struct ListArgs {
-  std::string api;  // empty: both profiles
+  std::string api;        // empty: every profile
+  std::string precision;  // "fp16": the constants that change in half instead of the term table
 };
 
 CLI::App* add_list_command(CLI::App& app, ListArgs& args);

@@ -289,3 +289,31 @@ TEST_CASE("cli_test: emit --exact-ops prints the software helpers, precise, and 
   CHECK(r.output.find("pow(") == std::string::npos);
   CHECK(r.output.find("\tprecise float ") != std::string::npos);
 }
+
+// The expected half values are worked out by hand: 1e-5 / 2^-24 = 167.77, so the half is 168 * 2^-24 =
+// 1.0013580322265625e-05, a subnormal (below 2^-14); ClampedPow's 1e-6 / 2^-24 = 16.78 gives 17 * 2^-24 =
+// 1.0132789611816406e-06; PI = 3.14159274 lies between the halves 3.140625 and 3.142578125, nearer the first.
+TEST_CASE("cli_test: list --precision fp16 names the constants that change in half, and how") {
+  auto r = brdfgen({"list", "--precision", "fp16", "--api", "ue4"});
+  CHECK(r.status == 0);
+  auto line_of = [&](const std::string& key, const std::string& needle) {
+    for (size_t at = 0; at < r.output.size();) {
+      const size_t end = r.output.find('\n', at);
+      const std::string line = r.output.substr(at, end - at);
+      if (line.rfind(key, 0) == 0 && line.find(needle) != std::string::npos) return line;
+      at = end == std::string::npos ? end : end + 1;
+    }
+    return std::string();
+  };
+  const std::string kelemen = line_of("Vis_Kelemen(float)", "1e-05");
+  CHECK(kelemen.find("1.001358e-05") != std::string::npos);
+  CHECK(kelemen.find("subnormal in half") != std::string::npos);
+  const std::string blinn = line_of("D_Blinn(float,float)", "ClampedPow");
+  CHECK(blinn.find("1.013279e-06") != std::string::npos);
+  CHECK(blinn.find("subnormal in half") != std::string::npos);
+  CHECK(line_of("D_GGX(float,float)", "PI 3.1415927").find("3.140625") != std::string::npos);
+  CHECK(line_of("Vis_Implicit()", "").empty());  // no constant at all
+  CHECK(r.output.find("constants change in half (round to nearest even)") != std::string::npos);
+  auto bad = brdfgen({"list", "--precision", "fp8"});
+  CHECK(bad.status == 2);
+}
