@@ -9,6 +9,7 @@
 #include "cli/exit_status.h"
 #include "cli/output_files.h"
 #include "cli/scene_selection.h"
+#include "cli/scene_specialization.h"
 #include "cli/term_selection.h"
 #include "emit/emit.h"
 
@@ -39,6 +40,10 @@ CLI::App* add_emit_command(CLI::App& app, EmitArgs& a) {
   cmd->add_option("--profile", a.profile, "scene profile: unreal, gltf, filament, or a profile file")
       ->needs(scene)
       ->capture_default_str();
+  cmd->add_flag("--specialize", a.specialize,
+                "specialize the scene's terms to its ranges: remove the guards range analysis proves idle and fold "
+                "what is constant over the scene (manifest.json lists each change and why)")
+      ->needs(scene);
   cmd->add_option("-o,--output", a.output,
                   "output file; a directory (brdf.ush, brdf.glsl, brdf.h inside) when it is one, ends in '/', "
                   "or several targets are given; default: stdout");
@@ -61,11 +66,16 @@ int run_emit(const EmitArgs& a) {
   base.exact_ops = a.exact_ops;
   std::vector<const spec::Term*> terms;
   std::optional<SceneSelection> scene;
+  std::optional<SceneSpecialization> specialized;
   if (!a.scene.empty()) {
     if (a.output.empty()) throw CliError{kBadInput, "--scene writes manifest.json beside the output: give -o"};
     scene = select_scene(a.scene, a.profile);
     base.profile = scene->api;
     terms = scene->terms;
+    if (a.specialize) {
+      specialized = specialize_scene(*scene);
+      terms = specialized->pointers();
+    }
   } else {
     terms = select_terms(profile, a.terms);
   }
@@ -94,7 +104,7 @@ int run_emit(const EmitArgs& a) {
   if (scene) {
     const fs::path dir = to_dir ? fs::path(a.output) : fs::path(a.output).parent_path();
     files.push_back({(dir / "manifest.json").string(), scene->manifest});
-    fmt::print("{}\n", scene->summary);
+    fmt::print("{}\n{}", scene->summary, specialized ? specialized->summary : "");
   }
   write_files_atomically(files);
   for (const OutputFile& f : files)

@@ -16,6 +16,7 @@ struct EmitArgs {
   bool exact_ops = false;
   std::string scene;               // --scene FILE: only the terms the scene needs, plus manifest.json
   std::string profile = "unreal";  // --profile NAME|FILE: the scene profile
+  bool specialize = false;         // --specialize: the scene's terms specialized to its ranges
 };
 
 // Registers the subcommand; |args| receives its options.

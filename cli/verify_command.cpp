@@ -13,6 +13,7 @@
 #include "cli/exit_status.h"
 #include "cli/output_files.h"
 #include "cli/scene_selection.h"
+#include "cli/scene_specialization.h"
 #include "cli/term_selection.h"
 #include "emit/emit_options.h"
 #include "verify/backends/cpp_backend.h"
@@ -22,6 +23,7 @@
 #include "verify/run/conformance_run.h"
 #include "verify/run/memory_reuse.h"
 #include "verify/run/run_cache.h"
+#include "verify/run/specialization_check.h"
 
 namespace brdf::cli {
 namespace {
@@ -36,6 +38,30 @@ std::vector<const spec::Term*> scene_terms(const SceneSelection& scene, const st
   for (const auto& t : scene.narrowed)
     if (names.empty() || std::find(names.begin(), names.end(), t->info.name) != names.end()) out.push_back(t.get());
   return out;
+}
+
+// The specialized terms of |selected| (narrowed terms of |scene|), each with its unspecialized one.
+std::vector<std::pair<const spec::Term*, const spec::Term*>> specialized_pairs(
+    const SceneSelection& scene, const SceneSpecialization& s, const std::vector<const spec::Term*>& selected) {
+  std::vector<std::pair<const spec::Term*, const spec::Term*>> out;
+  for (size_t i = 0; i < scene.narrowed.size(); ++i)
+    if (std::find(selected.begin(), selected.end(), scene.narrowed[i].get()) != selected.end())
+      out.emplace_back(&s.terms[i].term, scene.narrowed[i].get());
+  return out;
+}
+
+// One line per term: the comparison with the unspecialized term, and the reproducer of a difference.
+bool report_specialization(const verify::SpecializationCheck& c) {
+  if (c.pass()) {
+    fmt::print(
+        "specialization {}: pass ({} of {} samples inside the ranges agree bit for bit with the unspecialized "
+        "term)\n",
+        c.key, c.compared, c.samples);
+    return true;
+  }
+  fmt::print("specialization {}: FAIL ({} of {} samples inside the ranges differ from the unspecialized term)\n{}\n",
+             c.key, c.differing, c.compared, c.reproducer);
+  return false;
 }
 
 }  // namespace
@@ -61,6 +87,10 @@ CLI::App* add_verify_command(CLI::App& app, VerifyArgs& a) {
   cmd->add_option("--profile", a.profile, "scene profile: unreal, gltf, filament, or a profile file")
       ->needs(scene)
       ->capture_default_str();
+  cmd->add_flag("--specialize", a.specialize,
+                "verify the scene's terms specialized to its ranges (as emit --scene --specialize writes them), and "
+                "each against its unspecialized term: bit for bit on every sample inside the ranges")
+      ->needs(scene);
   cmd->add_option("--samples", a.samples, "random inputs per term (the extreme set comes on top)")
       ->check(CLI::Validator(
           [](std::string& s) -> std::string {
@@ -147,12 +177,22 @@ int run_verify(const VerifyArgs& a) {
   if (isatty(2)) o.progress = progress_bar;
   std::vector<std::vector<const spec::Term*>> selected;  // every profile's terms first: a bad name fails early
   std::optional<SceneSelection> scene;
+  std::optional<SceneSpecialization> specialized;
+  std::vector<std::pair<const spec::Term*, const spec::Term*>> pairs;  // specialized, unspecialized
   if (!a.scene.empty()) {
     scene = select_scene(a.scene, a.profile);
     profiles = {scene->api};
     selected.push_back(scene_terms(*scene, a.terms));
-    o.reproduce_with = fmt::format("--scene {} --profile {}", a.scene, a.profile);
+    o.reproduce_with =
+        fmt::format("--scene {} --profile {}{}", a.scene, a.profile, a.specialize ? " --specialize" : "");
     fmt::print("{}\n", scene->summary);
+    if (a.specialize) {
+      specialized = specialize_scene(*scene);
+      pairs = specialized_pairs(*scene, *specialized, selected[0]);
+      selected[0].clear();
+      for (const auto& [s, t] : pairs) selected[0].push_back(s);
+      fmt::print("{}", specialized->summary);
+    }
   } else {
     for (spec::Profile p : profiles) selected.push_back(select_terms(p, a.terms));
   }
@@ -180,12 +220,16 @@ int run_verify(const VerifyArgs& a) {
     if (o.progress) fmt::print(stderr, "\r\033[K");
     fmt::print("{}{}", verify::format_table(runs.back(), a.details), verify::format_times(runs.back()));
   }
+  bool specialization_pass = true;
+  for (const auto& [s, t] : pairs)
+    specialization_pass &= report_specialization(verify::check_specialization(
+        *s, *t, verify::InputOptions{a.samples, a.seed}, "--seed " + std::to_string(a.seed) + " " + o.reproduce_with));
   std::vector<OutputFile> files;
   if (!a.json.empty()) files.push_back({a.json, verify::to_json(runs).dump(2) + "\n"});
   if (!a.junit.empty()) files.push_back({a.junit, verify::to_junit(runs)});
   write_files_atomically(files);
   const bool pass = std::all_of(runs.begin(), runs.end(), [](const verify::RunResult& r) { return r.pass; });
-  return pass ? kOk : kCheckFailed;
+  return pass && specialization_pass ? kOk : kCheckFailed;
 }
 
 }  // namespace brdf::cli

@@ -21,6 +21,7 @@ struct VerifyArgs {
   bool no_builtin_deviations = false;
   std::string scene;               // a glTF scene: verify only the terms it needs, over its ranges
   std::string profile = "unreal";  // the scene profile
+  bool specialize = false;         // verify the scene's terms specialized to its ranges, and against the originals
 };
 
 CLI::App* add_verify_command(CLI::App& app, VerifyArgs& args);

@@ -36,7 +36,8 @@ set_source_files_properties(numbers/exact_reference.cpp numbers/interval_lanes.c
 # reproducers, the cache shared across profiles, and the orchestration.
 target_sources(brdfgen_verify PRIVATE
   run/input_generator.cpp run/reference_pipeline.cpp run/interval_selection.cpp run/backend_scan.cpp
-  run/reproducer.cpp run/run_cache.cpp run/deviation_waiver.cpp run/conformance_run.cpp run/chunked_run.cpp)
+  run/reproducer.cpp run/run_cache.cpp run/deviation_waiver.cpp run/conformance_run.cpp run/chunked_run.cpp
+  run/specialization_check.cpp)
 # The stages of one run, in order (conformance_run.cpp lists what each does).
 target_sources(brdfgen_verify PRIVATE
   run/stages/term_state.cpp run/stages/plan.cpp run/stages/compile.cpp run/stages/cpp_run.cpp

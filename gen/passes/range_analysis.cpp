@@ -96,8 +96,7 @@ ValueRange max_like(const ValueRange& a, const ValueRange& b, const BoolRange& p
     ValueRange r = pick_b.can_true ? b : a;
     const ValueRange& other = pick_b.can_true ? a : b;
     // Where the two are equal in value but not in bits (-0 and +0) a GPU may give the other one.
-    if (contains_zero(r) && contains_zero(other))
-      r.neg_zero |= other.neg_zero, r.pos_zero |= other.pos_zero;
+    if (contains_zero(r) && contains_zero(other)) r.neg_zero |= other.neg_zero, r.pos_zero |= other.pos_zero;
     return r;
   }
   ValueRange r = a.join(b);
@@ -160,8 +159,8 @@ ValueRange RangeOps::add(const T& a, const T& b) {
   if (float p[2]; points(p, a, b)) return T::point(p[0] + p[1]);
   if (!a.has_values() || !b.has_values()) return finish(1, 0, true, false, false);
   const double lo = a.lo + b.lo, hi = a.hi + b.hi;  // inf - inf: NaN
-  const bool nan = a.nan || b.nan || std::isnan(lo) || std::isnan(hi) ||
-                   (a.hi == kInf && b.lo == -kInf) || (a.lo == -kInf && b.hi == kInf);
+  const bool nan = a.nan || b.nan || std::isnan(lo) || std::isnan(hi) || (a.hi == kInf && b.lo == -kInf) ||
+                   (a.lo == -kInf && b.hi == kInf);
   // x + y is -0 only for -0 + -0 (round to nearest); an exact cancellation gives +0.
   return finish(std::isnan(lo) ? -kInf : lo, std::isnan(hi) ? kInf : hi, nan, a.neg_zero && b.neg_zero, true);
 }
@@ -283,8 +282,12 @@ ValueRange log_like(const ValueRange& a, F f) {
 }
 }  // namespace
 
-ValueRange RangeOps::log(const T& a) { return log_like(a, [](double x) { return std::log(x); }); }
-ValueRange RangeOps::log2(const T& a) { return log_like(a, [](double x) { return std::log2(x); }); }
+ValueRange RangeOps::log(const T& a) {
+  return log_like(a, [](double x) { return std::log(x); });
+}
+ValueRange RangeOps::log2(const T& a) {
+  return log_like(a, [](double x) { return std::log2(x); });
+}
 
 ValueRange RangeOps::lerp(const T& a, const T& b, const T& t) { return add(a, mul(sub(b, a), t)); }
 
@@ -324,10 +327,12 @@ class Walk {
 #define BRDF_EVAL_select(member, arity) \
   for (int i = 0; i < w; ++i) r.c[i] = o.member(arg(0).b, arg(1).c[i], arg(2).c[i])
 #define BRDF_EVAL_constant(member, arity) \
-  if (n.type.is_float())                  \
-    r.c[0] = o.member(n.value);           \
+  if (!n.type.is_float())                 \
+    r.b = o.bool_##member(n.value != 0);  \
+  else if (n.aux == 1)                    \
+    r.c[0] = symbol(n.value);             \
   else                                    \
-    r.b = o.bool_##member(n.value != 0)
+    r.c[0] = o.member(n.value)
 #define BRDF_EVAL_own(member, arity) own_##member(n, r, params)
 #define BRDF_OP(name, token, prec, arity, flags, eval, member) \
   case Op::name: BRDF_EVAL_##eval(member, arity); return;
@@ -348,6 +353,11 @@ class Walk {
     ValueRange s = RangeOps::mul(a.c[0], b.c[0]);
     for (int i = 1; i < w; ++i) s = RangeOps::add(s, RangeOps::mul(a.c[i], b.c[i]));
     return s;
+  }
+  // A named symbol (PI): a target may spell it in more digits than the float holds (Unreal's PI), so it is
+  // taken as the floats either side of its value, never as one value to fold with.
+  static ValueRange symbol(float v) {
+    return ValueRange::of(std::nextafter(v, -INFINITY), std::nextafter(v, INFINITY));
   }
   int width(const Node& n, int k) const { return f_.graph.node(n.args[k]).type.width; }
   void own_param(const Node& n, RangeValue& r, std::span<const RangeValue> params) { r = params[n.aux]; }

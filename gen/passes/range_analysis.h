@@ -24,8 +24,8 @@ inline constexpr double kGpuMargin = 1.0 / 1024;  // 2^-10, relative
 
 // The float values a node may take.
 struct ValueRange {
-  double lo = 1.0 / 0.0, hi = -1.0 / 0.0;  // the non-NaN values lie in [lo, hi]; lo > hi: there are none
-  bool nan = false;                        // may be NaN
+  double lo = 1.0 / 0.0, hi = -1.0 / 0.0;   // the non-NaN values lie in [lo, hi]; lo > hi: there are none
+  bool nan = false;                         // may be NaN
   bool neg_zero = false, pos_zero = false;  // may be -0 / +0 (only where lo <= 0 <= hi)
 
   // Every float of [lo, hi] (both zeros where 0 lies inside), no NaN: an input range.

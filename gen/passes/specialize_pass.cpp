@@ -42,13 +42,20 @@ struct Decision {
 class Decider {
  public:
   Decider(const Function& f, const std::vector<RangeValue>& r, SpecializeFault fault)
-      : f_(f), r_(r), fault_(fault) {}
+      : f_(f), r_(r), fault_(fault), reads_param_(f.graph.size(), 0) {
+    for (NodeId id = 0; id < f.graph.size(); ++id) {
+      const Node& n = f.graph.node(id);
+      reads_param_[id] = n.op == Op::Param;
+      for (NodeId k : n.operands()) reads_param_[id] |= reads_param_[k];
+    }
+  }
 
   Decision decide(NodeId id) const {
     const Node& n = f_.graph.node(id);
     Decision d = guard(id, n);
     if (d.kind != Decision::Keep) return d;
-    if (n.op == Op::Param || n.op == Op::Const || n.op == Op::Call || n.type != Type::f32()) return d;
+    // A value over literals only is const-fold's to fold, or not (a literal the spec named stays a local).
+    if (!reads_param_[id] || n.op == Op::Param || n.op == Op::Call || n.type != Type::f32()) return d;
     if (auto v = r_[id].c[0].single()) {
       d.kind = Decision::Fold, d.value = *v;
       d.what = fmt::format("{} -> {}", describe(f_, id), fmt::format("{}", *v));
@@ -88,8 +95,8 @@ class Decider {
 
   Decision pick(const Node& n, int k, std::string why) const {
     Decision d{Decision::Operand, k, 0, "", std::move(why)};
-    d.what = fmt::format("{} -> {}", describe(f_, static_cast<NodeId>(&n - &f_.graph.node(0))),
-                         describe(f_, n.args[k]));
+    d.what =
+        fmt::format("{} -> {}", describe(f_, static_cast<NodeId>(&n - &f_.graph.node(0))), describe(f_, n.args[k]));
     return d;
   }
 
@@ -98,14 +105,18 @@ class Decider {
       case Op::Max: {  // max(a, b) = a < b ? b : a
         if (fault_ == SpecializeFault::MaxAlwaysRemoved && same_type(n, 0)) return pick(n, 0, "(fault injected)");
         const std::optional<bool> l = less(n, 0, 1);
-        if (l == false && same_type(n, 0)) return pick(n, 0, fmt::format("{} is never below {}", term(n, 0), term(n, 1)));
-        if (l == true && same_type(n, 1)) return pick(n, 1, fmt::format("{} is always below {}", term(n, 0), term(n, 1)));
+        if (l == false && same_type(n, 0))
+          return pick(n, 0, fmt::format("{} is never below {}", term(n, 0), term(n, 1)));
+        if (l == true && same_type(n, 1))
+          return pick(n, 1, fmt::format("{} is always below {}", term(n, 0), term(n, 1)));
         return {};
       }
       case Op::Min: {  // min(a, b) = b < a ? b : a
         const std::optional<bool> l = less(n, 1, 0);
-        if (l == false && same_type(n, 0)) return pick(n, 0, fmt::format("{} is never above {}", term(n, 0), term(n, 1)));
-        if (l == true && same_type(n, 1)) return pick(n, 1, fmt::format("{} is always above {}", term(n, 0), term(n, 1)));
+        if (l == false && same_type(n, 0))
+          return pick(n, 0, fmt::format("{} is never above {}", term(n, 0), term(n, 1)));
+        if (l == true && same_type(n, 1))
+          return pick(n, 1, fmt::format("{} is always above {}", term(n, 0), term(n, 1)));
         return {};
       }
       case Op::Clamp:
@@ -117,18 +128,17 @@ class Decider {
           const ValueRange hi = sat ? ValueRange::point(1) : comp(n, 2, i);
           if (!inside(x, lo, hi)) return {};
         }
-        return pick(n, 0,
-                    sat ? fmt::format("{} lies within [0, 1]", term(n, 0))
-                        : fmt::format("{} lies within [{}, {}]", term(n, 0), describe(f_, n.args[1]),
-                                      describe(f_, n.args[2])));
+        return pick(
+            n, 0,
+            sat ? fmt::format("{} lies within [0, 1]", term(n, 0))
+                : fmt::format("{} lies within [{}, {}]", term(n, 0), describe(f_, n.args[1]), describe(f_, n.args[2])));
       }
       case Op::Select: {
         const BoolRange& c = r_[n.args[0]].b;
         if (!c.decided()) return {};
         const Node& cn = f_.graph.node(n.args[0]);
         std::string why = fmt::format("{} is always {}", describe(f_, n.args[0]), c.can_true ? "true" : "false");
-        if (has_flag(cn.op, kCompare))
-          why += fmt::format(" ({}; {})", term(cn, 0), term(cn, 1));
+        if (has_flag(cn.op, kCompare)) why += fmt::format(" ({}; {})", term(cn, 0), term(cn, 1));
         return pick(n, c.can_true ? 1 : 2, why);
       }
       default: (void)id; return {};
@@ -147,6 +157,7 @@ class Decider {
   const Function& f_;
   const std::vector<RangeValue>& r_;
   SpecializeFault fault_;
+  std::vector<char> reads_param_;  // per node: whether it reads a parameter
 };
 
 // Applies the decisions: a removed guard becomes its (rebuilt) operand, a constant node its literal.
