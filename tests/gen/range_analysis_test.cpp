@@ -62,7 +62,7 @@ TEST_CASE("range_analysis_test: NaN flags") {
   CHECK_FALSE(result_range(&root, ValueRange::of(0, 4)).nan);
   CHECK(result_range(&root, ValueRange::of(-1, 4)).nan);  // sqrt of a negative
   const ValueRange q = result_range(&quotient, ValueRange::of(0, 1));
-  CHECK(q.hi == std::numeric_limits<double>::infinity());  // 1/+0
+  CHECK(q.hi == std::numeric_limits<double>::infinity());   // 1/+0
   CHECK(q.lo == -std::numeric_limits<double>::infinity());  // 1/-0
   // max(NaN, c) keeps the NaN on the C++ (NaN < c is false), and a GPU may give either operand.
   ValueRange with_nan = ValueRange::of(0, 1);

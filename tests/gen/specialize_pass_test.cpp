@@ -108,8 +108,9 @@ TEST_CASE("specialize_pass_test: a node of one value becomes that literal") {
   REQUIRE(s.changes.size() == 1);
   CHECK(s.changes[0].what == "((x * 0) + 1) -> 1");
   CHECK(s.changes[0].why == "it takes the one value 1 over the input ranges");
-  CHECK(ir::print_function(s.after, s.fn) == "func f(float %x) -> float\n  %0 = param 0 : float  ; x\n"
-                                             "  %1 = const 1 : float\n  return %1\n");
+  CHECK(ir::print_function(s.after, s.fn) ==
+        "func f(float %x) -> float\n  %0 = param 0 : float  ; x\n"
+        "  %1 = const 1 : float\n  return %1\n");
   check_same_results(s, 0.5f, 1);
   // Over [-1, 1] the sum is still 1 (-0 + 1 = +0 + 1 = 1): folded as well, since 1 has one sign.
   CHECK(specialize(&zero_times, -1, 1).changes.size() == 1);

@@ -1,0 +1,73 @@
+// tests/cli/specialize_cli_test.cpp — `--specialize` on a sample scene: Gotanda's roughness guards removed
+// over CompareRoughness's [0, 0.5] and listed in manifest.json with why, an empty list for the other terms,
+// the guards gone from the emitted GLSL, and verify --scene --specialize passing with its comparison lines.
+#include <doctest/doctest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/support/test_support.h"
+#include "verify/backends/process.h"
+
+using namespace brdf;
+
+namespace {
+verify::ProcessResult brdfgen(std::vector<std::string> args) {
+  args.insert(args.begin(), BRDFGEN_CLI_PATH);
+  return verify::run_process(args);
+}
+const std::string kScene = test::source_path("tests/fixtures/scenes/CompareRoughness.gltf");
+const std::string kProfile = test::source_path("tests/fixtures/profiles/unreal_gotanda.json");
+bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+}  // namespace
+
+TEST_CASE("specialize_cli_test: emit --scene --specialize lists each removal in manifest.json and drops it") {
+  test::TempDir dir;
+  const std::string out = dir.path.string() + "/";
+  auto r = brdfgen({"emit", "--scene", kScene, "--profile", kProfile, "--specialize", "--target", "glsl", "-o", out});
+  REQUIRE(r.status == 0);
+  CHECK(has(r.output, "specialized Diffuse_Gotanda(float3,float,float,float,float): min((2 * a), 1) -> (2 * a): "
+                      "(2 * a) in [-0, 0.5] is never above 1 over the scene\n"));
+  CHECK(has(r.output, "specialized 5 terms: 2 changes\n"));
+  const auto manifest = nlohmann::json::parse(test::read_file(out + "manifest.json"));
+  size_t gotanda = 0;
+  for (const auto& t : manifest["terms"]) {
+    INFO(t["name"]);
+    REQUIRE(t.contains("specialized"));
+    if (t["name"] != "Diffuse_Gotanda") {
+      CHECK(t["specialized"] == nlohmann::json::array());
+      continue;
+    }
+    ++gotanda;
+    REQUIRE(t["specialized"].size() == 2);
+    CHECK(t["specialized"][0]["signature"] ==
+          "float3 Diffuse_Gotanda(float3 DiffuseColor, float Roughness, float NoV, float NoL, float VoH)");
+    CHECK(t["specialized"][0]["removed"] == "min((2 * a), 1) -> (2 * a)");
+    CHECK(t["specialized"][1]["removed"] == "max((1 - (2 * a)), 0) -> (1 - (2 * a))");
+    CHECK(t["specialized"][1]["why"] == "(1 - (2 * a)) in [0.5, 1] is never below 0 over the scene");
+  }
+  CHECK(gotanda == 1);
+  const std::string specialized = test::read_file(out + "brdf.glsl");
+  CHECK_FALSE(has(specialized, "max("));
+  CHECK_FALSE(has(specialized, "min("));
+  // Without --specialize the guards are there.
+  REQUIRE(brdfgen({"emit", "--scene", kScene, "--profile", kProfile, "--target", "glsl", "-o", out}).status == 0);
+  const std::string plain = test::read_file(out + "brdf.glsl");
+  CHECK(has(plain, "max("));
+  CHECK(has(plain, "min("));
+  CHECK(nlohmann::json::parse(test::read_file(out + "manifest.json"))["terms"][0].contains("specialized") == false);
+}
+
+TEST_CASE("specialize_cli_test: verify --scene --specialize verifies the specialized terms and compares them") {
+  auto r = brdfgen({"verify", "--scene", kScene, "--profile", kProfile, "--specialize", "--samples", "2048"});
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK(has(r.output, "5 terms: 5 passed, 0 failed"));
+  CHECK(has(r.output, "specialization Diffuse_Gotanda(float3,float,float,float,float): pass ("));
+  CHECK(has(r.output, "samples inside the ranges agree bit for bit with the unspecialized term)"));
+}
+
+TEST_CASE("specialize_cli_test: --specialize needs --scene") {
+  auto r = brdfgen({"emit", "--specialize", "-o", "/dev/null"});
+  CHECK(r.status == 2);
+  CHECK(has(r.output, "--specialize requires --scene"));
+}
