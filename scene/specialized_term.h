@@ -14,7 +14,7 @@ namespace brdf::scene {
 std::vector<passes::ValueRange> domain_ranges(const spec::TermInfo& info);
 
 struct SpecializedTerm {
-  spec::Term term;  // |info| as given; trace: the original trace, then the pass
+  spec::Term term;                              // |info| as given; trace: the original trace, then the pass
   std::vector<passes::Specialization> changes;  // empty: the specialized term is the original
 };
 

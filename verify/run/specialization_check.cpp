@@ -43,8 +43,7 @@ std::string results(const std::vector<std::vector<float>>& r, size_t i) {
 }  // namespace
 
 SpecializationCheck check_specialization(const spec::Term& specialized, const spec::Term& original,
-                                         const InputOptions& inputs, const std::string& reproduce_with,
-                                         size_t chunk) {
+                                         const InputOptions& inputs, const std::string& reproduce_with, size_t chunk) {
   SpecializationCheck c;
   c.key = specialized.info.key();
   std::vector<float> v(4);

@@ -13,10 +13,10 @@
 namespace brdf::verify {
 
 struct SpecializationCheck {
-  std::string key;        // "D_GGX(float,float)"
-  size_t samples = 0;     // generated (random + extreme)
-  size_t compared = 0;    // of which in the domains
-  size_t differing = 0;   // of which the two results differ
+  std::string key;         // "D_GGX(float,float)"
+  size_t samples = 0;      // generated (random + extreme)
+  size_t compared = 0;     // of which in the domains
+  size_t differing = 0;    // of which the two results differ
   std::string reproducer;  // the first differing sample, one line; empty when none
   bool pass() const { return differing == 0; }
 };
