@@ -25,8 +25,9 @@ TEST_CASE("specialize_cli_test: emit --scene --specialize lists each removal in 
   const std::string out = dir.path.string() + "/";
   auto r = brdfgen({"emit", "--scene", kScene, "--profile", kProfile, "--specialize", "--target", "glsl", "-o", out});
   REQUIRE(r.status == 0);
-  CHECK(has(r.output, "specialized Diffuse_Gotanda(float3,float,float,float,float): min((2 * a), 1) -> (2 * a): "
-                      "(2 * a) in [-0, 0.5] is never above 1 over the scene\n"));
+  CHECK(has(r.output,
+            "specialized Diffuse_Gotanda(float3,float,float,float,float): min((2 * a), 1) -> (2 * a): "
+            "(2 * a) in [-0, 0.5] is never above 1 over the scene\n"));
   CHECK(has(r.output, "specialized 5 terms: 2 changes\n"));
   const auto manifest = nlohmann::json::parse(test::read_file(out + "manifest.json"));
   size_t gotanda = 0;
