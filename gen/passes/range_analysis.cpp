@@ -33,7 +33,8 @@ bool neg_signed(const ValueRange& r) { return r.has_values() && (r.lo < 0 || r.n
 bool pos_signed(const ValueRange& r) { return r.has_values() && (r.hi > 0 || r.pos_zero); }
 
 // [lo, hi] (exact or correctly rounded in double) rounded outward to floats, with the zeros |nz|, |pz| that
-// the op can give where 0 lies inside; a bound of a magnitude below the smallest normal also reaches 0.
+// the op can give where 0 lies inside; a bound of a magnitude below the smallest normal also reaches 0, and
+// a range with values either side of 0 may hold either zero (a GPU may flush denormals).
 ValueRange finish(double lo, double hi, bool nan, bool nz, bool pz) {
   ValueRange r;
   r.nan = nan;
@@ -41,6 +42,9 @@ ValueRange finish(double lo, double hi, bool nan, bool nz, bool pz) {
   r.lo = float_below(lo), r.hi = float_above(hi);
   if (r.lo > 0 && r.lo < kMinNormal) r.lo = 0, pz = true;
   if (r.hi < 0 && r.hi > -kMinNormal) r.hi = 0, nz = true;
+  // A range across 0 holds denormals of either sign that a GPU may flush to a zero of that sign.
+  if (r.lo < 0 && r.hi >= 0) nz = true;
+  if (r.hi > 0 && r.lo <= 0) pz = true;
   r.neg_zero = nz && contains_zero(r);
   r.pos_zero = pz && contains_zero(r);
   return r;

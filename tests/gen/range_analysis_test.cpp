@@ -22,6 +22,7 @@ Float guarded(Float x) { return max(x, 1e-5f); }
 Float absolute(Float x) { return abs(x); }
 Float square_call(Float x) { return spec::helpers::Square(x); }
 Float negated(Float x) { return -x; }
+Float minus_half(Float x) { return x - 0.5f; }
 Float cube(Float x) { return x * x * x; }
 Float exponential(Float x) { return exp2(x); }
 
@@ -86,6 +87,10 @@ TEST_CASE("range_analysis_test: signed zeros") {
   const ValueRange n = result_range(&negated, ValueRange::of(0.5f, 1));
   CHECK_FALSE(n.neg_zero);  // no zero in [-1, -0.5]
   CHECK(n.to_string() == "[-1, -0.5]");
+  // x - 0.5 cancels to +0 on the C++, but its range holds negative denormals a GPU may flush to -0.
+  const ValueRange d = result_range(&minus_half, ValueRange::of(0.25f, 1));
+  CHECK(d.neg_zero);
+  CHECK(d.to_string() == "[-0.25, 0.5]");
 }
 
 TEST_CASE("range_analysis_test: a call is analysed through its callee") {
