@@ -220,12 +220,28 @@ int run_verify(const VerifyArgs& a) {
     if (o.progress) fmt::print(stderr, "\r\033[K");
     fmt::print("{}{}", verify::format_table(runs.back(), a.details), verify::format_times(runs.back()));
   }
+  // Each specialized term of this shard (the run's positions) against its unspecialized term.
   bool specialization_pass = true;
-  for (const auto& [s, t] : pairs)
-    specialization_pass &= report_specialization(verify::check_specialization(
-        *s, *t, verify::InputOptions{a.samples, a.seed}, "--seed " + std::to_string(a.seed) + " " + o.reproduce_with));
+  nlohmann::json specialization = nlohmann::json::array();
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    if (i % o.shard_count != o.shard_index) continue;
+    const verify::SpecializationCheck c =
+        verify::check_specialization(*pairs[i].first, *pairs[i].second, verify::InputOptions{a.samples, a.seed},
+                                     "--seed " + std::to_string(a.seed) + " " + o.reproduce_with);
+    specialization_pass &= report_specialization(c);
+    specialization.push_back({{"term", c.key},
+                              {"verdict", c.pass() ? "pass" : "fail"},
+                              {"samples", c.samples},
+                              {"compared", c.compared},
+                              {"differing", c.differing},
+                              {"reproducer", c.reproducer}});
+  }
   std::vector<OutputFile> files;
-  if (!a.json.empty()) files.push_back({a.json, verify::to_json(runs).dump(2) + "\n"});
+  if (!a.json.empty()) {
+    nlohmann::json j = verify::to_json(runs);
+    if (a.specialize) j["specialization"] = specialization;
+    files.push_back({a.json, j.dump(2) + "\n"});
+  }
   if (!a.junit.empty()) files.push_back({a.junit, verify::to_junit(runs)});
   write_files_atomically(files);
   const bool pass = std::all_of(runs.begin(), runs.end(), [](const verify::RunResult& r) { return r.pass; });

@@ -11,15 +11,16 @@ namespace brdf::passes {
 namespace {
 using namespace brdf::ir;
 
-// |id| as people read it: the name the spec gave it, a literal, or the op over its operands (to |depth|).
-std::string describe(const Function& f, NodeId id, int depth = 3) {
+// |id| of |f| (in |m|) as people read it: the name the spec gave it, a literal, or the op (a call: the helper's
+// name) over its operands, to |depth|.
+std::string describe(const Module& m, const Function& f, NodeId id, int depth = 5) {
   const Graph& g = f.graph;
   const Node& n = g.node(id);
   if (!g.name(id).empty()) return g.name(id);
   if (n.op == Op::Const) return n.type.is_float() ? fmt::format("{}", n.value) : (n.value != 0 ? "true" : "false");
   if (depth == 0) return "...";
   std::vector<std::string> a;
-  for (NodeId k : n.operands()) a.push_back(describe(f, k, depth - 1));
+  for (NodeId k : n.operands()) a.push_back(describe(m, f, k, depth - 1));
   const OpInfo& info = op_info(n.op);
   if (n.op == Op::Swizzle) {
     std::string s = a[0] + ".";
@@ -29,7 +30,10 @@ std::string describe(const Function& f, NodeId id, int depth = 3) {
   if (n.op == Op::Neg) return "-" + a[0];
   if (n.op == Op::Select) return fmt::format("({} ? {} : {})", a[0], a[1], a[2]);
   if (info.arity == 2 && !has_flag(n.op, kIntrinsic)) return fmt::format("({} {} {})", a[0], info.token, a[1]);
-  return fmt::format("{}({})", n.op == Op::Construct ? to_string(n.type) : std::string(info.token), fmt::join(a, ", "));
+  const std::string callee = n.op == Op::Construct ? to_string(n.type)
+                             : n.op == Op::Call    ? m.at(n.aux).name
+                                                   : std::string(info.token);
+  return fmt::format("{}({})", callee, fmt::join(a, ", "));
 }
 
 struct Decision {
@@ -41,8 +45,8 @@ struct Decision {
 
 class Decider {
  public:
-  Decider(const Function& f, const std::vector<RangeValue>& r, SpecializeFault fault)
-      : f_(f), r_(r), fault_(fault), reads_param_(f.graph.size(), 0) {
+  Decider(const Module& m, const Function& f, const std::vector<RangeValue>& r, SpecializeFault fault)
+      : m_(m), f_(f), r_(r), fault_(fault), reads_param_(f.graph.size(), 0) {
     for (NodeId id = 0; id < f.graph.size(); ++id) {
       const Node& n = f.graph.node(id);
       reads_param_[id] = n.op == Op::Param;
@@ -58,7 +62,7 @@ class Decider {
     if (!reads_param_[id] || n.op == Op::Param || n.op == Op::Call || n.type != Type::f32()) return d;
     if (auto v = r_[id].c[0].single()) {
       d.kind = Decision::Fold, d.value = *v;
-      d.what = fmt::format("{} -> {}", describe(f_, id), fmt::format("{}", *v));
+      d.what = fmt::format("{} -> {}", describe(m_, f_, id), fmt::format("{}", *v));
       d.why = fmt::format("it takes the one value {}", fmt::format("{}", *v));
     }
     return d;
@@ -70,7 +74,7 @@ class Decider {
   }
   std::string term(const Node& n, int k) const {
     const NodeId a = n.args[k];
-    const std::string s = describe(f_, a);
+    const std::string s = describe(m_, f_, a);
     if (f_.graph.node(a).op == Op::Const) return s;
     std::string ranges;
     for (int i = 0; i < f_.graph.node(a).type.width; ++i) ranges += (i ? ", " : "") + r_[a].c[i].to_string();
@@ -95,8 +99,8 @@ class Decider {
 
   Decision pick(const Node& n, int k, std::string why) const {
     Decision d{Decision::Operand, k, 0, "", std::move(why)};
-    d.what =
-        fmt::format("{} -> {}", describe(f_, static_cast<NodeId>(&n - &f_.graph.node(0))), describe(f_, n.args[k]));
+    d.what = fmt::format("{} -> {}", describe(m_, f_, static_cast<NodeId>(&n - &f_.graph.node(0))),
+                         describe(m_, f_, n.args[k]));
     return d;
   }
 
@@ -128,16 +132,16 @@ class Decider {
           const ValueRange hi = sat ? ValueRange::point(1) : comp(n, 2, i);
           if (!inside(x, lo, hi)) return {};
         }
-        return pick(
-            n, 0,
-            sat ? fmt::format("{} lies within [0, 1]", term(n, 0))
-                : fmt::format("{} lies within [{}, {}]", term(n, 0), describe(f_, n.args[1]), describe(f_, n.args[2])));
+        return pick(n, 0,
+                    sat ? fmt::format("{} lies within [0, 1]", term(n, 0))
+                        : fmt::format("{} lies within [{}, {}]", term(n, 0), describe(m_, f_, n.args[1]),
+                                      describe(m_, f_, n.args[2])));
       }
       case Op::Select: {
         const BoolRange& c = r_[n.args[0]].b;
         if (!c.decided()) return {};
         const Node& cn = f_.graph.node(n.args[0]);
-        std::string why = fmt::format("{} is always {}", describe(f_, n.args[0]), c.can_true ? "true" : "false");
+        std::string why = fmt::format("{} is always {}", describe(m_, f_, n.args[0]), c.can_true ? "true" : "false");
         if (has_flag(cn.op, kCompare)) why += fmt::format(" ({}; {})", term(cn, 0), term(cn, 1));
         return pick(n, c.can_true ? 1 : 2, why);
       }
@@ -154,6 +158,7 @@ class Decider {
   }
 
   // (a Decider over one function's ranges)
+  const Module& m_;
   const Function& f_;
   const std::vector<RangeValue>& r_;
   SpecializeFault fault_;
@@ -190,7 +195,7 @@ Status SpecializePass::run(ir::Module& m) {
   std::vector<Decision> decisions(f.graph.size());
   try {
     const std::vector<RangeValue> ranges = analyse_ranges(m, fn_, params_);
-    Decider decider(f, ranges, fault_);
+    Decider decider(m, f, ranges, fault_);
     for (NodeId id = 0; id < f.graph.size(); ++id) decisions[id] = decider.decide(id);
   } catch (const std::exception&) {
     return Status::Failure;

@@ -59,12 +59,31 @@ TEST_CASE("specialize_cli_test: emit --scene --specialize lists each removal in 
 }
 
 TEST_CASE("specialize_cli_test: verify --scene --specialize verifies the specialized terms and compares them") {
-  auto r = brdfgen({"verify", "--scene", kScene, "--profile", kProfile, "--specialize", "--samples", "2048"});
+  test::TempDir dir;
+  const std::string json = (dir.path / "run.json").string();
+  auto r = brdfgen(
+      {"verify", "--scene", kScene, "--profile", kProfile, "--specialize", "--samples", "2048", "--json", json});
   INFO(r.output);
   CHECK(r.status == 0);
   CHECK(has(r.output, "5 terms: 5 passed, 0 failed"));
   CHECK(has(r.output, "specialization Diffuse_Gotanda(float3,float,float,float,float): pass ("));
   CHECK(has(r.output, "samples inside the ranges agree bit for bit with the unspecialized term)"));
+  const auto j = nlohmann::json::parse(test::read_file(json));
+  REQUIRE(j["specialization"].size() == 5);
+  CHECK(j["specialization"][0]["term"] == "Diffuse_Gotanda(float3,float,float,float,float)");
+  for (const auto& c : j["specialization"]) {
+    CHECK(c["verdict"] == "pass");
+    CHECK(c["differing"] == 0);
+    CHECK(c["compared"].get<size_t>() > 1024);
+  }
+  // A shard compares only its own terms (positions 1 and 3 of 5 for 1/2).
+  auto shard = brdfgen({"verify", "--scene", kScene, "--profile", kProfile, "--specialize", "--samples", "256",
+                        "--shard", "1/2", "--json", json});
+  CHECK(shard.status == 0);
+  const auto js = nlohmann::json::parse(test::read_file(json));
+  REQUIRE(js["specialization"].size() == 2);
+  CHECK(js["specialization"][0]["term"] == j["specialization"][1]["term"]);
+  CHECK(js["specialization"][1]["term"] == j["specialization"][3]["term"]);
 }
 
 TEST_CASE("specialize_cli_test: --specialize needs --scene") {

@@ -25,6 +25,10 @@ Float negated(Float x) { return -x; }
 Float minus_half(Float x) { return x - 0.5f; }
 Float cube(Float x) { return x * x * x; }
 Float exponential(Float x) { return exp2(x); }
+Float power(Float x) { return pow(x, 2.5f); }
+Float logarithm(Float x) { return log2(x); }
+Float unit_x(Float x) { return normalize(Float3(x, 1, 0.5f)).x(); }
+Float dot_self(Float x) { return dot(Float2(x, 1), Float2(x, 1)); }
 
 // The range of |f|'s result over x in |x|.
 ValueRange result_range(Float (*f)(Float), ValueRange x) {
@@ -98,4 +102,30 @@ TEST_CASE("range_analysis_test: a call is analysed through its callee") {
   // Square(x) = x * x without correlation: [-6, 9].
   CHECK(r.lo == -6.0);
   CHECK(r.hi == 9.0);
+}
+
+TEST_CASE("range_analysis_test: pow, log2, normalize and dot") {
+  const ValueRange p = result_range(&power, ValueRange::of(1, 4));  // [1, 32], widened
+  CHECK(p.lo < 1.0);
+  CHECK(p.lo > 0.99);
+  CHECK(p.hi > 32.0);
+  CHECK(p.hi < 32.1);
+  CHECK_FALSE(p.nan);
+  // A base that may be negative: the GPU leaves pow undefined, so anything.
+  const ValueRange any = result_range(&power, ValueRange::of(-1, 4));
+  CHECK(any.nan);
+  CHECK(any.lo == -std::numeric_limits<double>::infinity());
+  const ValueRange l = result_range(&logarithm, ValueRange::of(0, 8));
+  CHECK(l.lo == -std::numeric_limits<double>::infinity());  // log2(0)
+  CHECK(l.hi > 3.0);
+  CHECK_FALSE(l.nan);
+  CHECK(result_range(&logarithm, ValueRange::of(-1, 8)).nan);
+  // x * rsqrt(x*x + 1.25) alone would be [-inf, inf] for x in [-2, 2] (no correlation); a normalized
+  // component is also within [-1, 1] (widened by the margin).
+  const ValueRange u = result_range(&unit_x, ValueRange::of(-2, 2));
+  CHECK(u.lo >= -1.0 - 2 * passes::kGpuMargin);
+  CHECK(u.hi <= 1.0 + 2 * passes::kGpuMargin);
+  const ValueRange d = result_range(&dot_self, ValueRange::of(-1, 2));  // x*x + 1: [-2, 4] + 1
+  CHECK(d.lo == -1.0);
+  CHECK(d.hi == 5.0);
 }

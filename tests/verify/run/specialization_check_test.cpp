@@ -42,7 +42,7 @@ TEST_CASE("specialization_check_test: a wrong rule (max removed where x may lie 
   const spec::Term high = gotanda(0.75, 1);
   const scene::SpecializedTerm sound = scene::specialize_term(high);
   REQUIRE(sound.changes.size() == 1);
-  CHECK(sound.changes[0].what == "((max(..., 0) * (1 - ...)) + min((2 * a), 1)) -> 1");
+  CHECK(sound.changes[0].what == "((max((1 - (2 * a)), 0) * (1 - Pow5((1 - NoL)))) + min((2 * a), 1)) -> 1");
   CHECK(verify::check_specialization(sound.term, high, kInputs).pass());
   // Over [0.5, 1], 1 - 2a spans [-1, 0.5]: the guard stays, and the fault that removes it anyway is wrong
   // wherever roughness > 0.7071 (and NoL > 0).
