@@ -122,7 +122,7 @@ TEST_CASE("cli_test: --api gltf: emit's HLSL is standalone by default, list and 
   auto e = brdfgen({"emit", "--api", "gltf", "--target", "hlsl,glsl,cpp", "-o", dir.path.string()});
   CHECK(e.status == 0);
   CHECK(lines(e.output) == 3);
-  CHECK(e.output.find("(12 terms, ") != std::string::npos);
+  CHECK(e.output.find("(13 terms, ") != std::string::npos);
   for (const char* f : {"brdf.ush:gltf_standalone.ush", "brdf.glsl:gltf.glsl", "brdf.h:gltf.h"}) {
     const std::string pair = f, out = pair.substr(0, pair.find(':')), golden = pair.substr(pair.find(':') + 1);
     CAPTURE(out);
@@ -134,7 +134,7 @@ TEST_CASE("cli_test: --api gltf: emit's HLSL is standalone by default, list and 
   CHECK(unreal.output.find("float Square(") == std::string::npos);  // Common.ush's, in that frame
   auto l = brdfgen({"list", "--api", "gltf"});
   CHECK(l.status == 0);
-  CHECK(lines(l.output) == 13);  // the header and the twelve terms
+  CHECK(lines(l.output) == 14);  // the header, Diffuse_Lambert and the twelve glTF terms
   CHECK(l.output.find("visibility   gltf     float V_Sheen(float NoL, float NoV, float sheenRoughness)") !=
         std::string::npos);
   auto wrong = brdfgen({"emit", "--api", "ue5", "--terms", "V_Sheen"});

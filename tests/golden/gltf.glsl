@@ -28,6 +28,11 @@ float V_Sheen_L(float x, float t)
 	return a / (1.0 + b * pow(x, c)) + d * x + e;
 }
 
+vec3 Diffuse_Lambert(vec3 DiffuseColor)
+{
+	return DiffuseColor * (1.0 / PI);
+}
+
 // [Schlick 1994, "An Inexpensive BRDF Model for Physically-Based Rendering"]
 vec3 F_SchlickF90(vec3 F0, vec3 F90, float VoH)
 {

@@ -131,6 +131,11 @@ inline float V_Sheen_L(float x, float t)
 	return a / (1.0f + b * pow(x, c)) + d * x + e;
 }
 
+inline float3 Diffuse_Lambert(float3 DiffuseColor)
+{
+	return DiffuseColor * (1.0f / PI);
+}
+
 // [Schlick 1994, "An Inexpensive BRDF Model for Physically-Based Rendering"]
 inline float3 F_SchlickF90(float3 F0, float3 F90, float VoH)
 {

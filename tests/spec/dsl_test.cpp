@@ -105,5 +105,5 @@ TEST_CASE("dsl_test: every term's metadata matches its definition and its key is
   }
   CHECK(spec::terms_in_profile(spec::Profile::Ue4).size() == 24);
   CHECK(spec::terms_in_profile(spec::Profile::Ue5).size() == 30);
-  CHECK(spec::terms_in_profile(spec::Profile::Gltf).size() == 12);
+  CHECK(spec::terms_in_profile(spec::Profile::Gltf).size() == 13);  // Diffuse_Lambert and the twelve glTF terms
 }

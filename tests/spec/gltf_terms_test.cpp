@@ -37,15 +37,19 @@ void check_close(const std::string& name, const std::vector<float>& args, const 
 }
 }  // namespace
 
-TEST_CASE("gltf_terms_test: the gltf profile holds the twelve glTF terms, in TERMS.md's order, and no other") {
+TEST_CASE("gltf_terms_test: the gltf profile holds Diffuse_Lambert and the twelve glTF terms, in TERMS.md's order") {
   std::vector<std::string> names;
   for (const spec::Term* t : spec::terms_in_profile(spec::Profile::Gltf)) {
     names.push_back(t->info.name);
+    if (t->info.name == "Diffuse_Lambert") continue;  // glTF's core diffuse, shared with the Unreal profiles
     CHECK_MESSAGE(t->info.profiles == std::vector<spec::Profile>{spec::Profile::Gltf}, t->info.name);
   }
-  CHECK(names == std::vector<std::string>{"F_SchlickF90", "V_GGXCorrelated", "D_GGXalpha", "D_GGXAnisotropic",
-                                          "V_GGXAnisotropic", "D_CharlieSheen", "V_Sheen", "V_Kelemen", "D_GGXFilament",
-                                          "V_SmithGGXCorrelatedFast", "V_Neubelt", "Fd_Wrap"});
+  CHECK(spec::find_terms(spec::Profile::Gltf, "Diffuse_Lambert").at(0)->info.profiles ==
+        std::vector<spec::Profile>{spec::Profile::Ue4, spec::Profile::Ue5, spec::Profile::Gltf});
+  CHECK(names == std::vector<std::string>{"Diffuse_Lambert", "F_SchlickF90", "V_GGXCorrelated", "D_GGXalpha",
+                                          "D_GGXAnisotropic", "V_GGXAnisotropic", "D_CharlieSheen", "V_Sheen",
+                                          "V_Kelemen", "D_GGXFilament", "V_SmithGGXCorrelatedFast", "V_Neubelt",
+                                          "Fd_Wrap"});
   CHECK(spec::to_string(spec::Profile::Gltf) == "gltf");
   CHECK_FALSE(spec::is_unreal(spec::Profile::Gltf));
   CHECK(spec::is_unreal(spec::Profile::Ue4));
