@@ -143,3 +143,19 @@ TEST_CASE("scene_cli_test: verify --scene refuses --api and a term the scene doe
   CHECK(r2.status == 2);
   CHECK(r2.output.find("--api excludes --scene") != std::string::npos);
 }
+
+TEST_CASE("scene_cli_test: the gltf and filament profiles emit their own sheen terms for a sheen scene") {
+  for (const auto& [profile, sheen_v] : {std::pair{"gltf", "V_Sheen("}, std::pair{"filament", "V_Neubelt("}}) {
+    CAPTURE(profile);
+    test::TempDir dir;
+    const std::string out = (dir.path / "brdf.glsl").string();
+    auto r =
+        brdfgen({"emit", "--scene", scene("CompareSheen.gltf"), "--profile", profile, "--target", "glsl", "-o", out});
+    CHECK(r.status == 0);
+    const std::string glsl = test::read_file(out);
+    CHECK(glsl.find("Diffuse_Lambert(") != std::string::npos);
+    CHECK(glsl.find("D_CharlieSheen(") != std::string::npos);
+    CHECK(glsl.find(sheen_v) != std::string::npos);
+    CHECK(glsl.find("D_Charlie(") == std::string::npos);  // Unreal's sheen terms are not these profiles'
+  }
+}
