@@ -159,3 +159,14 @@ TEST_CASE("scene_cli_test: the gltf and filament profiles emit their own sheen t
     CHECK(glsl.find("D_Charlie(") == std::string::npos);  // Unreal's sheen terms are not these profiles'
   }
 }
+
+TEST_CASE("scene_cli_test: every sample scene's needed terms verify on lavapipe (verify --scene)") {
+  for (const auto& entry : fs::directory_iterator(test::source_path("tests/fixtures/scenes"))) {
+    if (entry.path().extension() != ".gltf") continue;
+    CAPTURE(entry.path().filename().string());
+    auto r = brdfgen({"verify", "--scene", entry.path().string(), "--samples", "1024"});
+    CAPTURE(r.output);
+    CHECK(r.status == 0);
+    CHECK(r.output.find(" 0 failed") != std::string::npos);
+  }
+}
