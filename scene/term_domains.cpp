@@ -4,18 +4,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gen/ir/float_bounds.h"
+
 namespace brdf::scene {
 namespace {
-
-// The largest float <= x and the smallest float >= x.
-float float_below(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) > x ? std::nextafter(f, -INFINITY) : f;
-}
-float float_above(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) < x ? std::nextafter(f, INFINITY) : f;
-}
 
 std::optional<int> power_of(spec::Semantic s) {
   switch (s) {

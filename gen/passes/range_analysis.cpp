@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "gen/ir/float_bounds.h"
 #include "gen/ir/float_semantics.h"
 
 namespace brdf::passes {
@@ -16,16 +17,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMinNormal = std::numeric_limits<float>::min();
-
-// The largest float <= x and the smallest float >= x (x not NaN).
-double float_below(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) > x ? std::nextafter(f, -INFINITY) : f;
-}
-double float_above(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) < x ? std::nextafter(f, INFINITY) : f;
-}
 
 bool contains_zero(const ValueRange& r) { return r.lo <= 0 && 0 <= r.hi; }
 // May a value of |r| carry a minus sign (a negative number or -0), or a plus sign.
