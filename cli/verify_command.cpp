@@ -24,6 +24,7 @@
 #include "verify/run/memory_reuse.h"
 #include "verify/run/run_cache.h"
 #include "verify/run/specialization_check.h"
+#include "verify/run/stages/plan.h"
 
 namespace brdf::cli {
 namespace {
@@ -141,25 +142,33 @@ std::pair<uint32_t, uint32_t> parse_shard(const std::string& s) {
 }
 }  // namespace
 
-int run_verify(const VerifyArgs& a) {
-  if (a.list_devices) {
-    try {
-      for (const verify::DeviceInfo& d : verify::VulkanContext::list_devices())
-        fmt::print("[{}] {} (driver {}, version {}){}\n", d.index, d.name, d.driver_name,
-                   verify::driver_version(d).empty() ? "unknown" : verify::driver_version(d),
-                   d.is_lavapipe ? " (default)" : "");
-    } catch (const verify::VulkanUnavailable& e) {
-      throw CliError{kEnvironment, e.what()};
-    }
-    return kOk;
+namespace {
+
+int list_devices() {
+  try {
+    for (const verify::DeviceInfo& d : verify::VulkanContext::list_devices())
+      fmt::print("[{}] {} (driver {}, version {}){}\n", d.index, d.name, d.driver_name,
+                 verify::driver_version(d).empty() ? "unknown" : verify::driver_version(d),
+                 d.is_lavapipe ? " (default)" : "");
+  } catch (const verify::VulkanUnavailable& e) {
+    throw CliError{kEnvironment, e.what()};
   }
+  return kOk;
+}
+
+std::vector<spec::Profile> parse_profiles(const std::vector<std::string>& names) {
   std::vector<spec::Profile> profiles;
-  for (const std::string& name : a.api) {  // (each name was checked by the option's validator)
+  for (const std::string& name : names) {  // (each name was checked by the option's validator)
     const spec::Profile profile = *emit::parse_profile(name);
     if (std::find(profiles.begin(), profiles.end(), profile) != profiles.end())
       throw CliError{kBadInput, fmt::format("--api names '{}' twice", name)};
     profiles.push_back(profile);
   }
+  return profiles;
+}
+
+// Everything of the run but its profile and terms.
+verify::VerifyOptions run_options(const VerifyArgs& a) {
   verify::VerifyOptions o;
   o.samples = a.samples;
   o.seed = a.seed;
@@ -175,67 +184,98 @@ int run_verify(const VerifyArgs& a) {
     }
   }
   if (isatty(2)) o.progress = progress_bar;
-  std::vector<std::vector<const spec::Term*>> selected;  // every profile's terms first: a bad name fails early
+  return o;
+}
+
+// What a run checks: per profile its terms (every profile's first, so that a bad name fails early); with
+// --scene the scene's (specialized with --specialize, each beside its unspecialized term).
+struct Selection {
+  std::vector<spec::Profile> profiles;
+  std::vector<std::vector<const spec::Term*>> terms;
   std::optional<SceneSelection> scene;
   std::optional<SceneSpecialization> specialized;
   std::vector<std::pair<const spec::Term*, const spec::Term*>> pairs;  // specialized, unspecialized
-  if (!a.scene.empty()) {
-    scene = select_scene(a.scene, a.profile);
-    profiles = {scene->api};
-    selected.push_back(scene_terms(*scene, a.terms));
-    o.reproduce_with =
-        fmt::format("--scene {} --profile {}{}", a.scene, a.profile, a.specialize ? " --specialize" : "");
-    fmt::print("{}\n", scene->summary);
-    if (a.specialize) {
-      specialized = specialize_scene(*scene);
-      pairs = specialized_pairs(*scene, *specialized, selected[0]);
-      selected[0].clear();
-      for (const auto& [s, t] : pairs) selected[0].push_back(s);
-      fmt::print("{}", specialized->summary);
-    }
-  } else {
-    for (spec::Profile p : profiles) selected.push_back(select_terms(p, a.terms));
+};
+
+Selection select(const VerifyArgs& a, verify::VerifyOptions& o) {
+  Selection sel;
+  if (a.scene.empty()) {
+    sel.profiles = parse_profiles(a.api);
+    for (spec::Profile p : sel.profiles) sel.terms.push_back(select_terms(p, a.terms));
+    return sel;
   }
+  sel.scene = select_scene(a.scene, a.profile);
+  sel.profiles = {sel.scene->api};
+  sel.terms.push_back(scene_terms(*sel.scene, a.terms));
+  o.reproduce_with = fmt::format("--scene {} --profile {}{}", a.scene, a.profile, a.specialize ? " --specialize" : "");
+  fmt::print("{}\n", sel.scene->summary);
+  if (a.specialize) {
+    sel.specialized = specialize_scene(*sel.scene);
+    sel.pairs = specialized_pairs(*sel.scene, *sel.specialized, sel.terms[0]);
+    sel.terms[0].clear();
+    for (const auto& [specialized, original] : sel.pairs) sel.terms[0].push_back(specialized);
+    fmt::print("{}", sel.specialized->summary);
+  }
+  return sel;
+}
+
+verify::RunResult run_one(const verify::VerifyOptions& o, size_t samples) {
+  try {
+    return verify::run_conformance(o);
+  } catch (const verify::VulkanUnavailable& e) {
+    throw CliError{kEnvironment, e.what()};
+  } catch (const verify::CompileError& e) {
+    throw CliError{kEnvironment, e.what()};
+  } catch (const verify::CppBackendError& e) {
+    throw CliError{kEnvironment, e.what()};
+  } catch (const std::bad_alloc&) {
+    throw CliError{kEnvironment,
+                   fmt::format("not enough memory for a chunk of {} samples of --samples {} (a run streams its "
+                               "samples in chunks; about 180 bytes a sample for D_GGX)",
+                               std::min<size_t>(samples, o.chunk_samples), samples)};
+  }
+}
+
+// Each specialized term of this shard (the run's terms) against its unspecialized term: one line each, and
+// the JSON entries; |pass| false where one differs.
+nlohmann::json check_specializations(const Selection& sel, const verify::VerifyOptions& o, bool& pass) {
+  nlohmann::json out = nlohmann::json::array();
+  const std::vector<const spec::Term*> shard = verify::shard_terms(o);
+  for (const auto& [specialized, original] : sel.pairs) {
+    if (std::find(shard.begin(), shard.end(), specialized) == shard.end()) continue;
+    const verify::SpecializationCheck c =
+        verify::check_specialization(*specialized, *original, verify::InputOptions{o.samples, o.seed},
+                                     "--seed " + std::to_string(o.seed) + " " + o.reproduce_with);
+    pass = report_specialization(c) && pass;
+    out.push_back({{"term", c.key},
+                   {"verdict", c.pass() ? "pass" : "fail"},
+                   {"samples", c.samples},
+                   {"compared", c.compared},
+                   {"differing", c.differing},
+                   {"reproducer", c.reproducer}});
+  }
+  return out;
+}
+
+}  // namespace
+
+int run_verify(const VerifyArgs& a) {
+  if (a.list_devices) return list_devices();
+  verify::VerifyOptions o = run_options(a);
+  const Selection sel = select(a, o);
   verify::reuse_freed_memory();
   verify::RunCache cache;
   o.cache = &cache;
   std::vector<verify::RunResult> runs;
-  for (size_t i = 0; i < profiles.size(); ++i) {
-    o.profile = profiles[i];
-    o.terms = selected[i];
-    try {
-      runs.push_back(verify::run_conformance(o));
-    } catch (const verify::VulkanUnavailable& e) {
-      throw CliError{kEnvironment, e.what()};
-    } catch (const verify::CompileError& e) {
-      throw CliError{kEnvironment, e.what()};
-    } catch (const verify::CppBackendError& e) {
-      throw CliError{kEnvironment, e.what()};
-    } catch (const std::bad_alloc&) {
-      throw CliError{kEnvironment,
-                     fmt::format("not enough memory for a chunk of {} samples of --samples {} (a run streams its "
-                                 "samples in chunks; about 180 bytes a sample for D_GGX)",
-                                 std::min<size_t>(a.samples, o.chunk_samples), a.samples)};
-    }
+  for (size_t i = 0; i < sel.profiles.size(); ++i) {
+    o.profile = sel.profiles[i];
+    o.terms = sel.terms[i];
+    runs.push_back(run_one(o, a.samples));
     if (o.progress) fmt::print(stderr, "\r\033[K");
     fmt::print("{}{}", verify::format_table(runs.back(), a.details), verify::format_times(runs.back()));
   }
-  // Each specialized term of this shard (the run's positions) against its unspecialized term.
   bool specialization_pass = true;
-  nlohmann::json specialization = nlohmann::json::array();
-  for (size_t i = 0; i < pairs.size(); ++i) {
-    if (i % o.shard_count != o.shard_index) continue;
-    const verify::SpecializationCheck c =
-        verify::check_specialization(*pairs[i].first, *pairs[i].second, verify::InputOptions{a.samples, a.seed},
-                                     "--seed " + std::to_string(a.seed) + " " + o.reproduce_with);
-    specialization_pass &= report_specialization(c);
-    specialization.push_back({{"term", c.key},
-                              {"verdict", c.pass() ? "pass" : "fail"},
-                              {"samples", c.samples},
-                              {"compared", c.compared},
-                              {"differing", c.differing},
-                              {"reproducer", c.reproducer}});
-  }
+  const nlohmann::json specialization = check_specializations(sel, o, specialization_pass);
   std::vector<OutputFile> files;
   if (!a.json.empty()) {
     nlohmann::json j = verify::to_json(runs);
