@@ -24,6 +24,9 @@ struct EmitOptions {
   // Unreal's helpers (Pow5, ClampedPow, ...) become the file's own, prefixed Exact (ExactPow5), in every
   // frame: Unreal's are not precise, and its ClampedPow calls the native pow.
   bool exact_ops = false;
+  // The arithmetic's precision: fp32 (float), fp16 (HLSL half with 16-bit types, GLSL float16_t, C++
+  // brdf::half) or relaxed (GLSL mediump, HLSL min16float; not C++).
+  spec::Precision precision = spec::Precision::Fp32;
 };
 
 std::string_view to_string(Target t);

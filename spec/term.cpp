@@ -25,6 +25,21 @@ std::string_view to_string(Profile p) {
   return "?";
 }
 
+std::string_view to_string(Precision p) {
+  switch (p) {
+    case Precision::Fp32: return "fp32";
+    case Precision::Fp16: return "fp16";
+    case Precision::Relaxed: return "relaxed";
+  }
+  return "?";
+}
+
+std::optional<Precision> parse_precision(std::string_view s) {
+  for (Precision p : kPrecisions)
+    if (to_string(p) == s) return p;
+  return std::nullopt;
+}
+
 bool is_unreal(Profile p) {
   switch (p) {
     case Profile::Ue4:

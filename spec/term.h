@@ -2,6 +2,7 @@
 // parameters (semantic and domain), the reference model it approximates, and its precisions.
 #pragma once
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,10 +16,18 @@ enum class Family { Diffuse, Ndf, Visibility, Fresnel, Environment };
 enum class Profile { Ue4, Ue5, Gltf };
 // Every profile, in the order the outputs list them.
 inline constexpr Profile kProfiles[] = {Profile::Ue4, Profile::Ue5, Profile::Gltf};
-enum class Precision { Fp32, Fp16 };
+// A precision code is emitted and verified in. Fp16 is IEEE binary16 throughout (HLSL half with 16-bit
+// types, GLSL float16_t, C++ brdf::half); Relaxed is fp16 code a device may run in fp16 or in fp32 per
+// operation (GLSL mediump, HLSL min16float: SPIR-V RelaxedPrecision). A term lists Fp32 and Fp16; every
+// term that lists Fp16 is also emitted and verified Relaxed.
+enum class Precision { Fp32, Fp16, Relaxed };
+// Every precision, in the order outputs list them.
+inline constexpr Precision kPrecisions[] = {Precision::Fp32, Precision::Fp16, Precision::Relaxed};
 
 std::string_view to_string(Family f);
 std::string_view to_string(Profile p);
+std::string_view to_string(Precision p);  // "fp32", "fp16", "relaxed"
+std::optional<Precision> parse_precision(std::string_view s);
 // Whether |p|'s signatures are Unreal's, so that its HLSL belongs inside Unreal after Common.ush.
 bool is_unreal(Profile p);
 
@@ -66,7 +75,10 @@ struct TermInfo {
   std::vector<ParamInfo> params;
   ir::Type result;
   std::string reference;  // the model it approximates (TERMS.md's last table), or empty
-  std::vector<Precision> precisions{Precision::Fp32};
+  std::vector<Precision> precisions{Precision::Fp32, Precision::Fp16};
+  // The precision Unreal spells the signature in (4.19's BRDF.ush: EnvBRDFApprox and EnvBRDFApproxNonmetal
+  // take and return half). Only the Unreal frame's fp32 output reads it; on desktop Unreal, half is float.
+  Precision unreal_spelling = Precision::Fp32;
   // The most ULPs the as-shipped GPU result (no `precise`, default optimizations) may differ from the
   // C++ result on inputs where the Vulkan rules define the result; CI enforces it (brdfgen verify).
   uint32_t ulp_budget = 16;

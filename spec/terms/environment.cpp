@@ -1,4 +1,6 @@
 // spec/terms/environment.cpp — split-sum environment BRDF approximations [Lazarov 2013].
+#include <utility>
+
 #include "spec/define.h"
 #include "spec/registry.h"
 #include "spec/terms/helpers.h"
@@ -34,11 +36,13 @@ void add_environment_terms(std::vector<Term>& terms) {
   const char* lazarov = "[Lazarov 2013, \"Getting More Physical in Call of Duty: Black Ops II\"]";
   const TermFamily environment{Family::Environment, "split-sum pre-integrated GGX Smith Schlick"};
   const ParamInfo NoV = cosine("NoV", Semantic::NoV);
-  terms.push_back(
-      define_term(environment("EnvBRDFApprox", both, {colour("SpecularColor"), roughness("Roughness"), NoV}, lazarov),
-                  &env_brdf_approx));
-  terms.push_back(define_term(environment("EnvBRDFApproxNonmetal", both, {roughness("Roughness"), NoV}, lazarov),
-                              &env_brdf_approx_nonmetal));
+  // Unreal declares both with half (4.19's BRDF.ush).
+  TermInfo approx = environment("EnvBRDFApprox", both, {colour("SpecularColor"), roughness("Roughness"), NoV}, lazarov);
+  approx.unreal_spelling = Precision::Fp16;
+  terms.push_back(define_term(std::move(approx), &env_brdf_approx));
+  TermInfo nonmetal = environment("EnvBRDFApproxNonmetal", both, {roughness("Roughness"), NoV}, lazarov);
+  nonmetal.unreal_spelling = Precision::Fp16;
+  terms.push_back(define_term(std::move(nonmetal), &env_brdf_approx_nonmetal));
 }
 
 }  // namespace brdf::spec

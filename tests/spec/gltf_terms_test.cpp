@@ -89,7 +89,7 @@ TEST_CASE("gltf_terms_test: signatures, families and reference models as TERMS.m
     CHECK(t[0]->info.signature() == r.signature);
     CHECK(t[0]->info.family == r.family);
     CHECK(t[0]->info.reference == r.reference);
-    CHECK(t[0]->info.precisions == std::vector<spec::Precision>{spec::Precision::Fp32});
+    CHECK(t[0]->info.precisions == std::vector<spec::Precision>{spec::Precision::Fp32, spec::Precision::Fp16});
   }
   // Geometric parameters are sampled from N, V, L, T = X, B = Y; the alphas and sheen roughness in [0, 1].
   const spec::TermInfo& v = spec::find_terms(spec::Profile::Gltf, "V_GGXAnisotropic")[0]->info;
