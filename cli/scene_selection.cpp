@@ -35,16 +35,16 @@ std::vector<const spec::Term*> needed_terms(const scene::SceneNeeds& needs, cons
   return out;
 }
 
-// |terms| narrowed to the scene: each takes the roughness range of the needed term of its name.
+// |terms| narrowed to the scene: each takes the parameter ranges of the needed term it resolves to.
 std::vector<std::shared_ptr<const spec::Term>> narrowed_terms(const std::vector<const spec::Term*>& terms,
                                                               const scene::SceneNeeds& needs) {
   std::vector<std::shared_ptr<const spec::Term>> out;
   for (const spec::Term* t : terms) {
-    std::optional<scene::Range> roughness;
+    scene::TermRanges ranges;
     for (const scene::TermNeeds& n : needs.terms)
       if (std::find(n.resolution.terms.begin(), n.resolution.terms.end(), t) != n.resolution.terms.end())
-        roughness = n.roughness;
-    out.push_back(std::make_shared<const spec::Term>(scene::with_scene_domains(*t, roughness)));
+        ranges = n.ranges;
+    out.push_back(std::make_shared<const spec::Term>(scene::with_scene_domains(*t, ranges)));
   }
   return out;
 }

@@ -80,10 +80,10 @@ CLI::App* add_verify_command(CLI::App& app, VerifyArgs& a) {
           ->delimiter(',')
           ->check(one_of(emit::parse_profile, profile_choices()))
           ->capture_default_str();
-  CLI::Option* scene =
-      cmd->add_option("--scene", a.scene,
-                      "glTF 2.0 scene (.gltf, .glb): verify only the terms its materials need (--terms narrows "
-                      "them further), with the roughness inputs drawn over the scene's ranges");
+  CLI::Option* scene = cmd->add_option(
+      "--scene", a.scene,
+      "glTF 2.0 scene (.gltf, .glb): verify only the terms its materials need (--terms narrows "
+      "them further), with the roughness and colour inputs drawn over the ranges its materials give them");
   scene->excludes(api);
   cmd->add_option("--profile", a.profile, "scene profile: unreal, gltf, filament, or a profile file")
       ->needs(scene)

@@ -11,5 +11,5 @@ set(BRDFGEN_SCENE_READER_SOURCES
 add_library(brdfgen_scene STATIC
   ${BRDFGEN_SCENE_READER_SOURCES}
   lobe_role.cpp scene_profile.cpp builtin_profiles.cpp term_resolution.cpp scene_needs.cpp manifest.cpp
-  term_domains.cpp specialized_term.cpp)
+  term_domains.cpp role_ranges.cpp specialized_term.cpp)
 target_link_libraries(brdfgen_scene PUBLIC brdfgen_spec nlohmann_json::nlohmann_json fmt::fmt)

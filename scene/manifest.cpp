@@ -42,7 +42,11 @@ ordered_json term_json(const TermNeeds& t) {
   j["name"] = t.name;
   j["roles"] = roles;
   j["materials"] = t.materials;
-  j["roughness"] = t.roughness ? range_json(*t.roughness) : ordered_json();
+  auto range = [](const std::optional<Range>& r) { return r ? range_json(*r) : ordered_json(); };
+  j["roughness"] = range(t.ranges.roughness);
+  j["diffuse_colour"] = range(t.ranges.diffuse_colour);
+  j["specular_colour"] = range(t.ranges.specular_colour);
+  j["f90"] = range(t.ranges.f90);
   j["api"] = t.resolution.profile.empty() ? ordered_json() : ordered_json(t.resolution.profile);
   j["signatures"] = signatures;
   if (!t.resolution.found()) j["missing"] = "not in this build's spec";

@@ -62,15 +62,13 @@ void add_term_needs(const MaterialNeeds& m, const SceneProfile& profile, std::ve
     const std::string& name = profile.term(role);
     auto t = std::find_if(terms.begin(), terms.end(), [&](const TermNeeds& x) { return x.name == name; });
     if (t == terms.end()) {
-      terms.push_back({name, {}, {}, std::nullopt, resolve_term(profile.api, name)});
+      terms.push_back({name, {}, {}, role_ranges(role, m.ranges), resolve_term(profile.api, name)});
       t = terms.end() - 1;
+    } else {
+      t->ranges = merge(t->ranges, role_ranges(role, m.ranges));
     }
     add_once(t->roles, role);
     add_once(t->materials, m.index);
-    if (const std::optional<Parameter> p = info(role).roughness) {
-      const Range r = *m.ranges[static_cast<size_t>(*p)];
-      t->roughness = t->roughness ? hull(*t->roughness, r) : r;
-    }
   }
 }
 

@@ -7,13 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "scene/role_ranges.h"
 #include "scene/scene.h"
 #include "scene/scene_profile.h"
 #include "scene/term_resolution.h"
 
 namespace brdf::scene {
-
-using Ranges = std::array<std::optional<Range>, kParameterCount>;  // by Parameter; none where not read
 
 struct MaterialNeeds {
   int index = -1;  // -1: glTF's default material
@@ -28,9 +27,9 @@ struct MaterialNeeds {
 
 struct TermNeeds {
   std::string name;
-  std::vector<Role> roles;         // the roles it fills for some material
-  std::vector<int> materials;      // the materials that need it
-  std::optional<Range> roughness;  // the roughness it reads, over those materials and roles
+  std::vector<Role> roles;     // the roles it fills for some material
+  std::vector<int> materials;  // the materials that need it
+  TermRanges ranges;           // what its parameters take, over those materials and roles (role_ranges.h)
   TermResolution resolution;
 };
 

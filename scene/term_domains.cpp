@@ -9,26 +9,26 @@
 namespace brdf::scene {
 namespace {
 
-std::optional<int> power_of(spec::Semantic s) {
+// The power of roughness a parameter of |s| is (Alpha = r², Alpha2 = r⁴); 1 for the colours.
+int power_of(spec::Semantic s) {
   switch (s) {
-    case spec::Semantic::Roughness: return 1;
     case spec::Semantic::Alpha: return 2;
     case spec::Semantic::Alpha2: return 4;
-    default: return std::nullopt;
+    default: return 1;
   }
 }
 
 }  // namespace
 
-spec::Term with_scene_domains(const spec::Term& term, const std::optional<Range>& roughness) {
+spec::Term with_scene_domains(const spec::Term& term, const TermRanges& ranges) {
   spec::Term narrowed = term;
-  if (!roughness) return narrowed;
   for (spec::ParamInfo& p : narrowed.info.params) {
-    const std::optional<int> k = power_of(p.semantic);
-    if (!k || p.domain.kind != spec::Domain::Interval) continue;
-    // Roughness is never negative (glTF's valid range is [0, 1]), so the powers keep the order.
-    const float lo = float_below(std::pow(std::max(roughness->lo, 0.0), *k));
-    const float hi = float_above(std::pow(std::max(roughness->hi, 0.0), *k));
+    const std::optional<Range> r = range_for(ranges, p.semantic);
+    if (!r || (p.domain.kind != spec::Domain::Interval && p.domain.kind != spec::Domain::Color)) continue;
+    // Roughness and the colours are never negative (glTF's valid ranges), so the powers keep the order.
+    const int k = power_of(p.semantic);
+    const float lo = float_below(std::pow(std::max(r->lo, 0.0), k));
+    const float hi = float_above(std::pow(std::max(r->hi, 0.0), k));
     p.domain.lo = std::clamp(lo, p.domain.lo, p.domain.hi);
     p.domain.hi = std::clamp(hi, p.domain.lo, p.domain.hi);
   }

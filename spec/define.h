@@ -14,7 +14,8 @@ namespace brdf::spec {
 inline ParamInfo roughness(const char* name) { return {name, {}, Semantic::Roughness, {Domain::Interval, 0, 1}}; }
 inline ParamInfo alpha(const char* name) { return {name, {}, Semantic::Alpha, {Domain::Interval, 0, 1}}; }
 inline ParamInfo alpha2(const char* name) { return {name, {}, Semantic::Alpha2, {Domain::Interval, 0, 1}}; }
-inline ParamInfo colour(const char* name) { return {name, {}, Semantic::Color, {Domain::Color, 0, 1}}; }
+// A colour; |s| says which (DiffuseColor, SpecularColor or F90).
+inline ParamInfo colour(const char* name, Semantic s) { return {name, {}, s, {Domain::Color, 0, 1}}; }
 inline ParamInfo weight(const char* name, float lo, float hi) {
   return {name, {}, Semantic::Weight, {Domain::Interval, lo, hi}};
 }

@@ -68,11 +68,15 @@ std::string_view to_string(Semantic s) {
     case Semantic::HalfVector: return "H";
     case Semantic::TangentX: return "X";
     case Semantic::TangentY: return "Y";
-    case Semantic::Color: return "colour";
+    case Semantic::DiffuseColor: return "diffuse colour";
+    case Semantic::SpecularColor: return "specular colour";
+    case Semantic::F90: return "F90";
     case Semantic::Weight: return "weight";
   }
   return "?";
 }
+
+bool is_colour(Semantic s) { return s == Semantic::DiffuseColor || s == Semantic::SpecularColor || s == Semantic::F90; }
 
 bool TermInfo::in_profile(Profile p) const { return std::find(profiles.begin(), profiles.end(), p) != profiles.end(); }
 

@@ -50,10 +50,14 @@ enum class Semantic {
   HalfVector,
   TangentX,
   TangentY,  // unit vectors
-  Color,     // a colour in [0,1]^3 (DiffuseColor, SpecularColor, F0, F90)
-  Weight,    // a plain scalar weight
+  // Colours in [0,1]^3, by the role a scene gives them (scene/role_ranges.h maps a glTF material onto them).
+  DiffuseColor,   // the diffuse albedo (DiffuseColor)
+  Weight,         // a plain scalar weight
+  SpecularColor,  // the Fresnel reflectance at normal incidence (SpecularColor, F0)
+  F90,            // the Fresnel reflectance at grazing incidence
 };
 std::string_view to_string(Semantic s);
+bool is_colour(Semantic s);
 
 struct Domain {
   enum Kind { Interval, UnitVector, Color, Geometric } kind;

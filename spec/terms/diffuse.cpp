@@ -55,12 +55,13 @@ const ParamInfo kVoH = cosine("VoH", Semantic::VoH);
 void add_diffuse_terms(std::vector<Term>& terms) {
   const std::vector<Profile> both{Profile::Ue4, Profile::Ue5};
   const TermFamily diffuse{Family::Diffuse};
-  const std::vector<ParamInfo> lobe = {colour("DiffuseColor"), roughness("Roughness"), kNoV, kNoL, kVoH};
+  const std::vector<ParamInfo> lobe = {colour("DiffuseColor", Semantic::DiffuseColor), roughness("Roughness"), kNoV,
+                                       kNoL, kVoH};
   // Lambert is glTF's core diffuse too (Appendix B), so the gltf profile has it: a scene profile's
   // diffuse role in that API (scene/builtin_profiles.cpp) finds it there.
-  terms.push_back(
-      define_term(diffuse("Diffuse_Lambert", {Profile::Ue4, Profile::Ue5, Profile::Gltf}, {colour("DiffuseColor")}),
-                  &diffuse_lambert));
+  terms.push_back(define_term(diffuse("Diffuse_Lambert", {Profile::Ue4, Profile::Ue5, Profile::Gltf},
+                                      {colour("DiffuseColor", Semantic::DiffuseColor)}),
+                              &diffuse_lambert));
   terms.push_back(define_term(
       diffuse("Diffuse_Burley", both, lobe, "[Burley 2012, \"Physically-Based Shading at Disney\"]"), &diffuse_burley));
   terms.push_back(

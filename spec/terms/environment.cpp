@@ -37,7 +37,8 @@ void add_environment_terms(std::vector<Term>& terms) {
   const TermFamily environment{Family::Environment, "split-sum pre-integrated GGX Smith Schlick"};
   const ParamInfo NoV = cosine("NoV", Semantic::NoV);
   // Unreal declares both with half (4.19's BRDF.ush).
-  TermInfo approx = environment("EnvBRDFApprox", both, {colour("SpecularColor"), roughness("Roughness"), NoV}, lazarov);
+  TermInfo approx = environment(
+      "EnvBRDFApprox", both, {colour("SpecularColor", Semantic::SpecularColor), roughness("Roughness"), NoV}, lazarov);
   approx.unreal_spelling = Precision::Fp16;
   terms.push_back(define_term(std::move(approx), &env_brdf_approx));
   TermInfo nonmetal = environment("EnvBRDFApproxNonmetal", both, {roughness("Roughness"), NoV}, lazarov);

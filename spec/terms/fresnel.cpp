@@ -43,15 +43,20 @@ void add_fresnel_terms(std::vector<Term>& terms) {
   const char* exact = "F_Fresnel without the 0.99 clamp";
   const TermFamily fresnel{Family::Fresnel};
   const ParamInfo VoH = cosine("VoH", Semantic::VoH);
-  terms.push_back(define_term(fresnel("F_None", both, {colour("SpecularColor")}, "", exact), &f_none));
-  terms.push_back(define_term(fresnel("F_Schlick", both, {colour("SpecularColor"), VoH}, schlick, exact), &f_schlick));
-  terms.push_back(define_term(fresnel("F_Schlick", {Profile::Ue5}, {colour("F0"), colour("F90"), VoH}, schlick, exact),
-                              &f_schlick_f90));
+  terms.push_back(
+      define_term(fresnel("F_None", both, {colour("SpecularColor", Semantic::SpecularColor)}, "", exact), &f_none));
   terms.push_back(define_term(
-      fresnel("F_SchlickSG", both, {colour("SpecularColor"), VoH},
+      fresnel("F_Schlick", both, {colour("SpecularColor", Semantic::SpecularColor), VoH}, schlick, exact), &f_schlick));
+  terms.push_back(
+      define_term(fresnel("F_Schlick", {Profile::Ue5},
+                          {colour("F0", Semantic::SpecularColor), colour("F90", Semantic::F90), VoH}, schlick, exact),
+                  &f_schlick_f90));
+  terms.push_back(define_term(
+      fresnel("F_SchlickSG", both, {colour("SpecularColor", Semantic::SpecularColor), VoH},
               "[Lagarde 2012, \"Spherical Gaussian approximation for Blinn-Phong, Phong and Fresnel\"]", exact),
       &f_schlick_sg));
-  terms.push_back(define_term(fresnel("F_Fresnel", both, {colour("SpecularColor"), VoH}, "", ""), &f_fresnel));
+  terms.push_back(define_term(
+      fresnel("F_Fresnel", both, {colour("SpecularColor", Semantic::SpecularColor), VoH}, "", ""), &f_fresnel));
 }
 
 }  // namespace brdf::spec

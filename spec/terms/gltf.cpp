@@ -110,9 +110,11 @@ void add_gltf_terms(std::vector<Term>& terms) {
   const char* heitz = "[Heitz 2014, \"Understanding the Masking-Shadowing Function in Microfacet-Based BRDFs\"]";
   const char* charlie = "[Estevez and Kulla 2017, \"Production Friendly Microfacet Sheen BRDF\"]";
   const ParamInfo at = alpha("at"), ab = alpha("ab");
-  terms.push_back(define_term(fresnel("F_SchlickF90", gltf, {colour("F0"), colour("F90"), cosine("VoH", Semantic::VoH)},
-                                      "[Schlick 1994, \"An Inexpensive BRDF Model for Physically-Based Rendering\"]"),
-                              &f_schlick_f90));
+  terms.push_back(define_term(
+      fresnel("F_SchlickF90", gltf,
+              {colour("F0", Semantic::SpecularColor), colour("F90", Semantic::F90), cosine("VoH", Semantic::VoH)},
+              "[Schlick 1994, \"An Inexpensive BRDF Model for Physically-Based Rendering\"]"),
+      &f_schlick_f90));
   terms.push_back(
       define_term(vis("V_GGXCorrelated", gltf, {kNoL, kNoV, alpha("alpha")}, heitz, ""), &v_ggx_correlated));
   terms.push_back(define_term(ndf("D_GGXalpha", gltf, {kNoH, alpha("alpha")}, walter), &d_ggx_alpha));

@@ -106,7 +106,7 @@ TEST_CASE("scene_cli_test: every sample scene's subset compiles: GLSL to valid S
   }
 }
 
-TEST_CASE("scene_cli_test: verify --scene checks only the needed terms, over the scene's roughness") {
+TEST_CASE("scene_cli_test: verify --scene checks only the needed terms, over the scene's roughness and colours") {
   test::TempDir dir;
   const std::string json = (dir.path / "v.json").string();
   auto r = brdfgen({"verify", "--scene", scene("CompareSheen.gltf"), "--samples", "2048", "--json", json});
@@ -133,6 +133,21 @@ TEST_CASE("scene_cli_test: verify --scene checks only the needed terms, over the
           std::string::npos);
   }
   CHECK(seen);
+  // Both materials are dielectrics of ior 1.5 (metallic 0): every in-domain F0 channel is one of the two
+  // floats around 0.04 (0x3d23d70a, 0x3d23d70b) and F90 is 1 (specular 1).
+  for (size_t k : {5, 6}) {
+    CAPTURE(j["terms"][k]["term"]);
+    const std::string line = j["terms"][k]["backends"][0]["in_domain"]["worst_to_exact"];
+    REQUIRE_FALSE(line.empty());
+    const std::string f0 = k == 5 ? "SpecularColor" : "F0";
+    for (const char* c : {".x=", ".y=", ".z="}) {
+      const size_t at = line.find(f0 + c);
+      REQUIRE(at != std::string::npos);
+      const std::string bits = line.substr(at + f0.size() + 3, 10);
+      CHECK((bits == "0x3d23d70a" || bits == "0x3d23d70b"));
+    }
+    if (k == 6) CHECK(line.find("F90.x=0x3f800000 (1) F90.y=0x3f800000 (1) F90.z=0x3f800000 (1)") != std::string::npos);
+  }
 }
 
 TEST_CASE("scene_cli_test: verify --scene refuses --api and a term the scene does not need") {

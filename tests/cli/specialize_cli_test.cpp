@@ -28,12 +28,23 @@ TEST_CASE("specialize_cli_test: emit --scene --specialize lists each removal in 
   CHECK(has(r.output,
             "specialized Diffuse_Gotanda(float3,float,float,float,float): min((2 * a), 1) -> (2 * a): "
             "(2 * a) in [-0, 0.5] is never above 1 over the scene\n"));
-  CHECK(has(r.output, "specialized 5 terms: 2 changes\n"));
+  // Every material is a dielectric (metallic 0) of ior 1.5: F0 is 0.04 throughout, so F_Schlick's
+  // saturate(50 * SpecularColor.y) is 1 (50 * float(0.04) = 1.99999996).
+  CHECK(has(r.output,
+            "specialized F_Schlick(float3,float): saturate((50 * SpecularColor.y)) -> 1: it takes the one value 1 "
+            "over the scene\n"));
+  CHECK(has(r.output, "specialized 5 terms: 3 changes\n"));
   const auto manifest = nlohmann::json::parse(test::read_file(out + "manifest.json"));
   size_t gotanda = 0;
   for (const auto& t : manifest["terms"]) {
     INFO(t["name"]);
     REQUIRE(t.contains("specialized"));
+    if (t["name"] == "F_Schlick") {
+      REQUIRE(t["specialized"].size() == 1);
+      CHECK(t["specialized"][0]["removed"] == "saturate((50 * SpecularColor.y)) -> 1");
+      CHECK(t["specialized"][0]["why"] == "it takes the one value 1 over the scene");
+      continue;
+    }
     if (t["name"] != "Diffuse_Gotanda") {
       CHECK(t["specialized"] == nlohmann::json::array());
       continue;

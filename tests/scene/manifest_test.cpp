@@ -26,7 +26,8 @@ TEST_CASE("manifest_test: CompareSheen under unreal: materials, terms, ranges an
   })");
   CHECK(j["materials"][1] == sheen);
   const auto charlie = nlohmann::ordered_json::parse(R"J({
-    "name": "D_Charlie", "roles": ["sheen.D"], "materials": [1], "roughness": [0.3, 0.3], "api": "ue5",
+    "name": "D_Charlie", "roles": ["sheen.D"], "materials": [1], "roughness": [0.3, 0.3],
+    "diffuse_colour": null, "specular_colour": null, "f90": null, "api": "ue5",
     "signatures": ["float D_Charlie(float Roughness, float NoH)"]
   })J");
   CHECK(j["terms"][4] == charlie);

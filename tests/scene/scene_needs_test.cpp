@@ -52,6 +52,14 @@ bool left_out(const scene::SceneNeeds& n, const std::string& name, const std::st
                      [&](const scene::LeftOutTerm& t) { return t.name == name && t.why == why; });
 }
 
+// glTF's dielectric F0 at ior 1.5: ((1.5 - 1) / (1.5 + 1))^2, 0.04 up to rounding.
+constexpr double kF0 = 0.04;
+void check_range(const std::optional<scene::Range>& r, double lo, double hi) {
+  REQUIRE(r.has_value());
+  CHECK(r->lo == doctest::Approx(lo).epsilon(1e-15));
+  CHECK(r->hi == doctest::Approx(hi).epsilon(1e-15));
+}
+
 const Strings kCoreRoles = {"diffuse", "D", "visibility", "fresnel"};
 const Strings kCoreTerms = {"Diffuse_Lambert", "D_GGX", "Vis_SmithJointApprox", "F_Schlick"};
 
@@ -79,6 +87,12 @@ TEST_CASE("scene_needs_test: Avocado: core only, every range [0, 1] from its tex
   CHECK(left_out(n, "Vis_SmithJointAniso", "no material uses its role anisotropy.visibility"));
   CHECK(left_out(n, "D_Beckmann", "profile unreal gives it no role"));
   CHECK_FALSE(left_out(n, "D_GGX", "no material uses its role D, clearcoat.D"));
+  // baseColor and metallic both from textures: DiffuseColor [0, 1]; F0 from the dielectric's 0.04 down to
+  // a black metal's 0 and up to a white metal's 1; F90 1 (specular 1, metals 1).
+  check_range(term(n, "Diffuse_Lambert").ranges.diffuse_colour, 0, 1);
+  check_range(term(n, "F_Schlick").ranges.specular_colour, 0, 1);
+  check_range(term(n, "F_Schlick").ranges.f90, 1, 1);
+  CHECK_FALSE(term(n, "D_GGX").ranges.specular_colour);  // D reads no colour
 }
 
 TEST_CASE("scene_needs_test: CompareRoughness: roughness 0 and [0, 0.5]; metallic 0 even with its texture") {
@@ -90,9 +104,13 @@ TEST_CASE("scene_needs_test: CompareRoughness: roughness 0 and [0, 0.5]; metalli
   CHECK(range(n.materials[1].ranges, Parameter::Metallic) == R(0, 0));
   CHECK(range(n.ranges, Parameter::Roughness) == R(0, 0.5));
   CHECK(range(n.ranges, Parameter::BaseColor) == R(0, 1));
-  CHECK(term(n, "D_GGX").roughness == R(0, 0.5));
+  CHECK(term(n, "D_GGX").ranges.roughness == R(0, 0.5));
   CHECK(term(n, "D_GGX").materials == std::vector<int>{0, 1});
   CHECK(term_names(n) == kCoreTerms);
+  // Dielectrics of ior 1.5 (metallic 0): F0 is 0.04 and F90 1 throughout.
+  check_range(term(n, "F_Schlick").ranges.specular_colour, kF0, kF0);
+  check_range(term(n, "F_Schlick").ranges.f90, 1, 1);
+  check_range(term(n, "Diffuse_Lambert").ranges.diffuse_colour, 0, 1);  // baseColorTexture, metallic 0
 }
 
 TEST_CASE("scene_needs_test: CompareSheen: only the sheen material needs the sheen pair") {
@@ -107,9 +125,9 @@ TEST_CASE("scene_needs_test: CompareSheen: only the sheen material needs the she
   CHECK(range(n.materials[1].ranges, Parameter::SheenRoughness) == R(0.3, 0.3));
   CHECK(range(n.materials[1].ranges, Parameter::Roughness) == R(0.75, 0.75));
   CHECK(term(n, "D_Charlie").materials == std::vector<int>{1});
-  CHECK(term(n, "D_Charlie").roughness == R(0.3, 0.3));
-  CHECK(term(n, "Vis_Charlie").roughness == R(0.3, 0.3));
-  CHECK(term(n, "D_GGX").roughness == R(0.75, 0.75));
+  CHECK(term(n, "D_Charlie").ranges.roughness == R(0.3, 0.3));
+  CHECK(term(n, "Vis_Charlie").ranges.roughness == R(0.3, 0.3));
+  CHECK(term(n, "D_GGX").ranges.roughness == R(0.75, 0.75));
   CHECK(term(n, "D_Charlie").resolution.profile == "ue5");
 }
 
@@ -122,6 +140,10 @@ TEST_CASE("scene_needs_test: CompareSpecular: specular changes ranges, not lobes
   CHECK(range(n.ranges, Parameter::SpecularColor) == R(0, 10));
   CHECK(range(n.ranges, Parameter::Roughness) == R(0.4, 0.4));
   CHECK(term_names(n) == kCoreTerms);
+  // Material 1: specular [0, 1] and specularColor [0, 10] from textures: the dielectric F0 runs from 0 to
+  // min(0.04 * 10, 1) * 1 = 0.4, and F90 = specular from 0 to 1; material 0 has 0.04 and 1.
+  check_range(term(n, "F_Schlick").ranges.specular_colour, 0, 0.4);
+  check_range(term(n, "F_Schlick").ranges.f90, 0, 1);
 }
 
 TEST_CASE("scene_needs_test: CompareIor: ior 2.42; transmission and volume not covered, the rest emitted") {
@@ -133,6 +155,9 @@ TEST_CASE("scene_needs_test: CompareIor: ior 2.42; transmission and volume not c
   CHECK(n.materials[1].not_covered == Strings{"KHR_materials_transmission", "KHR_materials_volume"});
   for (const scene::MaterialNeeds& m : n.materials) CHECK(roles(m) == kCoreRoles);
   CHECK(term_names(n) == kCoreTerms);
+  // ior 1.5 and 2.42, metallic 0: F0 from 0.04 to ((2.42 - 1) / (2.42 + 1))^2 = (1.42 / 3.42)^2.
+  check_range(term(n, "F_Schlick").ranges.specular_colour, kF0, (1.42 / 3.42) * (1.42 / 3.42));
+  check_range(term(n, "F_Schlick").ranges.f90, 1, 1);
 }
 
 TEST_CASE("scene_needs_test: ClearCoatTest: six coated materials add the clear-coat lobe") {
@@ -158,8 +183,18 @@ TEST_CASE("scene_needs_test: ClearCoatTest: six coated materials add the clear-c
   // D_GGX fills D for all 19 and clearcoat.D for the six; its roughness covers both.
   CHECK(term(n, "D_GGX").roles == std::vector<scene::Role>{scene::Role::D, scene::Role::ClearcoatD});
   CHECK(term(n, "D_GGX").materials.size() == 19);
-  CHECK(term(n, "D_GGX").roughness == R(0, 1));
+  CHECK(term(n, "D_GGX").ranges.roughness == R(0, 1));
   CHECK(term_names(n) == kCoreTerms);
+  // Every material is a dielectric (metallic 0, ior 1.5) and the coat's ior is 1.5: F_Schlick, filling
+  // fresnel and clearcoat.fresnel, sees F0 0.04 and F90 1 only. DiffuseColor: black materials (0) to
+  // Partial_Coating's baseColorTexture (1).
+  CHECK(term(n, "F_Schlick").roles == std::vector<scene::Role>{scene::Role::Fresnel, scene::Role::ClearcoatFresnel});
+  check_range(term(n, "F_Schlick").ranges.specular_colour, kF0, kF0);
+  check_range(term(n, "F_Schlick").ranges.f90, 1, 1);
+  check_range(term(n, "Diffuse_Lambert").ranges.diffuse_colour, 0, 1);
+  // Simple_Base alone: baseColor [0.01, 0.5] (its channels' hull), metallic 0.
+  check_range(scene::role_ranges(scene::Role::Diffuse, n.materials[0].ranges).diffuse_colour, 0.009999999776482582,
+              0.5);
 }
 
 TEST_CASE("scene_needs_test: AnisotropyStrengthTest: the anisotropic pair replaces D and V where strength > 0") {
@@ -187,10 +222,13 @@ TEST_CASE("scene_needs_test: AnisotropyStrengthTest: the anisotropic pair replac
   CHECK(term(n, "Diffuse_Lambert").materials == std::vector<int>{49});
   CHECK(term(n, "D_GGX").materials == std::vector<int>{0, 7, 14, 21, 28, 35, 42, 49});
   CHECK(term(n, "D_GGXaniso").materials.size() == 42);
-  CHECK(term(n, "D_GGXaniso").roughness == R(0, 1));
+  CHECK(term(n, "D_GGXaniso").ranges.roughness == R(0, 1));
   CHECK(term(n, "F_Schlick").materials.size() == 50);
   CHECK(term_names(n) ==
         Strings{"D_GGX", "Vis_SmithJointApprox", "F_Schlick", "D_GGXaniso", "Vis_SmithJointAniso", "Diffuse_Lambert"});
+  // 49 white metals (baseColor and metallic default to 1): F0 = 1; "Label Mat", a dielectric: 0.04.
+  check_range(term(n, "F_Schlick").ranges.specular_colour, kF0, 1);
+  check_range(term(n, "F_Schlick").ranges.f90, 1, 1);
 }
 
 TEST_CASE("scene_needs_test: AnisotropyBarnLamp: anisotropy with clear coat; glass and emission not covered") {
@@ -210,10 +248,13 @@ TEST_CASE("scene_needs_test: AnisotropyBarnLamp: anisotropy with clear coat; gla
   CHECK(n.materials[2].not_covered == Strings{"KHR_materials_transmission", "KHR_materials_volume"});
   CHECK(roles(n.materials[2]) == kCoreRoles);
   CHECK(term(n, "D_GGX").roles == std::vector<scene::Role>{scene::Role::ClearcoatD, scene::Role::D});
-  CHECK(term(n, "D_GGX").roughness == R(0, 0.7));  // clear coat 0.15, filament 0.7, glass 0
+  CHECK(term(n, "D_GGX").ranges.roughness == R(0, 0.7));  // clear coat 0.15, filament 0.7, glass 0
   CHECK(term(n, "D_GGXaniso").materials == std::vector<int>{0});
-  CHECK(term(n, "D_GGXaniso").roughness == R(0, 1));
+  CHECK(term(n, "D_GGXaniso").ranges.roughness == R(0, 1));
   CHECK(left_out(n, "D_Charlie", "no material uses its role sheen.D"));
+  // Lamp Metal: baseColor and metallic from textures, so F0 spans [0, 1] and DiffuseColor [0, 1].
+  check_range(term(n, "F_Schlick").ranges.specular_colour, 0, 1);
+  check_range(term(n, "Diffuse_Lambert").ranges.diffuse_colour, 0, 1);
 }
 
 TEST_CASE("scene_needs_test: the default material is fully metallic: no diffuse") {
@@ -223,6 +264,7 @@ TEST_CASE("scene_needs_test: the default material is fully metallic: no diffuse"
   CHECK(n.materials[0].index == -1);
   CHECK(roles(n.materials[0]) == Strings{"D", "visibility", "fresnel"});
   CHECK(range(n.materials[0].ranges, Parameter::Roughness) == R(1, 1));
+  check_range(term(n, "F_Schlick").ranges.specular_colour, 1, 1);  // a white metal
 }
 
 TEST_CASE("scene_needs_test: a profile's ranges clamp the scene's; a profile without sheen terms says so") {
@@ -235,7 +277,7 @@ TEST_CASE("scene_needs_test: a profile's ranges clamp the scene's; a profile wit
   CHECK(roles(n.materials[1]) == kCoreRoles);
   CHECK(n.materials[1].left_out ==
         Strings{"sheen.D: profile mine has no term for it", "sheen.visibility: profile mine has no term for it"});
-  CHECK(term(n, "Vis_SmithJoint").roughness == R(0.5, 0.5));
+  CHECK(term(n, "Vis_SmithJoint").ranges.roughness == R(0.5, 0.5));
 }
 
 TEST_CASE("scene_needs_test: the gltf profile asks for the glTF terms by name, found or not in this build") {
@@ -243,5 +285,5 @@ TEST_CASE("scene_needs_test: the gltf profile asks for the glTF terms by name, f
   CHECK(term_names(n) ==
         Strings{"Diffuse_Lambert", "D_GGXalpha", "V_GGXCorrelated", "F_SchlickF90", "D_CharlieSheen", "V_Sheen"});
   CHECK(term(n, "Diffuse_Lambert").resolution.found());
-  CHECK(term(n, "V_Sheen").roughness == R(0.3, 0.3));
+  CHECK(term(n, "V_Sheen").ranges.roughness == R(0.3, 0.3));
 }

@@ -380,9 +380,13 @@ std::vector<std::string> stream_names(const spec::TermInfo& term) {
 
 std::string input_key(const spec::TermInfo& term) {
   std::string key;
-  for (const ParamInfo& p : term.params)
-    key += fmt::format("{} {} {} {} {:a} {:a};", p.name, ir::to_string(p.type), static_cast<int>(p.semantic),
+  for (const ParamInfo& p : term.params) {
+    // Colours are drawn alike whatever their role: the key keeps the value it had when one semantic (then at
+    // DiffuseColor's place) named them all, so seeds, and so inputs, do not change.
+    const spec::Semantic drawn = spec::is_colour(p.semantic) ? spec::Semantic::DiffuseColor : p.semantic;
+    key += fmt::format("{} {} {} {} {:a} {:a};", p.name, ir::to_string(p.type), static_cast<int>(drawn),
                        static_cast<int>(p.domain.kind), p.domain.lo, p.domain.hi);
+  }
   return key;
 }
 

@@ -17,7 +17,9 @@ namespace {
 spec::Term gotanda(double lo, double hi) {
   const std::vector<const spec::Term*> t = spec::find_terms(spec::Profile::Ue5, "Diffuse_Gotanda");
   REQUIRE(t.size() == 1);
-  return scene::with_scene_domains(*t[0], scene::Range{lo, hi});
+  scene::TermRanges r;
+  r.roughness = scene::Range{lo, hi};
+  return scene::with_scene_domains(*t[0], r);
 }
 const verify::InputOptions kInputs{4096, 7};
 }  // namespace
