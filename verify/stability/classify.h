@@ -1,0 +1,36 @@
+// verify/stability/classify.h — why a result at one input is poor, in the three classes of issue 13's
+// findings: "unstable" (the formula loses accuracy its mathematics does not: the error exceeds what a
+// backward-stable evaluation reaches, n · max(1, κ_rel) ULPs for n rounding operations), "ill-conditioned"
+// (the mathematics itself amplifies a renderer's input errors: κ above the limit, or no value at all: the
+// exact value is NaN or the gradient infinite), "out-of-domain" (an input a renderer does not pass).
+// Unstable wins over ill-conditioned (it is the fixable one); out-of-domain over both.
+#pragma once
+#include <cstdint>
+#include <string_view>
+
+#include "verify/stability/condition.h"
+
+namespace brdf::verify {
+
+enum class Classification { None, IllConditioned, Unstable, OutOfDomain };
+std::string_view to_string(Classification c);  // "none", "ill-conditioned", "unstable", "out-of-domain"
+
+struct StabilityLimits {
+  // κ (renderer) above 2^10: one rounding of the inputs costs the result more than 10 bits.
+  double ill_conditioned = 1024;
+};
+
+struct Verdict {
+  Classification classification = Classification::None;
+  bool unstable = false;
+  bool ill_conditioned = false;
+  uint64_t error_ulps = 0;    // computed against the exact value (the maximum for NaN against a number)
+  double explained_ulps = 0;  // n · max(1, κ_rel): what a backward-stable evaluation may be off by
+};
+
+// One result component: |computed| (a backend's float), |exact| (the correctly rounded exact value),
+// |c| its condition numbers, |rounding_ops| the evaluation's rounding operations (rounding_operations()).
+Verdict classify(float computed, float exact, const Condition& c, uint64_t rounding_ops, bool in_domain,
+                 const StabilityLimits& limits = {});
+
+}  // namespace brdf::verify
