@@ -29,10 +29,12 @@ inline ParamInfo unit_vector(const char* name, Semantic s) { return {name, {}, s
 //   const TermFamily vis{Family::Visibility, "Vis_SmithJoint"};
 //   define_term(vis("Vis_Schlick", {Profile::Ue4}, {roughness("Roughness"), kNoV, kNoL}, schlick), &vis_schlick_ue4);
 // A term approximates the family's reference model (TERMS.md's last table) unless it names its own
-// ("" for none); its result type comes from the definition (define_term).
+// ("" for none), and its result lies in the family's output range; its result type comes from the
+// definition (define_term).
 struct TermFamily {
   Family family;
   const char* reference = "";
+  OutputRange output = {};  // every term of the family: >= 0 unless the family says more
 
   TermInfo operator()(const char* name, std::vector<Profile> profiles, std::vector<ParamInfo> params,
                       const char* citation = "", const char* own_reference = nullptr) const {
@@ -42,7 +44,8 @@ struct TermFamily {
                     .citation = citation,
                     .params = std::move(params),
                     .result = {},
-                    .reference = own_reference ? own_reference : reference};
+                    .reference = own_reference ? own_reference : reference,
+                    .output = output};
   }
 };
 

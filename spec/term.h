@@ -2,6 +2,7 @@
 // parameters (semantic and domain), the reference model it approximates, and its precisions.
 #pragma once
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -64,6 +65,12 @@ struct Domain {
   float lo = 0, hi = 1;  // Interval / Geometric: the value's range
 };
 
+// The values a term's result may take, every component (issue 13: leaving it is a "range" finding).
+struct OutputRange {
+  double lo = 0, hi = std::numeric_limits<double>::infinity();
+  bool operator==(const OutputRange&) const = default;
+};
+
 struct ParamInfo {
   std::string name;  // "Roughness", as Unreal spells it
   ir::Type type;
@@ -79,6 +86,7 @@ struct TermInfo {
   std::vector<ParamInfo> params;
   ir::Type result;
   std::string reference;  // the model it approximates (TERMS.md's last table), or empty
+  OutputRange output;     // a BRDF factor is >= 0; a Fresnel reflectance lies in [0, 1]
   std::vector<Precision> precisions{Precision::Fp32, Precision::Fp16};
   // The precision Unreal spells the signature in (4.19's BRDF.ush: EnvBRDFApprox and EnvBRDFApproxNonmetal
   // take and return half). Only the Unreal frame's fp32 output reads it; on desktop Unreal, half is float.

@@ -48,4 +48,5 @@ target_sources(brdfgen_verify PRIVATE device/op_probe.cpp)
 
 target_sources(brdfgen_verify PRIVATE report/report.cpp)
 # Numerical stability: condition numbers from the dual-number gradient, the classifier, singular points.
-target_sources(brdfgen_verify PRIVATE stability/condition.cpp stability/classify.cpp stability/singular_points.cpp)
+target_sources(brdfgen_verify PRIVATE stability/condition.cpp stability/classify.cpp stability/singular_points.cpp
+  stability/sweep.cpp)

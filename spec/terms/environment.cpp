@@ -34,7 +34,8 @@ Float env_brdf_approx_nonmetal(Float Roughness, Float NoV) {
 void add_environment_terms(std::vector<Term>& terms) {
   const std::vector<Profile> both{Profile::Ue4, Profile::Ue5};
   const char* lazarov = "[Lazarov 2013, \"Getting More Physical in Call of Duty: Black Ops II\"]";
-  const TermFamily environment{Family::Environment, "split-sum pre-integrated GGX Smith Schlick"};
+  // The split-sum pair scales F0 and adds a bias: the result is a reflectance, in [0, 1].
+  const TermFamily environment{Family::Environment, "split-sum pre-integrated GGX Smith Schlick", {0, 1}};
   const ParamInfo NoV = cosine("NoV", Semantic::NoV);
   // Unreal declares both with half (4.19's BRDF.ush).
   TermInfo approx = environment(

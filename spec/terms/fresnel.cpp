@@ -41,7 +41,7 @@ void add_fresnel_terms(std::vector<Term>& terms) {
   const std::vector<Profile> both{Profile::Ue4, Profile::Ue5};
   const char* schlick = "[Schlick 1994, \"An Inexpensive BRDF Model for Physically-Based Rendering\"]";
   const char* exact = "F_Fresnel without the 0.99 clamp";
-  const TermFamily fresnel{Family::Fresnel};
+  const TermFamily fresnel{Family::Fresnel, "", {0, 1}};  // a reflectance
   const ParamInfo VoH = cosine("VoH", Semantic::VoH);
   terms.push_back(
       define_term(fresnel("F_None", both, {colour("SpecularColor", Semantic::SpecularColor)}, "", exact), &f_none));

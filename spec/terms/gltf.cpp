@@ -105,7 +105,7 @@ void add_gltf_terms(std::vector<Term>& terms) {
   const TermFamily diffuse{Family::Diffuse};
   const TermFamily ndf{Family::Ndf};
   const TermFamily vis{Family::Visibility, "Vis_SmithJoint"};
-  const TermFamily fresnel{Family::Fresnel, "F_Fresnel without the 0.99 clamp"};
+  const TermFamily fresnel{Family::Fresnel, "F_Fresnel without the 0.99 clamp", {0, 1}};  // a reflectance
   const char* walter = "[Walter et al. 2007, \"Microfacet models for refraction through rough surfaces\"]";
   const char* heitz = "[Heitz 2014, \"Understanding the Masking-Shadowing Function in Microfacet-Based BRDFs\"]";
   const char* charlie = "[Estevez and Kulla 2017, \"Production Friendly Microfacet Sheen BRDF\"]";

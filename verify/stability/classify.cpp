@@ -14,6 +14,7 @@ std::string_view to_string(Classification c) {
     case Classification::IllConditioned: return "ill-conditioned";
     case Classification::Unstable: return "unstable";
     case Classification::OutOfDomain: return "out-of-domain";
+    case Classification::Model: return "model";
   }
   return "?";
 }

@@ -3,7 +3,9 @@
 // backward-stable evaluation reaches, n · max(1, κ_rel) ULPs for n rounding operations), "ill-conditioned"
 // (the mathematics itself amplifies a renderer's input errors: κ above the limit, or no value at all: the
 // exact value is NaN or the gradient infinite), "out-of-domain" (an input a renderer does not pass).
-// Unstable wins over ill-conditioned (it is the fixable one); out-of-domain over both.
+// Unstable wins over ill-conditioned (it is the fixable one); out-of-domain over both. A fourth class, beyond
+// the three, is for a result outside the term's declared range that the exact mathematics gives too
+// (in domain): no numerical fault at all, the approximation's own ("model"; sweep.h).
 #pragma once
 #include <cstdint>
 #include <string_view>
@@ -12,8 +14,9 @@
 
 namespace brdf::verify {
 
-enum class Classification { None, IllConditioned, Unstable, OutOfDomain };
-std::string_view to_string(Classification c);  // "none", "ill-conditioned", "unstable", "out-of-domain"
+enum class Classification { None, IllConditioned, Unstable, OutOfDomain, Model };
+// "none", "ill-conditioned", "unstable", "out-of-domain", "model"
+std::string_view to_string(Classification c);
 
 struct StabilityLimits {
   // κ (renderer) above 2^10: one rounding of the inputs costs the result more than 10 bits.
