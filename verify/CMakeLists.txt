@@ -50,3 +50,5 @@ target_sources(brdfgen_verify PRIVATE report/report.cpp)
 # Numerical stability: condition numbers from the dual-number gradient, the classifier, singular points.
 target_sources(brdfgen_verify PRIVATE stability/condition.cpp stability/classify.cpp stability/singular_points.cpp
   stability/sweep.cpp)
+# Reference models of TERMS.md's last table that are not terms of the spec (numerical integration).
+target_sources(brdfgen_verify PRIVATE model/split_sum.cpp)
