@@ -11,7 +11,7 @@ target_link_libraries(brdfgen_verify
 
 target_sources(brdfgen_verify PRIVATE
   device/shader_compiler.cpp device/vulkan_context.cpp device/compute_harness.cpp device/device_deviation.cpp
-  device/spirv_cost.cpp)
+  device/spirv_cost.cpp device/kernel_timing.cpp)
 target_compile_definitions(brdfgen_verify PRIVATE ENABLE_HLSL)
 # glslang is built without RTTI: UBSan's vptr check (BRDFGEN_SANITIZE) would need its typeinfo symbols.
 set_source_files_properties(device/shader_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
