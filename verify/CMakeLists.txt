@@ -19,7 +19,7 @@ set_source_files_properties(device/shader_compiler.cpp PROPERTIES COMPILE_OPTION
 # Shader wrappers around emitted functions, the GPU variants, and the C++ backend (compiles the emitted
 # header with a real compiler and runs it).
 target_sources(brdfgen_verify PRIVATE
-  backends/kernel_source.cpp backends/gpu_backend.cpp backends/process.cpp backends/cpp_backend.cpp)
+  backends/kernel_source.cpp backends/gpu_backend.cpp backends/process.cpp backends/cpp_backend.cpp backends/cpp_timing.cpp)
 target_compile_definitions(brdfgen_verify PRIVATE BRDFGEN_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 
 # Acceptance intervals, the exact reference and its tiers, ULP statistics.

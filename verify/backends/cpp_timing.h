@@ -1,0 +1,26 @@
+// verify/backends/cpp_timing.h — the emitted C++'s time per evaluation on this CPU, for the report's run-time
+// axis (issue 13 item 2): a small program includes the header, reads the input streams from a file, and
+// times a batch loop over them (steady_clock, several runs, median), built at the flags asked for: -O2 (as
+// the C++ backend builds) and -O3 -march=native (what an engine's release build of a CPU path may use).
+// -ffp-contract=off always: the results are the ones brdfgen verifies.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "gen/ir/module.h"
+
+namespace brdf::verify {
+
+struct CpuTime {
+  double median_ns = 0, min_ns = 0, max_ns = 0;  // per evaluation
+  int runs = 0;
+  std::string flags;  // "-O2", "-O3 -march=native"
+};
+
+// Times |f| (a function of |header_text|'s, called by name through brdf::) over |n| elements of |inputs|
+// (one stream per parameter component). Throws CppBackendError (cpp_backend.h) when the program does not
+// compile or run.
+CpuTime time_cpp(const std::string& header_text, const ir::Function& f, const std::vector<std::vector<float>>& inputs,
+                 size_t n, const std::vector<std::string>& flags, int runs = 7);
+
+}  // namespace brdf::verify
