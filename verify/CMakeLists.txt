@@ -52,4 +52,4 @@ target_sources(brdfgen_verify PRIVATE report/report.cpp)
 target_sources(brdfgen_verify PRIVATE stability/condition.cpp stability/classify.cpp stability/singular_points.cpp
   stability/sweep.cpp)
 # Reference models of TERMS.md's last table that are not terms of the spec (numerical integration).
-target_sources(brdfgen_verify PRIVATE model/split_sum.cpp)
+target_sources(brdfgen_verify PRIVATE model/split_sum.cpp model/reference_model.cpp)

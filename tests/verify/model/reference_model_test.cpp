@@ -1,0 +1,68 @@
+// tests/verify/model/reference_model_test.cpp — verify/model/reference_model.h: approximation and model at
+// configurations worked by hand (Schlick against exact Fresnel, Vis_SmithJointApprox against
+// Vis_SmithJoint), the statistics over sampled configurations, and the terms without a model.
+#include "verify/model/reference_model.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "spec/registry.h"
+
+using namespace brdf;
+
+namespace {
+const spec::Term& term(spec::Profile p, const char* name, size_t k = 0) { return *spec::find_terms(p, name).at(k); }
+verify::ShadingConfiguration config(double nov, double nol, double voh, double roughness, double colour) {
+  verify::ShadingConfiguration c{};
+  c.nov = nov, c.nol = nol, c.voh = voh, c.noh = 1, c.roughness = roughness, c.colour = {colour, colour, colour};
+  return c;
+}
+}  // namespace
+
+TEST_CASE("reference_model_test: F_Schlick against the exact dielectric Fresnel at F0 0.04, VoH 0.5") {
+  // Schlick: 0.04 + 0.96 * 0.5^5 = 0.07. Exact, n = 1.5: g = sqrt(2.25 + 0.25 - 1) = 1.22474;
+  // 0.5 ((g - c)/(g + c))^2 (1 + ((c(g + c) - 1)/(c(g - c) + 1))^2) = 0.5 * 0.176567 * 1.010205 = 0.089185.
+  const auto v = verify::model_values(term(spec::Profile::Ue4, "F_Schlick"), config(0.5, 0.5, 0.5, 0.5, 0.04));
+  REQUIRE(v);
+  REQUIRE(v->model.size() == 3);
+  CHECK(v->approximation[0] == doctest::Approx(0.07).epsilon(1e-6));
+  CHECK(v->model[0] == doctest::Approx(0.089185).epsilon(1e-5));
+}
+
+TEST_CASE(
+    "reference_model_test: Vis_SmithJointApprox against Vis_SmithJoint: equal at roughness 1, 12% low at a2 = 1/4") {
+  const spec::Term& approx = term(spec::Profile::Ue5, "Vis_SmithJointApprox");  // (a2, NoV, NoL)
+  // a2 = 1: both are 0.5 / (NoL + NoV).
+  const auto one = verify::model_values(approx, config(0.3, 0.7, 0.5, 1, 0.5));
+  REQUIRE(one);
+  CHECK(one->approximation[0] == doctest::Approx(0.5));
+  CHECK(one->model[0] == doctest::Approx(0.5));
+  // a2 = 1/4 (roughness 2^-1/2), NoV = NoL = 0.5: exact 0.5 / (2 * 0.5 * sqrt(0.5 * 0.375 + 0.25)) = 0.755929;
+  // the approximation (a = 0.5) 0.5 / (2 * 0.5 * (0.5 * 0.5 + 0.5)) = 0.666667.
+  const auto quarter = verify::model_values(approx, config(0.5, 0.5, 0.5, std::sqrt(0.5), 0.5));
+  REQUIRE(quarter);
+  CHECK(quarter->approximation[0] == doctest::Approx(0.666667).epsilon(1e-5));
+  CHECK(quarter->model[0] == doctest::Approx(0.755929).epsilon(1e-5));
+}
+
+TEST_CASE("reference_model_test: statistics over sampled configurations; terms without a model say so") {
+  const std::optional<verify::ModelError> e =
+      verify::model_error(term(spec::Profile::Ue5, "Vis_SmithJointApprox"), 512);
+  REQUIRE(e);
+  CHECK(e->model == "Vis_SmithJoint");
+  CHECK(e->samples == 512);
+  CHECK(e->max_rel >= e->mean_rel);
+  CHECK(e->max_abs >= e->mean_abs);
+  CHECK(e->mean_rel > 0);
+  // Vis_Implicit (0.25 everywhere) is further from the model than the joint approximation.
+  const std::optional<verify::ModelError> implicit = verify::model_error(term(spec::Profile::Ue5, "Vis_Implicit"), 512);
+  REQUIRE(implicit);
+  CHECK(implicit->mean_rel > 2 * e->mean_rel);
+  CHECK_FALSE(verify::model_error(term(spec::Profile::Ue5, "Vis_SmithJoint"), 16));  // its own model
+  CHECK_FALSE(verify::model_error(term(spec::Profile::Ue5, "D_GGX"), 16));           // none in the table
+  const std::optional<verify::ModelError> env = verify::model_error(term(spec::Profile::Ue4, "EnvBRDFApprox"), 64);
+  REQUIRE(env);
+  CHECK(env->model == "split-sum pre-integrated GGX Smith Schlick");
+  CHECK(env->mean_abs > 0.002);
+}

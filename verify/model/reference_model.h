@@ -1,0 +1,49 @@
+// verify/model/reference_model.h — each approximation against the model TERMS.md's last table names (its
+// TermInfo::reference), over geometrically consistent shading configurations: the "model error" of the
+// report (issue 13 item 1), as opposed to the numeric error against the term's own exact mathematics.
+// A configuration is one N, V, L, tangent frame, roughness and colour; each parameter of the approximation
+// and of the model takes the value its semantic has there (roughness r, Alpha r², Alpha2 r⁴, NoV, VoH, ...;
+// F90 is 1, the models' assumption). Both are evaluated in double (gen/ir/dual_evaluator.h): the error is
+// the mathematics', not the float evaluation's. The models:
+//   - a term of the spec named by the reference (Vis_SmithJoint, D_Beckmann, V_Sheen), in any profile;
+//   - "F_Fresnel without the 0.99 clamp": the exact dielectric Fresnel of n = (1 + √F0) / (1 − √F0);
+//   - "split-sum pre-integrated GGX Smith Schlick": verify/model/split_sum.h.
+// Other references (Oren–Nayar's qualitative model) are not computed yet: model_error says none.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "spec/term.h"
+
+namespace brdf::verify {
+
+struct ShadingConfiguration {
+  double nov, nol, noh, voh;            // cosines with N = z
+  double xoh, yoh, xov, xol, yov, yol;  // tangent-frame projections
+  std::array<double, 3> h, x, y;        // H, X, Y
+  double roughness;                     // perceptual
+  std::array<double, 3> colour;         // every colour parameter
+};
+
+// |n| configurations from |seed|: V and L uniform over the upper hemisphere, the tangent frame at a uniform
+// angle, roughness uniform in [1/64, 1], colour channels uniform in [0, 1].
+std::vector<ShadingConfiguration> shading_configurations(size_t n, uint64_t seed);
+
+struct ModelValues {
+  std::vector<double> approximation, model;  // per result component
+};
+
+// |term| and its model at |c|; none when the term has no model this build computes, or is its own.
+std::optional<ModelValues> model_values(const spec::Term& term, const ShadingConfiguration& c);
+
+struct ModelError {
+  std::string model;                                            // the reference
+  size_t samples = 0;                                           // configurations where both values are finite
+  double max_abs = 0, mean_abs = 0, max_rel = 0, mean_rel = 0;  // over samples and result components; rel
+                                                                // where the model is not 0
+};
+
+std::optional<ModelError> model_error(const spec::Term& term, size_t samples = 4096, uint64_t seed = 1);
+
+}  // namespace brdf::verify
