@@ -23,6 +23,15 @@ inline ParamInfo cosine(const char* name, Semantic s) { return {name, {}, s, {Do
 // A tangent-frame projection (XoH, YoV, ...): any sign.
 inline ParamInfo projection(const char* name, Semantic s) { return {name, {}, s, {Domain::Geometric, -1, 1}}; }
 inline ParamInfo unit_vector(const char* name, Semantic s) { return {name, {}, s, {Domain::UnitVector, -1, 1}}; }
+// A value read from a table whose entries lie in [lo, hi] (each component); TermInfo::samples says how.
+inline ParamInfo sampled(const char* name, float lo = 0, float hi = 1) {
+  return {name, {}, Semantic::Sampled, {Domain::Interval, lo, hi}};
+}
+
+// Throws (BRDF0005) unless every sampled parameter of |info| has exactly one TableSample that fits it: as
+// many channels as the parameter has components, two coordinates naming its inputs, and inputs that are
+// scalars (their type is set here) named unlike the term's other parameters.
+void check_samples(TermInfo& info);
 
 // The metadata of a term of one family, built the same way in every spec file:
 //   const TermFamily vis{Family::Visibility, "Vis_SmithJoint"};
@@ -61,6 +70,7 @@ Term define_term(TermInfo info, R (*body)(A...)) {
       throw DslError(Diag::TermSignature, info.name + ": parameter " + p.name + " has type " + ir::to_string(p.type) +
                                               ", which its domain does not fit");
   }
+  check_samples(info);
   std::vector<std::string> names;
   for (const ParamInfo& p : info.params) names.push_back(p.name);
   std::string name = info.name;

@@ -70,11 +70,18 @@ std::string_view to_string(Semantic s) {
     case Semantic::TangentY: return "Y";
     case Semantic::Color: return "colour";
     case Semantic::Weight: return "weight";
+    case Semantic::Sampled: return "sampled";
   }
   return "?";
 }
 
 bool TermInfo::in_profile(Profile p) const { return std::find(profiles.begin(), profiles.end(), p) != profiles.end(); }
+
+const TableSample* TermInfo::sample_of(const std::string& param) const {
+  for (const TableSample& s : samples)
+    if (s.param == param) return &s;
+  return nullptr;
+}
 
 std::string TermInfo::key() const {
   std::vector<ir::Type> types;

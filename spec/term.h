@@ -52,12 +52,13 @@ enum class Semantic {
   TangentY,  // unit vectors
   Color,     // a colour in [0,1]^3 (DiffuseColor, SpecularColor, F0, F90)
   Weight,    // a plain scalar weight
+  Sampled,   // a value read from a table (TermInfo::samples says which and where): EnvBRDF's AB
 };
 std::string_view to_string(Semantic s);
 
 struct Domain {
   enum Kind { Interval, UnitVector, Color, Geometric } kind;
-  float lo = 0, hi = 1;  // Interval / Geometric: the value's range
+  float lo = 0, hi = 1;  // Interval / Geometric: the value's range (of every component of a vector)
 };
 
 struct ParamInfo {
@@ -65,6 +66,23 @@ struct ParamInfo {
   ir::Type type;
   Semantic semantic;
   Domain domain;
+};
+
+// A parameter the shader reads from a table instead of taking it (Unreal's EnvBRDF reads AB from
+// PreIntegratedGF): the term's definition takes the sampled value, and the emitted HLSL and GLSL take the
+// coordinates and sample the table as the function's first statement:
+//   float2 AB = Texture2DSampleLevel(PreIntegratedGF, PreIntegratedGFSampler, float2(NoV, Roughness), 0.0).rg;
+// In the sampled signature the coordinates take the parameter's place (preceded by the table and its
+// sampler where the target passes them as parameters). The C++ target, and the verifier's kernels, take
+// the sampled value as the input it is in the definition (emit/table_sample.h).
+struct TableSample {
+  std::string param;              // the term parameter it gives: "AB" (a float vector of channels.size())
+  std::string texture;            // "PreIntegratedGF": HLSL Texture2D, GLSL sampler2D
+  std::string sampler;            // "PreIntegratedGFSampler": HLSL SamplerState (GLSL samplers are combined)
+  std::vector<ParamInfo> inputs;  // the scalar parameters that replace it, in signature order: Roughness, NoV
+  std::vector<std::string> uv;    // the texture coordinates, each an input's name: NoV, Roughness
+  std::string channels;           // the components read, as a swizzle: "rg"
+  float lod = 0;                  // the mip level
 };
 
 struct TermInfo {
@@ -82,10 +100,14 @@ struct TermInfo {
   // The most ULPs the as-shipped GPU result (no `precise`, default optimizations) may differ from the
   // C++ result on inputs where the Vulkan rules define the result; CI enforces it (brdfgen verify).
   uint32_t ulp_budget = 16;
+  // The parameters the shader reads from tables (EnvBRDF's AB); most terms have none.
+  std::vector<TableSample> samples{};
 
   bool in_profile(Profile p) const;
   std::string key() const;        // "D_GGX(float,float)"
   std::string signature() const;  // "float D_GGX(float Roughness, float NoH)"
+  // The table sample that gives parameter |param|; nullptr where the function takes it.
+  const TableSample* sample_of(const std::string& param) const;
 };
 
 // A term: metadata plus the traced definition. trace(module) records it and returns its function index.
