@@ -7,6 +7,6 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BRDFGEN_FLOAT_S
 configure_file(cpp_prelude_text.h.in ${PROJECT_BINARY_DIR}/generated/emit/cpp_prelude_text.h @ONLY)
 configure_file(${PROJECT_SOURCE_DIR}/gen/version.h.in ${PROJECT_BINARY_DIR}/generated/gen/version.h @ONLY)
 add_library(brdfgen_emit STATIC
-  banner.cpp c_like_emitter.cpp hlsl_emitter.cpp glsl_emitter.cpp cpp_emitter.cpp emit.cpp)
+  banner.cpp c_like_emitter.cpp table_sample.cpp hlsl_emitter.cpp glsl_emitter.cpp cpp_emitter.cpp emit.cpp)
 target_include_directories(brdfgen_emit PUBLIC ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(brdfgen_emit PUBLIC brdfgen_spec brdfgen_ir fmt::fmt)

@@ -52,6 +52,8 @@ bool CLikeEmitter::defines_impl(const ir::Function& f, const EmitOptions&) const
 }
 bool CLikeEmitter::defines_symbols_impl(const EmitOptions&) const { return true; }
 
+const TableSpelling* CLikeEmitter::table_spelling_impl(const EmitOptions&) const { return nullptr; }
+
 bool CLikeEmitter::try_emit_swizzle_impl(const std::string&, uint32_t, ir::Type, std::string&) const { return false; }
 
 // How a body pins its arithmetic (--precise, and exact-op mode). Pinned: the locals and expressions of the
@@ -253,10 +255,10 @@ std::string CLikeEmitter::emit_function(const ir::Module& m, uint32_t fn, const 
   const ir::Function& f = m.at(fn);
   std::string s;
   if (info && !info->citation.empty()) s += "// " + info->citation + "\n";
-  s += function_qualifier_impl() + type_name_impl(f.result_type) + " " + f.name + "(";
-  for (size_t i = 0; i < f.params.size(); ++i)
-    s += (i ? ", " : "") + type_name_impl(f.params[i].type) + " " + f.params[i].name;
+  if (info) s += sampled_input_notes(*info, o);
+  s += function_qualifier_impl() + type_name_impl(f.result_type) + " " + f.name + "(" + parameter_list(f, info, o);
   s += ")\n{\n";
+  if (info) s += table_samples(*info, o);
   const Pinning pinning = o.target != Target::Cpp && (o.precise || o.exact_ops) ? Pinning::Pinned : Pinning::None;
   s += FunctionPrinter(*this, m, f, pinning).body();
   return s + "}\n";
@@ -279,8 +281,10 @@ std::string CLikeEmitter::emit_file(const EmitUnit& unit, const EmitOptions& o) 
   }
   for (uint32_t fn : closure)
     if (m.at(fn).origin != ir::Origin::Term && defines_impl(m.at(fn), o)) s += emit_function(m, fn, nullptr, o) + "\n";
+  std::vector<std::string> tables;  // declared at file scope so far
   for (size_t i = 0; i < unit.term_functions.size(); ++i)
-    s += emit_function(m, unit.term_functions[i], unit.infos[i], o) + "\n";
+    s += table_declarations(*unit.infos[i], o, tables) + emit_function(m, unit.term_functions[i], unit.infos[i], o) +
+         "\n";
   return s + file_end_impl(o);
 }
 

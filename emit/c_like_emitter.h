@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "emit/emit_options.h"
+#include "emit/table_sample.h"
 #include "gen/ir/module.h"
 
 namespace brdf::emit {
@@ -31,6 +32,8 @@ class CLikeEmitter {
  public:
   virtual ~CLikeEmitter() = default;
   std::string emit_file(const EmitUnit& unit, const EmitOptions& options);
+  // The parameters |info|'s function has in this target's output for |options| (emit/table_sample.h).
+  std::vector<EmittedParam> signature(const spec::TermInfo& info, const EmitOptions& options) const;
 
  protected:
   // Per-target spelling of an intrinsic: a function name ("mix"), or a template where $0 is an operand
@@ -48,6 +51,8 @@ class CLikeEmitter {
   virtual bool defines_symbols_impl(const EmitOptions& o) const;
   virtual std::string function_qualifier_impl() const { return ""; }
   virtual std::string precise_impl() const { return "precise "; }
+  // How this target samples a table for |o|; nullptr: it takes a sampled value as an input (C++).
+  virtual const TableSpelling* table_spelling_impl(const EmitOptions& o) const;
   // Real semantic exceptions (C++ has no swizzle syntax for several components). Return true if handled.
   virtual bool try_emit_swizzle_impl(const std::string& operand, uint32_t aux, ir::Type result, std::string& out) const;
 
@@ -57,6 +62,15 @@ class CLikeEmitter {
  private:
   class FunctionPrinter;
   std::string emit_function(const ir::Module& m, uint32_t fn, const spec::TermInfo* info, const EmitOptions& o);
+  // Table samples (emit/table_sample.cpp): the spelling in effect (none with o.sampled_as_inputs), the
+  // parameter list, the comment that says what a sampled input is where it is taken, the declarations of
+  // |info|'s tables not yet in |declared|, and the sample statements that open the body.
+  const TableSpelling* table_spelling(const EmitOptions& o) const;
+  std::string parameter_list(const ir::Function& f, const spec::TermInfo* info, const EmitOptions& o) const;
+  std::string sampled_input_notes(const spec::TermInfo& info, const EmitOptions& o) const;
+  std::string table_declarations(const spec::TermInfo& info, const EmitOptions& o,
+                                 std::vector<std::string>& declared) const;
+  std::string table_samples(const spec::TermInfo& info, const EmitOptions& o) const;
 };
 
 }  // namespace brdf::emit

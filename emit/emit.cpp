@@ -22,6 +22,10 @@ std::unique_ptr<CLikeEmitter> make_emitter(Target t) {
   throw std::invalid_argument("unknown emit target");
 }
 
+std::vector<EmittedParam> emitted_signature(const spec::TermInfo& info, const EmitOptions& options) {
+  return make_emitter(options.target)->signature(info, options);
+}
+
 spec::TracedModule prepare_terms(const std::vector<const spec::Term*>& terms, const EmitOptions& options) {
   if (!options.exact_ops) {
     spec::TracedModule tm = spec::trace_terms(terms);

@@ -19,6 +19,10 @@ std::unique_ptr<CLikeEmitter> make_emitter(Target t);
 // passes again. The module emit_terms prints, for evaluators that must agree with it.
 spec::TracedModule prepare_terms(const std::vector<const spec::Term*>& terms, const EmitOptions& options);
 
+// The parameters |info|'s function has in the file emit_terms prints for |options| (emit/table_sample.h):
+// the definition's own, except where it samples a table.
+std::vector<EmittedParam> emitted_signature(const spec::TermInfo& info, const EmitOptions& options);
+
 // Traces |terms|, runs the default passes and prints them as one file for |options|.
 std::string emit_terms(const std::vector<const spec::Term*>& terms, const EmitOptions& options);
 

@@ -27,6 +27,11 @@ struct EmitOptions {
   // The arithmetic's precision: fp32 (float), fp16 (HLSL half with 16-bit types, GLSL float16_t, C++
   // brdf::half) or relaxed (GLSL mediump, HLSL min16float; not C++).
   spec::Precision precision = spec::Precision::Fp32;
+  // A parameter a term reads from a table (spec::TableSample: EnvBRDF's AB) is an input, as in the term's
+  // definition, instead of the table and the coordinates with the sample as the body's first statement:
+  // the function is the term's arithmetic alone. The C++ target always has this form; the verifier runs
+  // it on the GPU too (its kernels bind buffers, no textures).
+  bool sampled_as_inputs = false;
 };
 
 std::string_view to_string(Target t);

@@ -34,4 +34,10 @@ std::string GlslEmitter::constant_decl_impl(const std::string& name, float value
   return "const float " + name + " = " + decimal(value) + ";\n";
 }
 
+// A table is a combined image sampler, passed in; textureLod samples it at a mip level.
+const TableSpelling* GlslEmitter::table_spelling_impl(const EmitOptions&) const {
+  static constexpr TableSpelling kSpelling{"sampler2D", "", "textureLod({texture}, {uv}, {lod})", false};
+  return &kSpelling;
+}
+
 }  // namespace brdf::emit

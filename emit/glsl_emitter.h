@@ -15,6 +15,7 @@ class GlslEmitter : public CLikeEmitter {
   std::string file_begin_impl(const EmitOptions& o) const override;
   std::string file_end_impl(const EmitOptions& o) const override;
   std::string constant_decl_impl(const std::string& name, float value) const override;
+  const TableSpelling* table_spelling_impl(const EmitOptions& o) const override;
 };
 
 }  // namespace brdf::emit

@@ -34,4 +34,14 @@ bool HlslEmitter::defines_impl(const ir::Function& f, const EmitOptions& o) cons
 }
 bool HlslEmitter::defines_symbols_impl(const EmitOptions& o) const { return o.frame == Frame::Standalone; }
 
+// Inside Unreal the table is declared at file scope, as BRDF.ush declares it, and sampled with Common.ush's
+// Texture2DSampleLevel, as BRDF.ush samples it; standalone, it is passed in and sampled with the method.
+const TableSpelling* HlslEmitter::table_spelling_impl(const EmitOptions& o) const {
+  static constexpr TableSpelling kUnreal{"Texture2D", "SamplerState",
+                                         "Texture2DSampleLevel({texture}, {sampler}, {uv}, {lod})", true};
+  static constexpr TableSpelling kStandalone{"Texture2D", "SamplerState",
+                                             "{texture}.SampleLevel({sampler}, {uv}, {lod})", false};
+  return o.frame == Frame::Unreal ? &kUnreal : &kStandalone;
+}
+
 }  // namespace brdf::emit

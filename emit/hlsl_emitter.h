@@ -17,6 +17,7 @@ class HlslEmitter : public CLikeEmitter {
   std::string constant_decl_impl(const std::string& name, float value) const override;
   bool defines_impl(const ir::Function& f, const EmitOptions& o) const override;
   bool defines_symbols_impl(const EmitOptions& o) const override;
+  const TableSpelling* table_spelling_impl(const EmitOptions& o) const override;
 };
 
 }  // namespace brdf::emit

@@ -62,9 +62,11 @@ void allow(Allowed& a, float v) { a.insert(std::bit_cast<uint32_t>(v)); }
 // whose operands are all constants; plus what the file and the spellings add: the named constants the
 // file declares for every term (PI, a global constant whether this term uses it or not), 0 and 1 where
 // the IR saturates (glslang spells saturate clamp(x, 0.0, 1.0)) and 1 where it takes a reciprocal
-// (GLSL's 1.0 / x). The kernel wrapper adds no float constant (it indexes buffers with uints).
-Allowed allowed_constants(const ir::Module& m, uint32_t term) {
+// (GLSL's 1.0 / x), and the mip level of each table the term samples (spec::TableSample::lod). The kernel
+// wrapper adds no float constant (it indexes buffers with uints).
+Allowed allowed_constants(const ir::Module& m, uint32_t term, const spec::TermInfo& info) {
   Allowed a;
+  for (const spec::TableSample& s : info.samples) allow(a, s.lod);
   for (uint32_t fn = 0; fn < m.size(); ++fn) {
     const ir::Graph& g = m.at(fn).graph;
     for (ir::NodeId id = 0; id < g.size(); ++id)
@@ -133,16 +135,18 @@ std::vector<std::string> foreign_constants(spec::Profile profile, Variant v) {
   REQUIRE(passes::default_pipeline().run(tm.module) != passes::Status::Failure);
   const bool glsl = v.target == emit::Target::Glsl;
   std::vector<std::string> foreign;
-  for (uint32_t fn : tm.term_functions) {
+  for (size_t k = 0; k < terms.size(); ++k) {
+    const uint32_t fn = tm.term_functions[k];
     const ir::Function& f = tm.module.at(fn);
     std::string name = fmt::format("{}/{}/{}{}{}", spec::to_string(profile), glsl ? "glsl" : "hlsl", f.key(),
                                    v.precise ? "/precise" : "", v.legalize ? "/legalized" : "");
-    std::string src = glsl ? verify::glsl_kernel(library, f) : verify::hlsl_kernel(library, f);
+    const std::vector<emit::EmittedParam> params = emit::emitted_signature(terms[k]->info, o);
+    std::string src = glsl ? verify::glsl_kernel(library, f, params) : verify::hlsl_kernel(library, f, params);
     verify::CompileOptions co;
     co.hlsl_legalize = v.legalize;
     std::vector<uint32_t> spirv =
         verify::compile_to_spirv(src, glsl ? verify::ShaderLanguage::Glsl : verify::ShaderLanguage::Hlsl, name, co);
-    Allowed allowed = allowed_constants(tm.module, fn);
+    Allowed allowed = allowed_constants(tm.module, fn, terms[k]->info);
     for (const SpirvConstant& c : float_constants(spirv)) {
       if (c.width != 32) {
         foreign.push_back(fmt::format("{}: a {}-bit float constant 0x{:x}", name, c.width, c.bits));

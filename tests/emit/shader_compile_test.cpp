@@ -33,7 +33,9 @@ void compile_all(spec::Profile profile, Variant v) {
                                    v.precise ? "/precise" : "");
     CAPTURE(name);
     bool glsl = v.target == emit::Target::Glsl;
-    std::string src = glsl ? verify::glsl_kernel(library, f) : verify::hlsl_kernel(library, f);
+    // Called as emitted: a term that samples a table takes it (standalone) or reads the file's (unreal).
+    const std::vector<emit::EmittedParam> params = emit::emitted_signature(terms[i]->info, o);
+    std::string src = glsl ? verify::glsl_kernel(library, f, params) : verify::hlsl_kernel(library, f, params);
     std::vector<uint32_t> spirv;
     REQUIRE_NOTHROW(spirv = verify::compile_to_spirv(
                         src, glsl ? verify::ShaderLanguage::Glsl : verify::ShaderLanguage::Hlsl, name));

@@ -49,8 +49,13 @@ TEST_CASE("pinned_bit_exact_test: exactly rounded terms match the C++ bit for bi
     auto terms = spec::terms_in_profile(profile);
     spec::TracedModule tm = spec::trace_terms(terms);
     std::string header = emit::emit_terms(terms, {emit::Target::Cpp, profile, emit::Frame::Standalone, false});
-    std::string glsl = emit::emit_terms(terms, {emit::Target::Glsl, profile, emit::Frame::Standalone, true});
-    std::string hlsl = emit::emit_terms(terms, {emit::Target::Hlsl, profile, emit::Frame::Standalone, true});
+    // As the verifier runs them: a term that samples a table (EnvBRDF) takes the sampled value from a buffer.
+    emit::EmitOptions glsl_options{emit::Target::Glsl, profile, emit::Frame::Standalone, true};
+    glsl_options.sampled_as_inputs = true;
+    emit::EmitOptions hlsl_options = glsl_options;
+    hlsl_options.target = emit::Target::Hlsl;
+    std::string glsl = emit::emit_terms(terms, glsl_options);
+    std::string hlsl = emit::emit_terms(terms, hlsl_options);
     verify::CppBackend cpp(header, tm.module, tm.term_functions);
     for (size_t k = 0; k < terms.size(); ++k) {
       const ir::Function& f = tm.module.at(tm.term_functions[k]);

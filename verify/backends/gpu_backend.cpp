@@ -65,6 +65,7 @@ GpuPrograms compile_gpu_programs(const spec::Term& term, spec::Profile profile, 
       emit::EmitOptions o{glsl ? emit::Target::Glsl : emit::Target::Hlsl, profile, emit::Frame::Standalone,
                           v.form != Form::Shipped};
       o.exact_ops = v.form == Form::ExactOp;
+      o.sampled_as_inputs = true;  // the kernel passes a sampled value in from its buffers
       std::string library = emit::emit_terms({&term}, o);
       if (mutate) library = mutate(term.info, v.language, v.form, std::move(library));
       std::string source = glsl ? glsl_kernel(library, f) : hlsl_kernel(library, f);

@@ -5,23 +5,34 @@
 
 namespace brdf::verify {
 
-KernelShape kernel_shape(const ir::Function& f) {
+namespace {
+
+std::vector<emit::EmittedParam> own_params(const ir::Function& f) {
+  std::vector<emit::EmittedParam> params;
+  for (const ir::Parameter& p : f.params) params.push_back({emit::EmittedParam::Value, p.name, p.type, ""});
+  return params;
+}
+
+KernelShape shape_of(const ir::Function& f, const std::vector<emit::EmittedParam>& params) {
   KernelShape s;
-  for (const ir::Parameter& p : f.params) s.inputs += p.type.width;
+  for (const emit::EmittedParam& p : params)
+    if (p.kind == emit::EmittedParam::Value) s.inputs += p.type.width;
   s.outputs = f.result_type.width;
   return s;
 }
 
-namespace {
-
-// "F(vec3(in0[i], in1[i], in2[i]), in3[i])" and the stores of each result component.
-std::string call_and_store(const ir::Function& f, std::string_view vec_prefix) {
+// "F(vec3(in0[i], in1[i], in2[i]), in3[i])" and the stores of each result component; a table parameter is
+// passed the kernel's resource of its name.
+std::string call_and_store(const ir::Function& f, const std::vector<emit::EmittedParam>& params,
+                           std::string_view vec_prefix) {
   std::string args;
   uint32_t stream = 0;
-  for (size_t k = 0; k < f.params.size(); ++k) {
-    int w = f.params[k].type.width;
+  for (size_t k = 0; k < params.size(); ++k) {
+    int w = params[k].type.width;
     std::string a;
-    if (w == 1) {
+    if (params[k].kind != emit::EmittedParam::Value) {
+      a = params[k].name;
+    } else if (w == 1) {
       a = fmt::format("in{}[i]", stream++);
     } else {
       a = fmt::format("{}{}(", vec_prefix, w);
@@ -39,8 +50,18 @@ std::string call_and_store(const ir::Function& f, std::string_view vec_prefix) {
 
 }  // namespace
 
+KernelShape kernel_shape(const ir::Function& f) { return shape_of(f, own_params(f)); }
+
 std::string glsl_kernel(std::string_view library, const ir::Function& f) {
-  KernelShape shape = kernel_shape(f);
+  return glsl_kernel(library, f, own_params(f));
+}
+std::string hlsl_kernel(std::string_view library, const ir::Function& f) {
+  return hlsl_kernel(library, f, own_params(f));
+}
+
+std::string glsl_kernel(std::string_view library, const ir::Function& f,
+                        const std::vector<emit::EmittedParam>& params) {
+  KernelShape shape = shape_of(f, params);
   std::string s = "#version 450\n";
   s += library;
   s += "\nlayout(local_size_x_id = 0) in;\n";
@@ -49,23 +70,32 @@ std::string glsl_kernel(std::string_view library, const ir::Function& f) {
   for (uint32_t k = 0; k < shape.outputs; ++k)
     s += fmt::format("layout(set = 0, binding = {}, std430) writeonly buffer Out{} {{ float out{}[]; }};\n",
                      shape.inputs + k, k, k);
+  uint32_t binding = shape.inputs + shape.outputs;
+  for (const emit::EmittedParam& p : params)
+    if (p.kind != emit::EmittedParam::Value)
+      s += fmt::format("layout(set = 0, binding = {}) uniform {} {};\n", binding++, p.type_name, p.name);
   s += "layout(push_constant, std430) uniform Params { uint count; uint offset; } params;\n";
   s += "void main()\n{\n\tuint i = gl_GlobalInvocationID.x;\n\tif (i >= params.count) return;\n";
-  return s + call_and_store(f, "vec") + "}\n";
+  return s + call_and_store(f, params, "vec") + "}\n";
 }
 
-std::string hlsl_kernel(std::string_view library, const ir::Function& f) {
-  KernelShape shape = kernel_shape(f);
+std::string hlsl_kernel(std::string_view library, const ir::Function& f,
+                        const std::vector<emit::EmittedParam>& params) {
+  KernelShape shape = shape_of(f, params);
   std::string s(library);
   s += "\n";
   for (uint32_t k = 0; k < shape.inputs; ++k)
     s += fmt::format("[[vk::binding({}, 0)]] StructuredBuffer<float> in{};\n", k, k);
   for (uint32_t k = 0; k < shape.outputs; ++k)
     s += fmt::format("[[vk::binding({}, 0)]] RWStructuredBuffer<float> out{};\n", shape.inputs + k, k);
+  uint32_t binding = shape.inputs + shape.outputs;
+  for (const emit::EmittedParam& p : params)
+    if (p.kind != emit::EmittedParam::Value)
+      s += fmt::format("[[vk::binding({}, 0)]] {} {};\n", binding++, p.type_name, p.name);
   s += "struct Params { uint count; uint offset; };\n[[vk::push_constant]] ConstantBuffer<Params> params;\n";
   s += "[numthreads(64, 1, 1)]\nvoid main(uint3 id : SV_DispatchThreadID)\n{\n\tuint i = id.x;\n\tif (i >= "
        "params.count) return;\n";
-  return s + call_and_store(f, "float") + "}\n";
+  return s + call_and_store(f, params, "float") + "}\n";
 }
 
 }  // namespace brdf::verify

@@ -4,7 +4,9 @@
 #pragma once
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "emit/table_sample.h"
 #include "gen/ir/module.h"
 
 namespace brdf::verify {
@@ -20,5 +22,12 @@ std::string glsl_kernel(std::string_view library, const ir::Function& f);
 // An HLSL compute shader for glslang's HLSL front end: |library| (an emitted .ush, after any fixture the
 // caller prepends), then main() calling |f|.
 std::string hlsl_kernel(std::string_view library, const ir::Function& f);
+
+// The same wrappers calling |f| with the parameters its emitted text has (emit::emitted_signature): the
+// values take the streams in turn, and each table passed in (texture, sampler) is a resource of the
+// kernel, bound after the buffers. Such kernels compile and validate; the compute harness binds no
+// textures, so the verifier runs the sampled-as-inputs form (EmitOptions::sampled_as_inputs).
+std::string glsl_kernel(std::string_view library, const ir::Function& f, const std::vector<emit::EmittedParam>& params);
+std::string hlsl_kernel(std::string_view library, const ir::Function& f, const std::vector<emit::EmittedParam>& params);
 
 }  // namespace brdf::verify

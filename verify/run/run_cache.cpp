@@ -15,7 +15,9 @@ std::string RunCache::key(const spec::Term& term, const VerifyOptions& o, const 
   for (const DeviceDeviation& d : o.deviations) key += fmt::format("deviation {}: {}\n", describe(d), d.note);
   const std::string banner = fmt::format("api profile {}", spec::to_string(o.profile));
   auto add = [&](emit::Target target, bool precise) {
-    std::string code = emit::emit_terms({&term}, {target, o.profile, emit::Frame::Standalone, precise});
+    emit::EmitOptions eo{target, o.profile, emit::Frame::Standalone, precise};
+    eo.sampled_as_inputs = true;  // the code the kernels run (compile_gpu_programs)
+    std::string code = emit::emit_terms({&term}, eo);
     if (const size_t at = code.find(banner); at != std::string::npos) code.erase(at, banner.size());
     key += code;
   };

@@ -20,7 +20,9 @@ GpuKernels prime(GpuKernels kernels) {
 uint32_t choose_workgroup_size(VulkanContext& ctx, const spec::Term& term, spec::Profile profile) {
   spec::TracedModule tm = spec::trace_terms({&term});
   const ir::Function& f = tm.module.at(tm.term_functions[0]);
-  std::string library = emit::emit_terms({&term}, {emit::Target::Glsl, profile, emit::Frame::Standalone, true});
+  emit::EmitOptions o{emit::Target::Glsl, profile, emit::Frame::Standalone, true};
+  o.sampled_as_inputs = true;  // as the kernels run it (compile_gpu_programs)
+  std::string library = emit::emit_terms({&term}, o);
   std::vector<uint32_t> spirv = compile_to_spirv(glsl_kernel(library, f), ShaderLanguage::Glsl, f.name);
   KernelShape shape = kernel_shape(f);
   return ComputeKernel::choose_workgroup_size(ctx, spirv, shape.inputs, shape.outputs);
