@@ -1,4 +1,5 @@
-// spec/terms/environment.cpp — split-sum environment BRDF approximations [Lazarov 2013].
+// spec/terms/environment.cpp — the split-sum environment BRDF: read from Unreal's pre-integrated table
+// (EnvBRDF), and its analytic approximations [Lazarov 2013].
 #include <utility>
 
 #include "spec/define.h"
@@ -8,6 +9,13 @@
 namespace brdf::spec {
 namespace {
 using namespace brdf::dsl;
+
+// Importance sampled preintegrated G * F: AB is PreIntegratedGF's (scale, bias) at (NoV, Roughness), the
+// table sample the emitted shader makes first (add_environment_terms).
+Float3 env_brdf(Float3 SpecularColor, Float2 AB) {
+  // Anything less than 2% is physically impossible and is instead considered to be shadowing.
+  return let("GF", SpecularColor * AB.x() + saturate(50.0f * SpecularColor.g()) * AB.y());
+}
 
 // Adaptation to fit Unreal's G term.
 Float3 env_brdf_approx(Float3 SpecularColor, Float Roughness, Float NoV) {
@@ -36,6 +44,18 @@ void add_environment_terms(std::vector<Term>& terms) {
   const char* lazarov = "[Lazarov 2013, \"Getting More Physical in Call of Duty: Black Ops II\"]";
   const TermFamily environment{Family::Environment, "split-sum pre-integrated GGX Smith Schlick"};
   const ParamInfo NoV = cosine("NoV", Semantic::NoV);
+  // Unreal's table sample, as 4.19's BRDF.ush writes it; its entries are a scale and a bias in [0, 1].
+  TermInfo table = environment("EnvBRDF", both, {colour("SpecularColor"), sampled("AB")},
+                               "[Karis 2013, \"Real Shading in Unreal Engine 4\"]", "");
+  table.samples = {{.param = "AB",
+                    .texture = "PreIntegratedGF",
+                    .sampler = "PreIntegratedGFSampler",
+                    .inputs = {roughness("Roughness"), NoV},
+                    .uv = {"NoV", "Roughness"},
+                    .channels = "rg",
+                    .lod = 0}};
+  table.unreal_spelling = Precision::Fp16;  // half3 EnvBRDF(half3 SpecularColor, half Roughness, half NoV)
+  terms.push_back(define_term(std::move(table), &env_brdf));
   // Unreal declares both with half (4.19's BRDF.ush).
   TermInfo approx = environment("EnvBRDFApprox", both, {colour("SpecularColor"), roughness("Roughness"), NoV}, lazarov);
   approx.unreal_spelling = Precision::Fp16;

@@ -220,6 +220,14 @@ vec3 F_Fresnel(vec3 SpecularColor, float VoH)
 	return 0.5 * Square((g - VoH) / (g + VoH)) * (1.0 + Square(((g + VoH) * VoH - 1.0) / ((g - VoH) * VoH + 1.0)));
 }
 
+// [Karis 2013, "Real Shading in Unreal Engine 4"]
+vec3 EnvBRDF(vec3 SpecularColor, sampler2D PreIntegratedGF, float Roughness, float NoV)
+{
+	vec2 AB = textureLod(PreIntegratedGF, vec2(NoV, Roughness), 0.0).rg;
+	vec3 GF = SpecularColor * AB.x + clamp(50.0 * SpecularColor.y, 0.0, 1.0) * AB.y;
+	return GF;
+}
+
 // [Lazarov 2013, "Getting More Physical in Call of Duty: Black Ops II"]
 vec3 EnvBRDFApprox(vec3 SpecularColor, float Roughness, float NoV)
 {

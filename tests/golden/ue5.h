@@ -366,6 +366,14 @@ inline float3 F_Fresnel(float3 SpecularColor, float VoH)
 	return 0.5f * Square((g - VoH) / (g + VoH)) * (1.0f + Square(((g + VoH) * VoH - 1.0f) / ((g - VoH) * VoH + 1.0f)));
 }
 
+// [Karis 2013, "Real Shading in Unreal Engine 4"]
+// AB: PreIntegratedGF sampled at (NoV, Roughness), mip 0, .rg; the caller samples the table.
+inline float3 EnvBRDF(float3 SpecularColor, float2 AB)
+{
+	float3 GF = SpecularColor * AB.x + saturate(50.0f * SpecularColor.y) * AB.y;
+	return GF;
+}
+
 // [Lazarov 2013, "Getting More Physical in Call of Duty: Black Ops II"]
 inline float3 EnvBRDFApprox(float3 SpecularColor, float Roughness, float NoV)
 {

@@ -103,7 +103,7 @@ TEST_CASE("dsl_test: every term's metadata matches its definition and its key is
     for (const spec::Term* t : spec::terms_in_profile(p))
       CHECK_MESSAGE(keys.insert(t->info.key()).second, t->info.key());
   }
-  CHECK(spec::terms_in_profile(spec::Profile::Ue4).size() == 24);
-  CHECK(spec::terms_in_profile(spec::Profile::Ue5).size() == 30);
+  CHECK(spec::terms_in_profile(spec::Profile::Ue4).size() == 25);  // Unreal 4.19's 24 functions and F_SchlickSG
+  CHECK(spec::terms_in_profile(spec::Profile::Ue5).size() == 31);
   CHECK(spec::terms_in_profile(spec::Profile::Gltf).size() == 13);  // Diffuse_Lambert and the twelve glTF terms
 }

@@ -95,3 +95,30 @@ TEST_CASE("fault_injection_test: a changed constant, a swapped operand and a dro
     }
   }
 }
+
+// EnvBRDF's arithmetic is checked with its sampled pair as an input: a GLSL that reads the bias from the
+// scale's channel (AB.y -> AB.x) fails in every GLSL variant, with a reproducer that gives AB's inputs.
+TEST_CASE("fault_injection_test: a wrong channel of EnvBRDF's sampled pair is caught") {
+  const spec::Term* term = spec::find_terms(spec::Profile::Ue4, "EnvBRDF")[0];
+  verify::VerifyOptions o;
+  o.terms = {term};
+  o.samples = 4096;
+  o.seed = 7;
+  const Fault fault{"EnvBRDF", {{R"(\) \* AB\.y)", ") * AB.x"}}};
+  o.mutate_source = [&](const spec::TermInfo&, verify::ShaderLanguage lang, verify::Form form, std::string text) {
+    return lang == verify::ShaderLanguage::Glsl && form != verify::Form::ExactOp ? inject(text, fault) : text;
+  };
+  verify::RunResult r = verify::run_conformance(o);
+  REQUIRE(r.terms.size() == 1);
+  CHECK_FALSE(r.pass);
+  for (const verify::BackendResult& b : r.terms[0].backends) {
+    CAPTURE(b.backend);
+    const bool glsl = b.backend.rfind("glsl/", 0) == 0 && b.backend != "glsl/exact-op";
+    CHECK(b.pass == !glsl);
+    if (!glsl) continue;
+    CHECK(b.failures > 0);
+    REQUIRE_FALSE(b.reproducers.empty());
+    CHECK(b.reproducers[0].find(" AB.x=0x") != std::string::npos);
+    CHECK(b.reproducers[0].find(" AB.y=0x") != std::string::npos);
+  }
+}

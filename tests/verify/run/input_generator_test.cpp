@@ -257,3 +257,32 @@ TEST_CASE("input generator: the extreme set") {
     }
   }
 }
+
+// A vector parameter with an interval domain (EnvBRDF's sampled AB in [0, 1]²): a stream per component,
+// each drawn on its own over the interval, and each component's extremes with the other one nominal.
+TEST_CASE("input generator: a sampled float2 draws each component over its interval") {
+  const spec::TermInfo& env = term(Profile::Ue4, "EnvBRDF");
+  InputSet s = generate(env, 20000);
+  CHECK(s.stream_names ==
+        std::vector<std::string>{"SpecularColor.x", "SpecularColor.y", "SpecularColor.z", "AB.x", "AB.y"});
+  const std::vector<float>&x = stream(s, "AB.x"), &y = stream(s, "AB.y");
+  size_t equal = 0, tiny_x = 0, tiny_y = 0;
+  for (size_t i = 0; i < s.random_count; ++i) {
+    REQUIRE((x[i] >= 0 && x[i] <= 1 && y[i] >= 0 && y[i] <= 1));
+    equal += x[i] == y[i];
+    tiny_x += x[i] < 1e-6f, tiny_y += y[i] < 1e-6f;
+  }
+  CHECK(equal < 10);  // independent components, not one value twice
+  CHECK(tiny_x > 100);
+  CHECK(tiny_y > 100);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  bool x_alone = false, y_alone = false, both = false;
+  for (size_t i = s.random_count; i < s.n; ++i) {
+    x_alone |= std::isnan(x[i]) && y[i] == 0.5f;
+    y_alone |= x[i] == 0.5f && std::isnan(y[i]);
+    both |= bits(x[i]) == bits(nan) && bits(y[i]) == bits(nan);
+  }
+  CHECK(x_alone);
+  CHECK(y_alone);
+  CHECK(both);
+}
