@@ -72,6 +72,7 @@ std::string_view to_string(Semantic s) {
     case Semantic::SpecularColor: return "specular colour";
     case Semantic::F90: return "F90";
     case Semantic::Weight: return "weight";
+    case Semantic::Sampled: return "sampled";
   }
   return "?";
 }
@@ -79,6 +80,12 @@ std::string_view to_string(Semantic s) {
 bool is_colour(Semantic s) { return s == Semantic::DiffuseColor || s == Semantic::SpecularColor || s == Semantic::F90; }
 
 bool TermInfo::in_profile(Profile p) const { return std::find(profiles.begin(), profiles.end(), p) != profiles.end(); }
+
+const TableSample* TermInfo::sample_of(const std::string& param) const {
+  for (const TableSample& s : samples)
+    if (s.param == param) return &s;
+  return nullptr;
+}
 
 std::string TermInfo::key() const {
   std::vector<ir::Type> types;

@@ -47,6 +47,7 @@ std::vector<float> arguments(const spec::TermInfo& info, const ShadingConfigurat
       case spec::Semantic::SpecularColor: put3(c.colour); break;
       case spec::Semantic::F90: put3({1, 1, 1}); break;
       case spec::Semantic::Weight: put((p.domain.lo + p.domain.hi) / 2); break;
+      case spec::Semantic::Sampled: break;  // model_values declines such terms
     }
   }
   return a;
@@ -103,6 +104,9 @@ std::vector<ShadingConfiguration> shading_configurations(size_t n, uint64_t seed
 std::optional<ModelValues> model_values(const spec::Term& term, const ShadingConfiguration& c) {
   const std::string& ref = term.info.reference;
   if (ref == term.info.name) return std::nullopt;
+  // A value read from a table (EnvBRDF's AB) is no function of the configuration.
+  for (const spec::ParamInfo& p : term.info.params)
+    if (p.semantic == spec::Semantic::Sampled) return std::nullopt;
   ModelValues v{evaluate(term, c), {}};
   if (ref == "F_Fresnel without the 0.99 clamp") {
     for (double f0 : c.colour) v.model.push_back(exact_fresnel(f0, c.voh));

@@ -8,7 +8,8 @@
 //   - a term of the spec named by the reference (Vis_SmithJoint, D_Beckmann, V_Sheen), in any profile;
 //   - "F_Fresnel without the 0.99 clamp": the exact dielectric Fresnel of n = (1 + √F0) / (1 − √F0);
 //   - "split-sum pre-integrated GGX Smith Schlick": verify/model/split_sum.h.
-// Other references (Oren–Nayar's qualitative model) are not computed yet: model_error says none.
+// Other references (Oren–Nayar's qualitative model), and terms with a sampled input (EnvBRDF, whose AB is the
+// table's), are not computed yet: model_error says none.
 #pragma once
 #include <optional>
 #include <string>
