@@ -23,4 +23,13 @@ struct CpuTime {
 CpuTime time_cpp(const std::string& header_text, const ir::Function& f, const std::vector<std::vector<float>>& inputs,
                  size_t n, const std::vector<std::string>& flags, int runs = 7);
 
+// Several functions of one header in one program (one compile): |inputs[k]| holds |n| elements of each
+// stream of |functions[k]|. One CpuTime per function, in order.
+struct TimedFunction {
+  const ir::Function* function = nullptr;
+  std::vector<std::vector<float>> inputs;
+};
+std::vector<CpuTime> time_cpp_all(const std::string& header_text, const std::vector<TimedFunction>& functions, size_t n,
+                                  const std::vector<std::string>& flags, int runs = 7);
+
 }  // namespace brdf::verify

@@ -15,22 +15,37 @@
 using namespace brdf;
 
 namespace {
-verify::CpuTime time_term(const char* name, const std::vector<std::string>& flags) {
-  const auto terms = spec::find_terms(spec::Profile::Ue4, name);
-  const std::string header =
-      emit::emit_terms(terms, {emit::Target::Cpp, spec::Profile::Ue4, emit::Frame::Standalone, false});
-  spec::TracedModule tm = spec::trace_terms(terms);
+struct Timed {
+  std::vector<const spec::Term*> terms;
+  std::string header;
+  spec::TracedModule tm;
+  std::vector<verify::TimedFunction> functions;
+};
+Timed timed(const std::vector<const char*>& names) {
+  Timed t;
+  for (const char* name : names) t.terms.push_back(spec::find_terms(spec::Profile::Ue4, name).at(0));
+  t.header = emit::emit_terms(t.terms, {emit::Target::Cpp, spec::Profile::Ue4, emit::Frame::Standalone, false});
+  t.tm = spec::trace_terms(t.terms);
   verify::InputOptions io;
   io.random = 1 << 16;
   io.extremes = false;
-  const verify::InputSet in = verify::generate_inputs(terms[0]->info, io);
-  return verify::time_cpp(header, tm.module.at(tm.term_functions[0]), in.streams, in.n, flags, 5);
+  for (size_t k = 0; k < t.terms.size(); ++k)
+    t.functions.push_back(
+        {&t.tm.module.at(t.tm.term_functions[k]), verify::generate_inputs(t.terms[k]->info, io).streams});
+  return t;
+}
+verify::CpuTime time_term(const char* name, const std::vector<std::string>& flags) {
+  const Timed t = timed({name});
+  return verify::time_cpp(t.header, *t.functions[0].function, t.functions[0].inputs, 1 << 16, flags, 5);
 }
 }  // namespace
 
 TEST_CASE("cpp_timing_test: -O2 and -O3 -march=native; three pow cost more than one product") {
+  const Timed t = timed({"Diffuse_Lambert", "Diffuse_Gotanda"});
   for (const std::vector<std::string>& flags : {std::vector<std::string>{"-O2"}, {"-O3", "-march=native"}}) {
-    const verify::CpuTime lambert = time_term("Diffuse_Lambert", flags), gotanda = time_term("Diffuse_Gotanda", flags);
+    const std::vector<verify::CpuTime> times = verify::time_cpp_all(t.header, t.functions, 1 << 16, flags, 5);
+    REQUIRE(times.size() == 2);
+    const verify::CpuTime &lambert = times[0], &gotanda = times[1];
     CAPTURE(lambert.median_ns);
     CAPTURE(gotanda.median_ns);
     CHECK(lambert.runs == 5);
