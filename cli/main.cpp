@@ -6,6 +6,7 @@
 #include "cli/emit_command.h"
 #include "cli/exit_status.h"
 #include "cli/list_command.h"
+#include "cli/report_command.h"
 #include "cli/verify_command.h"
 #include "gen/version.h"
 
@@ -23,6 +24,8 @@ int main(int argc, char** argv) {
   CLI::App* list_cmd = add_list_command(app, list_args);
   VerifyArgs verify_args;
   CLI::App* verify_cmd = add_verify_command(app, verify_args);
+  ReportArgs report_args;
+  CLI::App* report_cmd = add_report_command(app, report_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -39,6 +42,7 @@ int main(int argc, char** argv) {
     if (*emit_cmd) return run_emit(emit_args);
     if (*list_cmd) return run_list(list_args);
     if (*verify_cmd) return run_verify(verify_args);
+    if (*report_cmd) return run_report(report_args);
   } catch (const CliError& e) {
     fmt::print(stderr, "brdfgen: error: {}\n", e.message);
     return e.status;

@@ -47,7 +47,8 @@ target_sources(brdfgen_verify PRIVATE
 # The probe of the device's + - * / sqrt at start-up (exact-op mode).
 target_sources(brdfgen_verify PRIVATE device/op_probe.cpp)
 
-target_sources(brdfgen_verify PRIVATE report/report.cpp report/svg_chart.cpp report/findings_json.cpp)
+target_sources(brdfgen_verify PRIVATE report/report.cpp report/svg_chart.cpp report/findings_json.cpp
+  report/report_data.cpp report/report_render.cpp)
 # Numerical stability: condition numbers from the dual-number gradient, the classifier, singular points.
 target_sources(brdfgen_verify PRIVATE stability/condition.cpp stability/classify.cpp stability/singular_points.cpp
   stability/sweep.cpp)

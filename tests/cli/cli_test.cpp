@@ -317,3 +317,11 @@ TEST_CASE("cli_test: list --precision fp16 names the constants that change in ha
   auto bad = brdfgen({"list", "--precision", "fp8"});
   CHECK(bad.status == 2);
 }
+
+TEST_CASE("cli_test: verify of a term without parameters alone (Vis_Implicit): the C++ driver reads no input") {
+  // Its driver once failed to build alone: the input accessor was unused, and -Werror made that an error.
+  auto r = brdfgen({"verify", "--terms", "Vis_Implicit", "--samples", "256"});
+  CAPTURE(r.output);
+  CHECK(r.status == 0);
+  CHECK(r.output.find("1 terms: 1 passed, 0 failed") != std::string::npos);
+}

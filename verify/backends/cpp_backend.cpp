@@ -41,7 +41,7 @@ std::string driver_source(const std::vector<CppUnit>& units) {
     s += fmt::format("namespace {} {{\n#include \"brdf{}.h\"\n}}  // namespace {}\n", units[u].wrap, u, units[u].wrap);
   s += "#include <sys/mman.h>\n#include <cstdio>\n#include <cstdlib>\n\n"
        "static const float* in;\nstatic float* out;\nstatic size_t n;\n"
-       "static float I(size_t stream, size_t i) { return in[stream * n + i]; }\n\n";
+       "[[maybe_unused]] static float I(size_t stream, size_t i) { return in[stream * n + i]; }\n\n";
   std::vector<std::pair<const ir::Function*, std::string>> fns;  // the function and its namespace prefix
   for (const CppUnit& u : units)
     for (uint32_t fn : u.functions) fns.emplace_back(&u.module->at(fn), u.wrap.empty() ? "" : u.wrap + "::");

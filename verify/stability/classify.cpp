@@ -19,9 +19,9 @@ std::string_view to_string(Classification c) {
   return "?";
 }
 
-Verdict classify(float computed, float exact, const Condition& c, uint64_t rounding_ops, bool in_domain,
-                 const StabilityLimits& limits) {
-  Verdict v;
+StabilityVerdict classify(float computed, float exact, const Condition& c, uint64_t rounding_ops, bool in_domain,
+                          const StabilityLimits& limits) {
+  StabilityVerdict v;
   v.error_ulps = ulp_distance(computed, exact);
   // NaN κ (the value is NaN in double) counts as no bound; the +1 is the final rounding.
   const double kappa_rel = std::isnan(c.relative) ? 0 : c.relative;

@@ -23,7 +23,7 @@ struct StabilityLimits {
   double ill_conditioned = 1024;
 };
 
-struct Verdict {
+struct StabilityVerdict {
   Classification classification = Classification::None;
   bool unstable = false;
   bool ill_conditioned = false;
@@ -33,7 +33,7 @@ struct Verdict {
 
 // One result component: |computed| (a backend's float), |exact| (the correctly rounded exact value),
 // |c| its condition numbers, |rounding_ops| the evaluation's rounding operations (rounding_operations()).
-Verdict classify(float computed, float exact, const Condition& c, uint64_t rounding_ops, bool in_domain,
-                 const StabilityLimits& limits = {});
+StabilityVerdict classify(float computed, float exact, const Condition& c, uint64_t rounding_ops, bool in_domain,
+                          const StabilityLimits& limits = {});
 
 }  // namespace brdf::verify

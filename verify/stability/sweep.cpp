@@ -89,11 +89,12 @@ bool exact_has(FindingKind k, float exact, const spec::OutputRange& range) {
   return false;
 }
 
-Classification classify_hazard(FindingKind k, float v, float exact, const Verdict& verdict, bool in_domain,
+Classification classify_hazard(FindingKind k, float v, float exact, const StabilityVerdict& verdict, bool in_domain,
                                const spec::OutputRange& range) {
-  if (k == FindingKind::Error)
-    return verdict.classification == Classification::None ? Classification::Unstable : verdict.classification;
   if (!in_domain) return Classification::OutOfDomain;
+  // Past the budget: the formula's fault where its error exceeds what a backward-stable evaluation reaches,
+  // else the mathematics' (its conditioning explains the error).
+  if (k == FindingKind::Error) return verdict.unstable ? Classification::Unstable : Classification::IllConditioned;
   if (!exact_has(k, exact, range)) return Classification::Unstable;  // the evaluation made it
   (void)v;
   return k == FindingKind::Nan || k == FindingKind::Inf ? Classification::IllConditioned : Classification::Model;
@@ -158,7 +159,7 @@ std::vector<Finding> sweep_term(const spec::Term& term, const SweepOptions& opti
       const uint64_t ulp = ulp_distance(got[c], want.value[c]);
       const std::optional<FindingKind> k = hazard(got[c], info.output, ulp, info.ulp_budget);
       if (!k) continue;
-      const Verdict v = classify(got[c], want.value[c], cond[c], ops, in_domain, options.limits);
+      const StabilityVerdict v = classify(got[c], want.value[c], cond[c], ops, in_domain, options.limits);
       const Classification cls = classify_hazard(*k, got[c], want.value[c], v, in_domain, info.output);
       // Out of domain, one region per kind; in domain, by where each input lies.
       std::vector<std::string> at;

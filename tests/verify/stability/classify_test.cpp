@@ -31,7 +31,7 @@ struct Probe {
   ir::Module m;
   uint32_t fn;
   explicit Probe(spec::Term t) : term(std::move(t)), fn(term.trace(m)) {}
-  verify::Verdict at(std::vector<float> args) {
+  verify::StabilityVerdict at(std::vector<float> args) {
     ir::FloatEvaluator fe(m);
     ir::DualEvaluator de(m);
     verify::ExactReference exact(m);
@@ -44,7 +44,7 @@ struct Probe {
 
 TEST_CASE("classify_test: (1 + x) - 1 near 0 is unstable; away from 0 it is fine") {
   Probe p(spec::define_term(kTest("cancel", {}, {spec::weight("x", -1, 1)}), &cancel));
-  const verify::Verdict near = p.at({1e-8f});  // 1 + 1e-8 rounds to 1: the result is 0, the exact 1e-8
+  const verify::StabilityVerdict near = p.at({1e-8f});  // 1 + 1e-8 rounds to 1: the result is 0, the exact 1e-8
   CHECK(near.classification == verify::Classification::Unstable);
   CHECK(near.error_ulps > 100000000);
   CHECK(near.explained_ulps == 3);  // two roundings, κ_rel = 1, and the final rounding
@@ -53,7 +53,7 @@ TEST_CASE("classify_test: (1 + x) - 1 near 0 is unstable; away from 0 it is fine
 
 TEST_CASE("classify_test: 1/NoV near 0 is ill-conditioned but stable") {
   Probe p(spec::define_term(kTest("reciprocal", {}, {spec::cosine("NoV", spec::Semantic::NoV)}), &reciprocal));
-  const verify::Verdict near = p.at({1e-6f});
+  const verify::StabilityVerdict near = p.at({1e-6f});
   CHECK(near.classification == verify::Classification::IllConditioned);
   CHECK(near.error_ulps == 0);  // IEEE division is correctly rounded
   CHECK_FALSE(near.unstable);
@@ -68,7 +68,7 @@ TEST_CASE("classify_test: x * y is neither, near 0 too") {
   Probe p(spec::define_term(kTest("product", {}, {spec::weight("x", 0, 1), spec::weight("y", 0, 1)}), &product));
   for (const std::vector<float>& args : {std::vector<float>{0.3f, 0.7f}, {1e-6f, 0.5f}, {1e-30f, 1e-8f}}) {
     CAPTURE(args[0]);
-    const verify::Verdict v = p.at(args);
+    const verify::StabilityVerdict v = p.at(args);
     CHECK(v.classification == verify::Classification::None);
     CHECK(v.error_ulps == 0);
   }
@@ -86,7 +86,7 @@ TEST_CASE("classify_test: a formula that is NaN at one float only is found there
   REQUIRE(points.size() == 1);
   CHECK(std::bit_cast<uint32_t>(points[0].args[0]) == std::bit_cast<uint32_t>(0.3f));  // x - 0.3f is 0 there
   CHECK(points[0].operand == "divisor of /");
-  const verify::Verdict v = p.at(points[0].args);
+  const verify::StabilityVerdict v = p.at(points[0].args);
   CHECK(v.classification == verify::Classification::IllConditioned);  // 0/0: the formula has no value there
   CHECK(std::isnan(ir::evaluate_float(fe, p.fn, points[0].args)[0]));
 }

@@ -1,0 +1,92 @@
+// cli/report_command.cpp — `brdfgen report`: measure (verify/report/report_data.h), render, write atomically.
+#include "cli/report_command.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "cli/choices.h"
+#include "cli/exit_status.h"
+#include "cli/output_files.h"
+#include "cli/term_selection.h"
+#include "emit/emit_options.h"
+#include "verify/backends/cpp_backend.h"
+#include "verify/device/shader_compiler.h"
+#include "verify/report/report_render.h"
+
+namespace brdf::cli {
+
+CLI::App* add_report_command(CLI::App& app, ReportArgs& a) {
+  CLI::App* cmd = app.add_subcommand(
+      "report",
+      "Error against run time and the stability findings, as report.html, report.md, report.json and "
+      "one SVG chart per family");
+  cmd->add_option("--terms", a.terms, "comma list of term names (default: every term of the profile)")->delimiter(',');
+  cmd->add_option("--api", a.api, "API profile: " + profile_choices() + ", or a comma list")
+      ->delimiter(',')
+      ->check(one_of(emit::parse_profile, profile_choices()))
+      ->capture_default_str();
+  cmd->add_option("--precision", a.precision,
+                  "fp32 (fp16 and relaxed are not in the report yet: `brdfgen verify --precision` checks them)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"fp32"}))
+      ->capture_default_str();
+  cmd->add_option("--device", a.device, "Vulkan device by name (or unique substring) or index; default: lavapipe");
+  cmd->add_option("--out", a.out, "directory to write into (created if missing)")->capture_default_str();
+  cmd->add_flag("--strict", a.strict, "exit 1 when an in-domain finding is unstable");
+  cmd->add_option("--samples", a.samples, "random inputs per term for the error (the extreme set comes on top)")
+      ->capture_default_str();
+  cmd->add_option("--seed", a.seed, "input seed")->capture_default_str();
+  cmd->add_flag("--no-cpu-timing", a.no_cpu_timing, "skip the emitted C++'s timing (two compiles)");
+  return cmd;
+}
+
+int run_report(const ReportArgs& a) {
+  verify::ReportOptions o;
+  o.profiles.clear();
+  for (const std::string& name : a.api) {
+    const spec::Profile p = *emit::parse_profile(name);
+    if (std::find(o.profiles.begin(), o.profiles.end(), p) != o.profiles.end())
+      throw CliError{kBadInput, fmt::format("--api names '{}' twice", name)};
+    o.profiles.push_back(p);
+    o.terms.push_back(select_terms(p, a.terms));
+  }
+  o.samples = a.samples;
+  o.seed = a.seed;
+  o.device = verify::DeviceSelector::parse(a.device);
+  o.cpu_timing = !a.no_cpu_timing;
+  // The output directory first: a report takes a while, and should not fail at its end.
+  std::error_code ec;
+  std::filesystem::create_directories(a.out, ec);
+  if (ec || !std::filesystem::is_directory(a.out))
+    throw CliError{kOutputError, fmt::format("{}: cannot create the directory: {}", a.out,
+                                             ec ? ec.message() : "a file of that name is in the way")};
+  verify::ReportData r;
+  try {
+    r = verify::gather_report(o);
+  } catch (const verify::VulkanUnavailable& e) {
+    throw CliError{kEnvironment, e.what()};
+  } catch (const verify::CompileError& e) {
+    throw CliError{kEnvironment, e.what()};
+  } catch (const verify::CppBackendError& e) {
+    throw CliError{kEnvironment, e.what()};
+  }
+  const std::filesystem::path dir(a.out);
+  std::vector<OutputFile> files{{(dir / "report.html").string(), verify::report_html(r)},
+                                {(dir / "report.md").string(), verify::report_markdown(r)},
+                                {(dir / "report.json").string(), verify::report_json(r).dump(2) + "\n"}};
+  for (const auto& [family, svg] : verify::family_charts(r)) files.push_back({(dir / (family + ".svg")).string(), svg});
+  write_files_atomically(files);
+  size_t in_domain = 0, unstable = 0;
+  for (const verify::TermData& t : r.terms)
+    for (const verify::Finding& f : t.findings) {
+      in_domain += f.classification != verify::Classification::OutOfDomain;
+      unstable += f.classification == verify::Classification::Unstable;
+    }
+  fmt::print("report: {} terms on {}; {} in-domain finding regions, {} of them unstable\n", r.terms.size(), r.device,
+             in_domain, unstable);
+  for (const OutputFile& f : files) fmt::print("wrote {}\n", f.path);
+  return a.strict && verify::has_unstable_finding(r) ? kCheckFailed : kOk;
+}
+
+}  // namespace brdf::cli

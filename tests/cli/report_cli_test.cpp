@@ -1,0 +1,70 @@
+// tests/cli/report_cli_test.cpp — `brdfgen report` end to end on lavapipe: the files it writes and what is in
+// them, --strict on a term with an unstable in-domain finding, and its usage and output errors.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/test_support.h"
+#include "verify/backends/process.h"
+
+using namespace brdf;
+
+namespace {
+verify::ProcessResult brdfgen(std::vector<std::string> args) {
+  args.insert(args.begin(), BRDFGEN_CLI_PATH);
+  return verify::run_process(args);
+}
+bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+}  // namespace
+
+TEST_CASE("report_cli_test: D_GGX and Vis_Neumann: the page, the Markdown, the JSON and a chart per family") {
+  test::TempDir dir;
+  const std::string out = (dir.path / "r").string();
+  const std::vector<std::string> args = {
+      "report", "--terms", "D_GGX,Vis_Neumann", "--samples", "2048", "--no-cpu-timing", "--out", out};
+  auto r = brdfgen(args);
+  CAPTURE(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(has(r.output, "report: 2 terms on llvmpipe"));
+  CHECK(has(r.output, "wrote " + out + "/report.html\n"));
+  for (const char* f : {"report.html", "report.md", "report.json", "ndf.svg", "visibility.svg"})
+    CHECK_MESSAGE(std::filesystem::exists(out + "/" + f), f);
+  const auto j = nlohmann::json::parse(test::read_file(out + "/report.json"));
+  REQUIRE(j["terms"].size() == 2);
+  CHECK(j["terms"][0]["term"] == "D_GGX(float,float)");
+  CHECK(j["terms"][0]["cost"]["glsl"] == 11);  // tests/verify/device/spirv_cost_test.cpp works it out
+  CHECK(j["terms"][0]["device_time_ns"]["timestamps"] == true);
+  CHECK(j["terms"][1]["model"]["model"] == "Vis_SmithJoint");
+  bool zero_over_zero = false;
+  for (const auto& f : j["findings"])
+    zero_over_zero = zero_over_zero || (f["term"] == "D_GGX(float,float)" && f["kind"] == "nan" &&
+                                        f["classification"] == "ill-conditioned" && f["inputs"]["Roughness"] == 0.0);
+  CHECK(zero_over_zero);
+  const std::string md = test::read_file(out + "/report.md");
+  CHECK(has(md, "| term | api | backend | max ULP | p99.9 ULP | mean ULP | bits | extreme bits |"));
+  CHECK(has(md, "| D_GGX(float,float) | ue4 | glsl/shipped/optimized | "));
+  CHECK(has(md, "lavapipe runs on this machine's CPU"));
+  const std::string html = test::read_file(out + "/report.html");
+  CHECK(html.rfind("<!DOCTYPE html>", 0) == 0);
+  CHECK(has(html, "<svg xmlns=\"http://www.w3.org/2000/svg\""));
+  CHECK_FALSE(has(html, "<script src"));  // nothing fetched: one self-contained file
+  CHECK_FALSE(has(html, "<link "));
+  // --strict: D_GGX's underflow at roughness 2^-14 (inf where the exact value is 2.3e16) is unstable in domain.
+  std::vector<std::string> strict = args;
+  strict.push_back("--strict");
+  CHECK(brdfgen(strict).status == 1);
+}
+
+TEST_CASE("report_cli_test: a precision the report does not have yet, and an output it cannot write") {
+  auto r = brdfgen({"report", "--precision", "fp16", "--terms", "D_GGX"});
+  CHECK(r.status == 2);
+  CHECK(has(r.output, "--precision"));
+  test::TempDir dir;
+  const std::string file = (dir.path / "plain").string();
+  { std::ofstream(file) << "x"; }
+  auto w = brdfgen({"report", "--terms", "Vis_Implicit", "--samples", "64", "--no-cpu-timing", "--out", file});
+  CHECK(w.status == 4);
+  CHECK(has(w.output, file + ": cannot create the directory"));
+}

@@ -1,0 +1,236 @@
+// verify/report/report_render.cpp — JSON, Markdown, HTML and the family charts of one report.
+#include "verify/report/report_render.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "verify/numbers/ulp.h"
+#include "verify/report/findings_json.h"
+#include "verify/report/svg_chart.h"
+
+namespace brdf::verify {
+namespace {
+
+const BackendError* backend(const TermData& t, std::string_view name) {
+  for (const BackendError& b : t.backends)
+    if (b.backend == name) return &b;
+  return nullptr;
+}
+
+std::string family_of(const TermData& t) { return std::string(spec::to_string(t.term->info.family)); }
+
+std::vector<std::string> families(const ReportData& r) {
+  std::vector<std::string> out;
+  for (const TermData& t : r.terms)
+    if (std::find(out.begin(), out.end(), family_of(t)) == out.end()) out.push_back(family_of(t));
+  return out;
+}
+
+std::string ns(const std::vector<CpuTime>& cpu, size_t k) {
+  return k < cpu.size() ? fmt::format("{:.2f}", cpu[k].median_ns) : "-";
+}
+
+// One row per term and chart backend: the cells every table form shares.
+std::vector<std::vector<std::string>> rows(const ReportData& r, const std::string& family) {
+  std::vector<std::vector<std::string>> out;
+  for (const TermData& t : r.terms) {
+    if (family_of(t) != family) continue;
+    for (const char* name : kChartBackends) {
+      const BackendError* b = backend(t, name);
+      if (!b) continue;
+      const bool cpp = std::string_view(name) == "cpp";
+      const double cost = std::string_view(name).starts_with("hlsl") ? t.hlsl_cost.weighted : t.glsl_cost.weighted;
+      out.push_back({t.key, std::string(spec::to_string(t.profile)), name, std::to_string(b->in_domain.max),
+                     std::to_string(b->in_domain.p999), fmt::format("{:.3f}", b->in_domain.mean),
+                     fmt::format("{:.1f}", b->in_domain.max_bits), fmt::format("{:.1f}", b->extreme.max_bits),
+                     fmt::format("{:g}", cost),
+                     cpp ? ns(t.cpu, 0) + " / " + ns(t.cpu, 1) : fmt::format("{:.2f}", t.device_time.median_ns),
+                     t.model ? fmt::format("{:.3g} / {:.3g}", t.model->max_abs, t.model->mean_rel) : "-"});
+    }
+  }
+  return out;
+}
+
+const std::vector<std::string> kHeader = {"term",
+                                          "api",
+                                          "backend",
+                                          "max ULP",
+                                          "p99.9 ULP",
+                                          "mean ULP",
+                                          "bits",
+                                          "extreme bits",
+                                          "cost (ALU ops)",
+                                          "time (ns/eval; C++: -O2 / -O3 native)",
+                                          "model: max abs / mean rel"};
+
+std::string md_row(const std::vector<std::string>& cells) {
+  return "| " + fmt::format("{}", fmt::join(cells, " | ")) + " |\n";
+}
+
+std::string html_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return out;
+}
+
+std::vector<const Finding*> in_domain_findings(const ReportData& r) {
+  std::vector<const Finding*> out;
+  for (const TermData& t : r.terms)
+    for (const Finding& f : t.findings)
+      if (f.classification != Classification::OutOfDomain) out.push_back(&f);
+  auto rank = [](const Finding* f) {
+    return f->classification == Classification::Unstable         ? 0
+           : f->classification == Classification::IllConditioned ? 1
+                                                                 : 2;
+  };
+  std::stable_sort(out.begin(), out.end(), [&](const Finding* a, const Finding* b) { return rank(a) < rank(b); });
+  return out;
+}
+
+std::vector<std::string> finding_cells(const Finding& f) {
+  std::vector<std::string> region;
+  for (size_t i = 0; i < f.params.size(); ++i) region.push_back(f.params[i] + " " + f.where[i]);
+  std::vector<std::string> worst;
+  for (size_t i = 0; i < f.names.size(); ++i) worst.push_back(fmt::format("{}={}", f.names[i], f.inputs[i]));
+  return {f.term,
+          std::string(to_string(f.kind)),
+          std::string(to_string(f.classification)),
+          fmt::format("{}", fmt::join(region, ", ")),
+          fmt::format("{}", fmt::join(worst, " ")),
+          fmt::format("{}", f.value),
+          fmt::format("{}", f.exact),
+          f.ulp == UINT64_MAX ? "-" : std::to_string(f.ulp),
+          std::to_string(f.samples)};
+}
+const std::vector<std::string> kFindingHeader = {"term",  "kind",  "class", "region", "worst inputs",
+                                                 "value", "exact", "ULP",   "samples"};
+
+std::string device_note(const ReportData& r) {
+  return r.device_is_cpu ? fmt::format(
+                               "Device: {}. lavapipe runs on this machine's CPU: its device times are a CPU's, "
+                               "not a GPU's; `--device` runs the same report on a real GPU.",
+                               r.device)
+                         : fmt::format("Device: {}.", r.device);
+}
+
+constexpr size_t kTopFindings = 40;
+
+}  // namespace
+
+bool has_unstable_finding(const ReportData& r) {
+  for (const Finding* f : in_domain_findings(r))
+    if (f->classification == Classification::Unstable) return true;
+  return false;
+}
+
+nlohmann::ordered_json report_json(const ReportData& r) {
+  auto ulps = [](const UlpSummary& s) {
+    return nlohmann::ordered_json{
+        {"max_ulp", s.max}, {"p999_ulp", s.p999}, {"mean_ulp", s.mean}, {"max_bits", s.max_bits}};
+  };
+  nlohmann::ordered_json terms = nlohmann::ordered_json::array(), findings = nlohmann::ordered_json::array();
+  for (const TermData& t : r.terms) {
+    nlohmann::ordered_json backends = nlohmann::ordered_json::array();
+    for (const BackendError& b : t.backends)
+      backends.push_back({{"backend", b.backend}, {"in_domain", ulps(b.in_domain)}, {"extreme", ulps(b.extreme)}});
+    nlohmann::ordered_json cpu = nlohmann::ordered_json::object();
+    for (const CpuTime& c : t.cpu)
+      cpu[c.flags] = {{"median_ns", c.median_ns}, {"min_ns", c.min_ns}, {"max_ns", c.max_ns}};
+    nlohmann::ordered_json j;
+    j["term"] = t.key;
+    j["api"] = spec::to_string(t.profile);
+    j["family"] = spec::to_string(t.term->info.family);
+    j["precision"] = "fp32";
+    j["backends"] = backends;
+    j["cost"] = {{"glsl", t.glsl_cost.weighted},
+                 {"hlsl", t.hlsl_cost.weighted},
+                 {"glsl_operations", t.glsl_cost.operations},
+                 {"glsl_transcendental", t.glsl_cost.transcendental}};
+    j["device_time_ns"] = {{"median", t.device_time.median_ns},
+                           {"min", t.device_time.min_ns},
+                           {"max", t.device_time.max_ns},
+                           {"runs", t.device_time.runs},
+                           {"timestamps", t.device_time.device_timing}};
+    j["cpu_time_ns"] = cpu;
+    j["model"] = t.model ? nlohmann::ordered_json{{"model", t.model->model},     {"samples", t.model->samples},
+                                                  {"max_abs", t.model->max_abs}, {"mean_abs", t.model->mean_abs},
+                                                  {"max_rel", t.model->max_rel}, {"mean_rel", t.model->mean_rel}}
+                         : nlohmann::ordered_json();
+    terms.push_back(j);
+    for (const Finding& f : t.findings) findings.push_back(finding_json(f, spec::to_string(t.profile), "fp32", "cpp"));
+  }
+  return {{"device", r.device}, {"device_is_cpu", r.device_is_cpu}, {"terms", terms}, {"findings", findings}};
+}
+
+std::string report_markdown(const ReportData& r) {
+  std::string s = "# brdfgen report: error against run time\n\n" + device_note(r) +
+                  " Errors are in ULPs against the exact value of each term's own mathematics, over in-domain "
+                  "random inputs (the extreme set apart); bits = log2(1 + ULPs).\n";
+  for (const std::string& fam : families(r)) {
+    s += fmt::format("\n## {}\n\n![{} chart]({}.svg)\n\n", fam, fam, fam) + md_row(kHeader) +
+         md_row(std::vector<std::string>(kHeader.size(), "---"));
+    for (const std::vector<std::string>& row : rows(r, fam)) s += md_row(row);
+  }
+  const std::vector<const Finding*> fs = in_domain_findings(r);
+  s += fmt::format("\n## Stability findings (in domain: {}; the first {} shown)\n\n", fs.size(),
+                   std::min(fs.size(), kTopFindings)) +
+       md_row(kFindingHeader) + md_row(std::vector<std::string>(kFindingHeader.size(), "---"));
+  for (size_t i = 0; i < fs.size() && i < kTopFindings; ++i) s += md_row(finding_cells(*fs[i]));
+  return s;
+}
+
+std::map<std::string, std::string> family_charts(const ReportData& r) {
+  std::map<std::string, std::string> out;
+  for (const std::string& fam : families(r)) {
+    std::vector<ChartPoint> points;
+    for (const TermData& t : r.terms) {
+      if (family_of(t) != fam) continue;
+      for (const char* name : kChartBackends)
+        if (const BackendError* b = backend(t, name)) {
+          const double cost = std::string_view(name).starts_with("hlsl") ? t.hlsl_cost.weighted : t.glsl_cost.weighted;
+          points.push_back({t.term->info.name, name, std::max(cost, 1.0), static_cast<double>(b->in_domain.max),
+                            fmt::format("{} ({}), p99.9 {} ULP, mean {:.3f} ULP", t.key, spec::to_string(t.profile),
+                                        b->in_domain.p999, b->in_domain.mean)});
+        }
+    }
+    out[fam] = svg_chart(points, {.title = fam + ": in-domain error against static cost"});
+  }
+  return out;
+}
+
+std::string report_html(const ReportData& r) {
+  const std::map<std::string, std::string> charts = family_charts(r);
+  std::string s =
+      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>brdfgen report</title>\n<style>"
+      "body{font-family:sans-serif;margin:2em;max-width:1200px}table{border-collapse:collapse;font-size:12px;margin:"
+      "1em 0}"
+      "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}td:first-child,th:first-child{text-align:left}"
+      "tr:nth-child(even){background:#f6f6f6}svg .point:hover circle{r:6}</style></head><body>\n"
+      "<h1>brdfgen report: error against run time</h1>\n<p>" +
+      html_escape(device_note(r)) +
+      " Errors are in ULPs against the exact value of each term's own mathematics over in-domain random inputs; "
+      "point at a chart's point for its numbers.</p>\n";
+  auto table = [](const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& body) {
+    std::string t = "<table><tr>";
+    for (const std::string& h : header) t += "<th>" + html_escape(h) + "</th>";
+    t += "</tr>\n";
+    for (const std::vector<std::string>& row : body) {
+      t += "<tr>";
+      for (const std::string& c : row) t += "<td>" + html_escape(c) + "</td>";
+      t += "</tr>\n";
+    }
+    return t + "</table>\n";
+  };
+  for (const std::string& fam : families(r))
+    s += "<h2>" + html_escape(fam) + "</h2>\n" + charts.at(fam) + table(kHeader, rows(r, fam));
+  const std::vector<const Finding*> fs = in_domain_findings(r);
+  std::vector<std::vector<std::string>> body;
+  for (size_t i = 0; i < fs.size() && i < kTopFindings; ++i) body.push_back(finding_cells(*fs[i]));
+  s += fmt::format("<h2>Stability findings</h2>\n<p>{} in-domain regions; the first {} by severity.</p>\n", fs.size(),
+                   body.size()) +
+       table(kFindingHeader, body) + "</body></html>\n";
+  return s;
+}
+
+}  // namespace brdf::verify
