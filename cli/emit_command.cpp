@@ -51,6 +51,12 @@ CLI::App* add_emit_command(CLI::App& app, EmitArgs& a) {
   cmd->add_flag("--exact-ops", a.exact_ops,
                 "replace pow, exp, exp2, log, log2 and rsqrt with software built from correctly rounded "
                 "operations, alike in every target (implies --precise)");
+  cmd->add_option("--precision", a.precisions,
+                  "fp32 (float), fp16 (HLSL half, GLSL float16_t, C++ brdf::half) or relaxed (HLSL min16float, GLSL "
+                  "mediump; not C++), or a comma list of them")
+      ->delimiter(',')
+      ->check(one_of(spec::parse_precision, "fp32, fp16 or relaxed"))
+      ->capture_default_str();
   return cmd;
 }
 
@@ -64,6 +70,18 @@ int run_emit(const EmitArgs& a) {
   base.frame = a.frame.empty() ? emit::default_frame(profile) : *emit::parse_frame(a.frame);
   base.precise = a.precise;
   base.exact_ops = a.exact_ops;
+  std::vector<spec::Precision> precisions;
+  for (const std::string& p : a.precisions) precisions.push_back(*spec::parse_precision(p));
+  for (spec::Precision p : precisions) {
+    if (p == spec::Precision::Fp32) continue;
+    if (a.exact_ops)
+      throw CliError{kBadInput,
+                     fmt::format("--exact-ops --precision {}: exact-op mode is fp32 only", spec::to_string(p))};
+    for (emit::Target t : targets)
+      if (p == spec::Precision::Relaxed && t == emit::Target::Cpp)
+        throw CliError{kBadInput,
+                       "--precision relaxed --target cpp: C++ has no relaxed type (emit C++ in fp32 or fp16)"};
+  }
   std::vector<const spec::Term*> terms;
   std::optional<SceneSelection> scene;
   std::optional<SceneSpecialization> specialized;
@@ -81,22 +99,26 @@ int run_emit(const EmitArgs& a) {
   }
 
   namespace fs = std::filesystem;
-  bool to_dir = targets.size() > 1 || (!a.output.empty() && (a.output.back() == '/' || fs::is_directory(a.output)));
-  if (a.output.empty() && targets.size() > 1) throw CliError{kBadInput, "several --target values need -o DIRECTORY"};
+  const bool several = targets.size() * precisions.size() > 1;
+  bool to_dir = several || (!a.output.empty() && (a.output.back() == '/' || fs::is_directory(a.output)));
+  if (a.output.empty() && several)
+    throw CliError{kBadInput, targets.size() > 1 ? "several --target values need -o DIRECTORY"
+                                                 : "several --precision values need -o DIRECTORY"};
   if (to_dir) {
     std::error_code ec;
     fs::create_directories(a.output, ec);
     if (ec) throw CliError{kOutputError, fmt::format("cannot create directory {}: {}", a.output, ec.message())};
   }
   std::vector<OutputFile> files;
-  for (emit::Target t : targets) {
-    emit::EmitOptions o = base;
-    o.target = t;
-    std::string text = emit::emit_terms(terms, o);
-    std::string path =
-        to_dir ? (fs::path(a.output) / fmt::format("brdf.{}", emit::file_extension(t))).string() : a.output;
-    files.push_back({path, std::move(text)});
-  }
+  for (spec::Precision p : precisions)
+    for (emit::Target t : targets) {
+      emit::EmitOptions o = base;
+      o.target = t;
+      o.precision = p;
+      std::string text = emit::emit_terms(terms, o);
+      std::string path = to_dir ? (fs::path(a.output) / emit::file_name(t, p)).string() : a.output;
+      files.push_back({path, std::move(text)});
+    }
   if (a.output.empty()) {
     fmt::print("{}", files[0].contents);
     return kOk;

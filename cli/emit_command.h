@@ -14,9 +14,10 @@ struct EmitArgs {
   std::string output;  // empty: stdout (one target only)
   bool precise = false;
   bool exact_ops = false;
-  std::string scene;               // --scene FILE: only the terms the scene needs, plus manifest.json
-  std::string profile = "unreal";  // --profile NAME|FILE: the scene profile
-  bool specialize = false;         // --specialize: the scene's terms specialized to its ranges
+  std::vector<std::string> precisions{"fp32"};  // --precision: a comma list
+  std::string scene;                            // --scene FILE: only the terms the scene needs, plus manifest.json
+  std::string profile = "unreal";               // --profile NAME|FILE: the scene profile
+  bool specialize = false;                      // --specialize: the scene's terms specialized to its ranges
 };
 
 // Registers the subcommand; |args| receives its options.

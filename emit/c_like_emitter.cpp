@@ -1,12 +1,18 @@
 // emit/c_like_emitter.cpp — traversal, local naming, precedence and layout shared by every target.
 #include "emit/c_like_emitter.h"
 
+#include "emit/banner.h"
+
 #include <fmt/format.h>
 #include <algorithm>
+#include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include "gen/ir/diagnostics.h"
+#include "gen/ir/half.h"
 #include "gen/passes/dependency_closure.h"
+#include "spec/half_constants.h"
 
 namespace brdf::emit {
 using ir::Node;
@@ -52,6 +58,62 @@ bool CLikeEmitter::defines_impl(const ir::Function& f, const EmitOptions&) const
 }
 bool CLikeEmitter::defines_symbols_impl(const EmitOptions&) const { return true; }
 
+spec::Precision CLikeEmitter::signature_precision_impl(const spec::TermInfo*, const EmitOptions& o) const {
+  return o.precision;
+}
+
+const CLikeEmitter::PrecisionSpelling& CLikeEmitter::spelling(spec::Precision p) const {
+  const PrecisionSpelling* s = precision_spelling_impl(p);
+  if (!s) throw std::invalid_argument(fmt::format("this target has no {} precision", spec::to_string(p)));
+  return *s;
+}
+
+std::string CLikeEmitter::type_name(ir::Type t, spec::Precision p) const {
+  if (p == spec::Precision::Fp32 || !t.is_float()) return type_name_impl(t);
+  const PrecisionSpelling& s = spelling(p);
+  return t.width == 1 ? std::string(s.scalar) : fmt::format("{}{}", s.vector, t.width);
+}
+
+std::string CLikeEmitter::constructor_name(ir::Type t, spec::Precision p) const {
+  if (p == spec::Precision::Fp32 || !t.is_float()) return type_name_impl(t);
+  if (t.width == 1) return std::string(spelling(p).cast);
+  return fmt::format("{}{}", spelling(p).constructor, t.width);
+}
+
+// fp16 prints the value a half holds (finite or not: a literal above 65504 is printed as written, and
+// the compiler rounds it to inf as the comment says); relaxed prints the spec's float value, which a
+// device running the operation in fp16 rounds itself.
+std::string CLikeEmitter::literal(float v, spec::Precision p) const {
+  if (p == spec::Precision::Fp32) return literal_impl(v);
+  const float h = round_to_half(v);
+  const float shown = p == spec::Precision::Fp16 && std::isfinite(h) ? h : v;
+  return fmt::format(fmt::runtime(spelling(p).literal), decimal(shown));
+}
+
+std::string CLikeEmitter::symbol_name(const std::string& symbol, spec::Precision p) const {
+  return p == spec::Precision::Fp32 ? symbol : fmt::format("{}_{}", symbol, spec::to_string(p));
+}
+
+std::string CLikeEmitter::function_name(const ir::Function& f, spec::Precision p) const {
+  if (p == spec::Precision::Fp32) return f.name;
+  bool overloads = false;
+  for (const ir::Parameter& q : f.params) overloads |= q.type.is_float() && !spelling(p).suffix_functions;
+  if (overloads) return f.name;
+  return fmt::format("{}_{}", f.name, spec::to_string(p));
+}
+
+namespace {
+// The comment on a line whose literal |v| changes in half ("" when it does not): fp16 holds the rounded
+// value, relaxed may (a device may run the operation in fp16).
+std::string half_note(float v, spec::Precision p) {
+  if (p == spec::Precision::Fp32) return "";
+  const std::string_view change = spec::half_change(v);
+  if (change.empty()) return "";
+  return fmt::format("{} {} {} in half ({})", CLikeEmitter::decimal(v), p == spec::Precision::Fp16 ? "is" : "may be",
+                     CLikeEmitter::decimal(round_to_half(v)), change);
+}
+}  // namespace
+
 bool CLikeEmitter::try_emit_swizzle_impl(const std::string&, uint32_t, ir::Type, std::string&) const { return false; }
 
 // How a body pins its arithmetic (--precise, and exact-op mode). Pinned: the locals and expressions of the
@@ -69,16 +131,20 @@ enum class Pinning { None, Pinned };
 // where the spec would chain more, the inner literal expressions become locals (`float t0 = 21.0 / 20.0;`).
 class CLikeEmitter::FunctionPrinter {
  public:
-  FunctionPrinter(const CLikeEmitter& e, const ir::Module& m, const ir::Function& f, Pinning pinning)
+  FunctionPrinter(const CLikeEmitter& e, const ir::Module& m, const ir::Function& f, Pinning pinning,
+                  spec::Precision precision)
       : e_(e),
         m_(m),
         f_(f),
         g_(f.graph),
         pinned_(pinning == Pinning::Pinned),
+        p_(precision),
+        in_locals_(precision != spec::Precision::Fp32 && e.spelling(precision).values_in_locals),
         local_(g_.size(), 0),
         names_(g_.size()),
         literal_ops_(g_.size(), -1),
-        call_arg_(g_.size(), 0) {}
+        call_arg_(g_.size(), 0),
+        compare_arg_(g_.size(), 0) {}
 
   std::string body() {
     const std::vector<char> live = ir::live_nodes(g_, f_.result);
@@ -89,6 +155,7 @@ class CLikeEmitter::FunctionPrinter {
         for (NodeId a : g_.node(static_cast<NodeId>(i)).operands()) {
           ++uses[a];
           if (g_.node(static_cast<NodeId>(i)).op == Op::Call) call_arg_[a] = 1;
+          if (ir::has_flag(g_.node(static_cast<NodeId>(i)).op, ir::kCompare)) compare_arg_[a] = 1;
         }
     for (const ir::Parameter& p : f_.params) taken_.insert(p.name);
     std::string out;
@@ -103,7 +170,8 @@ class CLikeEmitter::FunctionPrinter {
       if (wants_local(id, n, uses[id])) declare(id, out);
       literal_ops_[id] = literal_ops(id, n);
     }
-    return out + fmt::format("\treturn {};\n", expr(f_.result).text);
+    std::string value = expr(f_.result).text;
+    return out + fmt::format("\treturn {};{}\n", value, take_notes());
   }
 
  private:
@@ -115,7 +183,8 @@ class CLikeEmitter::FunctionPrinter {
   bool wants_local(NodeId id, const Node& n, int uses) const {
     if (is_leaf(id) || n.type == ir::Type::boolean()) return false;
     if (!g_.name(id).empty()) return true;
-    if (pinned_ && (id == f_.result || call_arg_[id])) return true;
+    if ((pinned_ || in_locals_) && (id == f_.result || call_arg_[id])) return true;
+    if (in_locals_ && compare_arg_[id]) return true;
     if (uses < 2) return false;
     if (n.op == Op::Call) return true;
     for (NodeId a : n.operands())
@@ -161,16 +230,26 @@ class CLikeEmitter::FunctionPrinter {
     local_[id] = 1;
     names_[id] = name;
     const bool precise = pinned_ && n.type.is_float();
-    out += fmt::format("\t{}{} {} = {};\n", precise ? e_.precise_impl() : "", e_.type_name_impl(n.type), name, value);
+    out += fmt::format("\t{}{} {} = {};{}\n", precise ? e_.precise_impl() : "", e_.type_name(n.type, p_), name, value,
+                       take_notes());
+  }
+
+  // The comment for the literals printed since the last line (" // 0.04 is 0.040008545 in half (rounded)").
+  std::string take_notes() {
+    std::string s;
+    for (const std::string& note : notes_) s += (s.empty() ? " // " : "; ") + note;
+    notes_.clear();
+    return s;
   }
 
   Printed expr(NodeId id) const {
     const Node& n = g_.node(id);
     if (local_[id] || n.op == Op::Param) return {names_[id], Prec::Primary};
     if (n.op == Op::Const) {
-      if (n.aux == 1) return {g_.name(id), Prec::Primary};
+      if (n.aux == 1) return {e_.symbol_name(g_.name(id), p_), Prec::Primary};
       if (n.type == ir::Type::boolean()) return {n.value != 0 ? "true" : "false", Prec::Primary};
-      std::string lit = e_.literal_impl(n.value);
+      if (std::string note = half_note(n.value, p_); !note.empty()) notes_.insert(note);
+      std::string lit = e_.literal(n.value, p_);
       return {lit, lit[0] == '-' ? Prec::Unary : Prec::Primary};
     }
     const ir::OpInfo& info = ir::op_info(n.op);
@@ -206,7 +285,7 @@ class CLikeEmitter::FunctionPrinter {
       }
       case Op::Construct:
       case Op::Call: {
-        std::string s = n.op == Op::Call ? m_.at(n.aux).name : e_.type_name_impl(n.type);
+        std::string s = n.op == Op::Call ? e_.function_name(m_.at(n.aux), p_) : e_.constructor_name(n.type, p_);
         s += "(";
         for (int k = 0; k < n.nargs; ++k) s += (k ? ", " : "") + operand(k, Prec::Conditional);
         return {s + ")", Prec::Postfix};
@@ -214,6 +293,14 @@ class CLikeEmitter::FunctionPrinter {
       default: break;
     }
     internal_check(ir::has_flag(n.op, ir::kIntrinsic)) << "no printing rule for " << info.name;
+    Printed call = intrinsic(n);
+    if (p_ == spec::Precision::Fp32 || !e_.spelling(p_).cast_intrinsics) return call;
+    return {fmt::format("{}({})", e_.constructor_name(n.type, p_), call.text), Prec::Postfix};
+  }
+
+  Printed intrinsic(const Node& n) const {
+    auto operand = [&](int k, Prec need) { return wrap(expr(n.args[k]), need); };
+    const ir::OpInfo& info = ir::op_info(n.op);
     std::string_view spell = e_.intrinsics_impl()[static_cast<int>(n.op)];
     if (spell.empty()) spell = info.token;
     if (spell.find('$') == std::string_view::npos) {
@@ -225,6 +312,11 @@ class CLikeEmitter::FunctionPrinter {
     for (size_t i = 0; i < spell.size(); ++i) {
       if (spell[i] != '$') {
         s += spell[i];
+        continue;
+      }
+      if (spell[i + 1] == 'k') {  // $k0, $k1: a literal in this precision
+        s += e_.literal(static_cast<float>(spell[i + 2] - '0'), p_);
+        i += 2;
         continue;
       }
       bool unary = spell[i + 1] == 'u';
@@ -240,12 +332,16 @@ class CLikeEmitter::FunctionPrinter {
   const ir::Function& f_;
   const ir::Graph& g_;
   bool pinned_;
+  spec::Precision p_;  // of the body
+  bool in_locals_;     // PrecisionSpelling::values_in_locals
   std::vector<char> local_;
   std::vector<std::string> names_;
   std::vector<int> literal_ops_;  // per node: literal_ops() once decided; -1 before
   std::set<std::string> taken_;
   int temps_ = 0;
-  std::vector<char> call_arg_;  // an operand of a call
+  std::vector<char> call_arg_;           // an operand of a call
+  std::vector<char> compare_arg_;        // an operand of a comparison
+  mutable std::set<std::string> notes_;  // half_note()s of the literals printed since the last line
 };
 
 std::string CLikeEmitter::emit_function(const ir::Module& m, uint32_t fn, const spec::TermInfo* info,
@@ -253,27 +349,43 @@ std::string CLikeEmitter::emit_function(const ir::Module& m, uint32_t fn, const 
   const ir::Function& f = m.at(fn);
   std::string s;
   if (info && !info->citation.empty()) s += "// " + info->citation + "\n";
-  s += function_qualifier_impl() + type_name_impl(f.result_type) + " " + f.name + "(";
+  const spec::Precision sig = signature_precision_impl(info, o);
+  s += function_qualifier_impl() + type_name(f.result_type, sig) + " " + function_name(f, o.precision) + "(";
   for (size_t i = 0; i < f.params.size(); ++i)
-    s += (i ? ", " : "") + type_name_impl(f.params[i].type) + " " + f.params[i].name;
+    s += (i ? ", " : "") + type_name(f.params[i].type, sig) + " " + f.params[i].name;
   s += ")\n{\n";
   const Pinning pinning = o.target != Target::Cpp && (o.precise || o.exact_ops) ? Pinning::Pinned : Pinning::None;
-  s += FunctionPrinter(*this, m, f, pinning).body();
+  s += FunctionPrinter(*this, m, f, pinning, o.precision).body();
   return s + "}\n";
+}
+
+std::string CLikeEmitter::constant_decl(const std::string& name, float value) const {
+  if (precision_ == spec::Precision::Fp32) return constant_decl_impl(name, value);
+  const std::string note = half_note(value, precision_);
+  return fmt::format(fmt::runtime(spelling(precision_).constant), symbol_name(name, precision_),
+                     literal(value, precision_)) +
+         (note.empty() ? "" : " // " + note) + "\n";
 }
 
 std::string CLikeEmitter::emit_file(const EmitUnit& unit, const EmitOptions& o) {
   const ir::Module& m = *unit.module;
   std::vector<uint32_t> closure = passes::dependency_closure(m, unit.term_functions);
+  if (o.precision != spec::Precision::Fp32) spelling(o.precision);  // (throws when the target has none)
+  precision_ = o.precision;
   std::string s = file_begin_impl(o);
-  if (defines_symbols_impl(o)) {
+  // The precision's note follows the banner, which every target's frame begins with.
+  const std::string head = banner(o);
+  internal_check(s.starts_with(head)) << "a file frame that does not begin with the banner";
+  if (o.precision != spec::Precision::Fp32) s.insert(head.size(), spelling(o.precision).note);
+  // The symbols of another precision are the file's own (PI_fp16): declared in every frame.
+  if (defines_symbols_impl(o) || o.precision != spec::Precision::Fp32) {
     std::set<std::string> symbols;
     std::string decls;
     for (uint32_t fn : closure) {
       const ir::Graph& g = m.at(fn).graph;
       for (NodeId id = 0; id < g.size(); ++id)
         if (g.node(id).op == Op::Const && g.node(id).aux == 1 && symbols.insert(g.name(id)).second)
-          decls += constant_decl_impl(g.name(id), g.node(id).value);
+          decls += constant_decl(g.name(id), g.node(id).value);
     }
     if (!decls.empty()) s += decls + "\n";
   }

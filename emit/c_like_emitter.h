@@ -10,6 +10,12 @@
 // a longer chain, or a transcendental of literals, gets locals (`float t0 = 21.0 / 20.0;`).
 // In precise mode (and exact-op mode) the locals are the plain form's, each `precise`, with the returned
 // value and every call argument a local, so that every operation is in a precise local's expression.
+// In fp16 and relaxed precision (EmitOptions::precision) the core spells types, constructors and literals
+// from the target's PrecisionSpelling table, and names: a named constant (PI) takes the suffix
+// _<precision> (PI_fp16) so that files of several precisions can be included together; a function keeps
+// its name (an overload) unless the table says the language has no overload by precision (GLSL mediump
+// float is float), then it takes the suffix too (D_GGX_relaxed). In fp16 a literal prints its
+// half-rounded value, and a line whose literal changes in half says so in a comment.
 #pragma once
 #include <array>
 #include <string>
@@ -31,11 +37,33 @@ class CLikeEmitter {
  public:
   virtual ~CLikeEmitter() = default;
   std::string emit_file(const EmitUnit& unit, const EmitOptions& options);
+  // Shortest round-trip decimal that reads as a float literal ("1.0", "0.5", "1e-05").
+  static std::string decimal(float v);
 
  protected:
   // Per-target spelling of an intrinsic: a function name ("mix"), or a template where $0 is an operand
   // in argument position and $u0 an operand that must bind at least as tightly as a unary op.
+  // $k0 and $k1 are the literals 0 and 1 spelled in the precision being emitted (0.0, 0.0hf).
   using IntrinsicTable = std::array<std::string_view, 64>;
+
+  // How a target spells code in a precision other than fp32: a table, not code.
+  struct PrecisionSpelling {
+    std::string_view scalar;       // a declaration's scalar type: "half", "float16_t", "mediump float"
+    std::string_view vector;       // a declaration's vector type, before its width: "half", "f16vec", "mediump vec"
+    std::string_view constructor;  // a vector constructor, before its width: "half", "f16vec", "vec"
+    std::string_view cast;         // a scalar conversion: "half", "float16_t", "float"
+    std::string_view literal;      // a literal around its decimal, "{}" standing for it: "{}h", "half({}f)"
+    std::string_view constant;     // a named constant's declaration, "{}" standing for name, then value
+    bool suffix_functions;         // no overloads by precision: functions are named F_<precision>
+    // The returned value and every call and comparison operand are locals (as when pinned, plus the
+    // comparisons): a front end that gives an expression a precision only from the variable it is
+    // assigned to (glslang's HLSL) sees every one.
+    bool values_in_locals;
+    // Every intrinsic's result is cast to the precision's type (half(max(x, y))): a front end without the
+    // precision's overloads (glslang 12's HLSL has no half intrinsics) computes them in float.
+    bool cast_intrinsics;
+    std::string_view note;  // comment lines after the banner: what the includer must enable
+  };
 
   virtual std::string type_name_impl(ir::Type t) const = 0;
   virtual std::string literal_impl(float v) const = 0;
@@ -50,13 +78,28 @@ class CLikeEmitter {
   virtual std::string precise_impl() const { return "precise "; }
   // Real semantic exceptions (C++ has no swizzle syntax for several components). Return true if handled.
   virtual bool try_emit_swizzle_impl(const std::string& operand, uint32_t aux, ir::Type result, std::string& out) const;
+  // The target's spelling of precision |p| (not Fp32), or nullptr when the target has none.
+  virtual const PrecisionSpelling* precision_spelling_impl(spec::Precision p) const = 0;
+  // The precision a term's signature is spelled in (its body is always in o.precision); default o.precision.
+  virtual spec::Precision signature_precision_impl(const spec::TermInfo* info, const EmitOptions& o) const;
 
-  // Shortest round-trip decimal that reads as a float literal ("1.0", "0.5", "1e-05").
-  static std::string decimal(float v);
+  // The spellings at precision |p| (Fp32: the _impl hooks' own), for the core and the targets' hooks.
+  std::string type_name(ir::Type t, spec::Precision p) const;
+  std::string constructor_name(ir::Type t, spec::Precision p) const;
+  std::string literal(float v, spec::Precision p) const;
+  // A named constant's (|symbol|) or a function's name in the file of precision |p|. A function without a
+  // float parameter (Vis_Implicit()) cannot overload by precision: it takes the suffix in every language.
+  std::string symbol_name(const std::string& symbol, spec::Precision p) const;
+  std::string function_name(const ir::Function& f, spec::Precision p) const;
+  // The precision of the file being emitted (set by emit_file), for hooks that take no options.
+  spec::Precision precision() const { return precision_; }
 
  private:
   class FunctionPrinter;
   std::string emit_function(const ir::Module& m, uint32_t fn, const spec::TermInfo* info, const EmitOptions& o);
+  const PrecisionSpelling& spelling(spec::Precision p) const;
+  std::string constant_decl(const std::string& name, float value) const;
+  spec::Precision precision_ = spec::Precision::Fp32;
 };
 
 }  // namespace brdf::emit

@@ -40,6 +40,8 @@ std::string CppEmitter::file_begin_impl(const EmitOptions& o) const {
 
 std::string CppEmitter::file_end_impl(const EmitOptions&) const { return "}  // namespace brdf\n"; }
 
+const CLikeEmitter::PrecisionSpelling* CppEmitter::precision_spelling_impl(spec::Precision) const { return nullptr; }
+
 std::string CppEmitter::constant_decl_impl(const std::string& name, float value) const {
   return "inline constexpr float " + name + " = " + decimal(value) + "f;\n";
 }

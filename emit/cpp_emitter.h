@@ -16,6 +16,7 @@ class CppEmitter : public CLikeEmitter {
   std::string file_begin_impl(const EmitOptions& o) const override;
   std::string file_end_impl(const EmitOptions& o) const override;
   std::string constant_decl_impl(const std::string& name, float value) const override;
+  const PrecisionSpelling* precision_spelling_impl(spec::Precision p) const override;
   std::string function_qualifier_impl() const override { return "inline "; }
   std::string precise_impl() const override { return ""; }
   bool try_emit_swizzle_impl(const std::string& operand, uint32_t aux, ir::Type result,

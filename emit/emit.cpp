@@ -1,6 +1,7 @@
 // emit/emit.cpp — the emitter factory and the trace → passes → print pipeline.
 #include "emit/emit.h"
 
+#include <fmt/format.h>
 #include <stdexcept>
 
 #include "emit/cpp_emitter.h"
@@ -22,10 +23,26 @@ std::unique_ptr<CLikeEmitter> make_emitter(Target t) {
   throw std::invalid_argument("unknown emit target");
 }
 
+namespace {
+// Unreal's Common.ush helpers are float: code of another precision defines its own (half Pow5(half x)).
+void own_common_helpers(ir::Module& m, const std::string& prefix) {
+  for (uint32_t i = 0; i < m.size(); ++i) {
+    ir::Function& f = m.at(i);
+    if (f.origin != ir::Origin::CommonHelper) continue;
+    f.origin = ir::Origin::LocalHelper;
+    f.name = prefix + f.name;
+  }
+}
+}  // namespace
+
 spec::TracedModule prepare_terms(const std::vector<const spec::Term*>& terms, const EmitOptions& options) {
+  if (options.exact_ops && options.precision != spec::Precision::Fp32)
+    throw std::invalid_argument(
+        fmt::format("exact-op mode has no {} form (fp32 only)", spec::to_string(options.precision)));
   if (!options.exact_ops) {
     spec::TracedModule tm = spec::trace_terms(terms);
     if (passes::default_pipeline().run(tm.module) == passes::Status::Failure) throw std::runtime_error("a pass failed");
+    if (options.precision != spec::Precision::Fp32) own_common_helpers(tm.module, "");
     return tm;
   }
   // The helpers first: module order is the dependency order the emitters print in.
@@ -38,12 +55,7 @@ spec::TracedModule prepare_terms(const std::vector<const spec::Term*>& terms, co
     throw std::runtime_error("the exact-op rewrite failed");
   // Unreal's Common.ush helpers are neither the software implementations (its ClampedPow calls the native
   // pow) nor precise: in exact-op mode the file defines its own, renamed so as not to clash with them.
-  for (uint32_t i = 0; i < tm.module.size(); ++i) {
-    ir::Function& f = tm.module.at(i);
-    if (f.origin != ir::Origin::CommonHelper) continue;
-    f.origin = ir::Origin::LocalHelper;
-    f.name = "Exact" + f.name;
-  }
+  own_common_helpers(tm.module, "Exact");
   return tm;
 }
 

@@ -1,6 +1,7 @@
 // emit/emit_options.h — what to emit: target language, API profile, HLSL frame, precise mode.
 #pragma once
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "spec/term.h"
@@ -39,5 +40,7 @@ std::optional<spec::Profile> parse_profile(std::string_view s);
 Frame default_frame(spec::Profile p);
 // The conventional file extension: "ush", "glsl", "h".
 std::string_view file_extension(Target t);
+// The file a directory output gets: "brdf.ush" in fp32, "brdf_fp16.ush", "brdf_relaxed.glsl" otherwise.
+std::string file_name(Target t, spec::Precision p);
 
 }  // namespace brdf::emit

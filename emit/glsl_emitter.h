@@ -15,6 +15,7 @@ class GlslEmitter : public CLikeEmitter {
   std::string file_begin_impl(const EmitOptions& o) const override;
   std::string file_end_impl(const EmitOptions& o) const override;
   std::string constant_decl_impl(const std::string& name, float value) const override;
+  const PrecisionSpelling* precision_spelling_impl(spec::Precision p) const override;
 };
 
 }  // namespace brdf::emit

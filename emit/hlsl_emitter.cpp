@@ -1,6 +1,8 @@
 // emit/hlsl_emitter.cpp — HLSL spellings and the two frames (unreal, standalone).
 #include "emit/hlsl_emitter.h"
 
+#include <fmt/format.h>
+
 #include "emit/banner.h"
 
 namespace brdf::emit {
@@ -15,18 +17,65 @@ const CLikeEmitter::IntrinsicTable& HlslEmitter::intrinsics_impl() const {
 
 std::string HlslEmitter::file_begin_impl(const EmitOptions& o) const {
   std::string s = banner(o);
-  if (o.frame == Frame::Unreal)
+  if (o.frame == Frame::Unreal && o.precision != spec::Precision::Fp32)
+    s += "// For Unreal: include it after Common.ush; its helpers are float, so this file has its own.\n";
+  else if (o.frame == Frame::Unreal)
     s += "// Drop-in for Unreal's BRDF.ush: include it after Common.ush, which defines PI, Square, Pow5,\n"
          "// ClampedPow and PhongShadingPow; this file defines none of them.\n";
   else
     s += "// Standalone: defines its own PI and helpers.\n";
-  return s + "\n#ifndef BRDFGEN_BRDF_USH\n#define BRDFGEN_BRDF_USH\n\n";
+  return s + fmt::format("\n#ifndef {0}\n#define {0}\n\n", include_guard(o, "USH"));
 }
 
-std::string HlslEmitter::file_end_impl(const EmitOptions&) const { return "#endif // BRDFGEN_BRDF_USH\n"; }
+std::string HlslEmitter::file_end_impl(const EmitOptions& o) const {
+  return fmt::format("#endif // {}\n", include_guard(o, "USH"));
+}
 
 std::string HlslEmitter::constant_decl_impl(const std::string& name, float value) const {
   return "static const float " + name + " = " + decimal(value) + ";\n";
+}
+
+// glslang's HLSL front end reads min16float as float (RelaxedPrecision), so a min16float overload would
+// redefine the float function: relaxed functions are named F_relaxed. It gives an intrinsic's result
+// (max(NoL, NoV)) a precision only from the variable it is assigned to, not from its operands nor from
+// a return: so relaxed code returns a local, and passes locals. glslang 12's HLSL has no half overloads
+// of the intrinsics (it computes them in float and gives a float): fp16 code casts each result to half
+// (a no-op for DXC, whose intrinsics take half).
+const CLikeEmitter::PrecisionSpelling* HlslEmitter::precision_spelling_impl(spec::Precision p) const {
+  static const PrecisionSpelling fp16{
+      "half",
+      "half",
+      "half",
+      "half",
+      "{}h",
+      "static const half {} = {};",
+      false,
+      false,
+      true,
+      "// fp16: half and halfN need 16-bit types on (DXC -enable-16bit-types, Shader Model 6.2; glslang\n"
+      "// --hlsl-enable-16bit-types); without them half is float. Functions overload the fp32 ones, and\n"
+      "// this file defines its own half helpers in every frame; constants are NAME_fp16.\n"};
+  static const PrecisionSpelling relaxed{
+      "min16float",
+      "min16float",
+      "min16float",
+      "min16float",
+      "{}",
+      "static const min16float {} = {};",
+      true,
+      true,
+      false,
+      "// relaxed: min16float (SPIR-V RelaxedPrecision: a device may compute each operation in fp16 or fp32),\n"
+      "// for builds without 16-bit types. glslang reads min16float as float, so functions, helpers and\n"
+      "// constants are NAME_relaxed.\n"};
+  return p == spec::Precision::Fp16 ? &fp16 : p == spec::Precision::Relaxed ? &relaxed : nullptr;
+}
+
+// Inside Unreal, a term spells its signature as Unreal's BRDF.ush does (EnvBRDFApprox in half); the body
+// stays in the file's precision. On desktop Unreal, half is float.
+spec::Precision HlslEmitter::signature_precision_impl(const spec::TermInfo* info, const EmitOptions& o) const {
+  if (info && o.frame == Frame::Unreal && o.precision == spec::Precision::Fp32) return info->unreal_spelling;
+  return o.precision;
 }
 
 bool HlslEmitter::defines_impl(const ir::Function& f, const EmitOptions& o) const {

@@ -17,6 +17,8 @@ class HlslEmitter : public CLikeEmitter {
   std::string constant_decl_impl(const std::string& name, float value) const override;
   bool defines_impl(const ir::Function& f, const EmitOptions& o) const override;
   bool defines_symbols_impl(const EmitOptions& o) const override;
+  const PrecisionSpelling* precision_spelling_impl(spec::Precision p) const override;
+  spec::Precision signature_precision_impl(const spec::TermInfo* info, const EmitOptions& o) const override;
 };
 
 }  // namespace brdf::emit

@@ -21,6 +21,12 @@ std::string_view change_of(float in_half) {
 
 }  // namespace
 
+std::string_view half_change(float value) {
+  const float in_half = round_to_half(value);
+  if (in_half == value || value != value) return "";
+  return change_of(in_half);
+}
+
 std::vector<HalfConstant> constants_changed_in_half(const Term& term) {
   const TracedModule tm = trace_terms({&term});
   std::vector<HalfConstant> out;

@@ -20,6 +20,10 @@ struct HalfConstant {
   std::string_view change;
 };
 
+// How |value| changes when rounded to half: "overflows to inf", "flushes to 0", "subnormal in half",
+// "rounded"; empty when it is a half already (or NaN).
+std::string_view half_change(float value);
+
 // In function order (the term, then its helpers), each distinct constant once per function; only the
 // Bool-free float constants whose half value differs from their float value.
 std::vector<HalfConstant> constants_changed_in_half(const Term& term);

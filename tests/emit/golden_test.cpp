@@ -1,7 +1,8 @@
 // tests/emit/golden_test.cpp — the default set (every term of ue4, ue5 and gltf) in each target and frame,
 // compared byte for byte with tests/golden/. Refresh after an intended change with
 //   BRDFGEN_GOLDEN=collect build/tests/brdfgen_tests -tc='golden_test*'
-// and review the diff. Emitting twice gives identical bytes.
+// and review the diff. Emitting twice gives identical bytes. The fp32 files do not change with --precision's
+// arrival except where Unreal's frame spells EnvBRDFApprox(Nonmetal) in half, as Unreal does.
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 #include <cstdlib>
@@ -33,6 +34,15 @@ const Golden kGoldens[] = {
     {"gltf_standalone.ush", {emit::Target::Hlsl, spec::Profile::Gltf, emit::Frame::Standalone, false}},
     {"gltf.glsl", {emit::Target::Glsl, spec::Profile::Gltf, emit::Frame::Standalone, false}},
     {"gltf.h", {emit::Target::Cpp, spec::Profile::Gltf, emit::Frame::Standalone, false}},
+    // --precision fp16 and relaxed (ue4; the other profiles print the same way).
+    {"ue4_fp16_unreal.ush",
+     {emit::Target::Hlsl, spec::Profile::Ue4, emit::Frame::Unreal, false, false, spec::Precision::Fp16}},
+    {"ue4_fp16.glsl",
+     {emit::Target::Glsl, spec::Profile::Ue4, emit::Frame::Unreal, false, false, spec::Precision::Fp16}},
+    {"ue4_relaxed_standalone.ush",
+     {emit::Target::Hlsl, spec::Profile::Ue4, emit::Frame::Standalone, false, false, spec::Precision::Relaxed}},
+    {"ue4_relaxed.glsl",
+     {emit::Target::Glsl, spec::Profile::Ue4, emit::Frame::Unreal, false, false, spec::Precision::Relaxed}},
 };
 
 }  // namespace
