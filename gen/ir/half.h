@@ -1,14 +1,14 @@
 // gen/ir/half.h — IEEE 754 binary16 ("half", fp16) encodings and their conversions to and from float:
 // the basis of everything brdfgen does in half precision. float -> half rounds to nearest, ties to even
 // (as every GPU's and C++'s conversion does), with subnormal halves, overflow to infinity at 65520 and
-// NaN kept quiet with its sign. Header-only and free of other brdfgen code, so the emitted C++ can carry
-// the same text.
+// NaN kept quiet with its sign. Header-only and free of other brdfgen code: the emitted fp16 C++ carries
+// the text between the PRELUDE markers (emit/CMakeLists.txt), before gen/ir/half_semantics.h's.
 #pragma once
 #include <cstdint>
 #include <cstring>
 
 namespace brdf {
-
+// ---- PRELUDE BEGIN ----
 inline uint16_t half_from_float(float f) {
   uint32_t x;
   std::memcpy(&x, &f, sizeof x);
@@ -50,5 +50,6 @@ inline float half_to_float(uint16_t h) {
 
 // |f| rounded to half and back: the float value a half holds.
 inline float round_to_half(float f) { return half_to_float(half_from_float(f)); }
+// ---- PRELUDE END ----
 
 }  // namespace brdf
