@@ -140,11 +140,13 @@ class CLikeEmitter::FunctionPrinter {
         pinned_(pinning == Pinning::Pinned),
         p_(precision),
         in_locals_(precision != spec::Precision::Fp32 && e.spelling(precision).values_in_locals),
+        operands_in_locals_(precision != spec::Precision::Fp32 && e.spelling(precision).intrinsic_operands_in_locals),
         local_(g_.size(), 0),
         names_(g_.size()),
         literal_ops_(g_.size(), -1),
         call_arg_(g_.size(), 0),
-        compare_arg_(g_.size(), 0) {}
+        compare_arg_(g_.size(), 0),
+        intrinsic_arg_(g_.size(), 0) {}
 
   std::string body() {
     const std::vector<char> live = ir::live_nodes(g_, f_.result);
@@ -156,6 +158,7 @@ class CLikeEmitter::FunctionPrinter {
           ++uses[a];
           if (g_.node(static_cast<NodeId>(i)).op == Op::Call) call_arg_[a] = 1;
           if (ir::has_flag(g_.node(static_cast<NodeId>(i)).op, ir::kCompare)) compare_arg_[a] = 1;
+          if (ir::has_flag(g_.node(static_cast<NodeId>(i)).op, ir::kIntrinsic)) intrinsic_arg_[a] = 1;
         }
     for (const ir::Parameter& p : f_.params) taken_.insert(p.name);
     std::string out;
@@ -185,6 +188,7 @@ class CLikeEmitter::FunctionPrinter {
     if (!g_.name(id).empty()) return true;
     if ((pinned_ || in_locals_) && (id == f_.result || call_arg_[id])) return true;
     if (in_locals_ && compare_arg_[id]) return true;
+    if (operands_in_locals_ && intrinsic_arg_[id] && (n.op == Op::Call || n.op == Op::Construct)) return true;
     if (uses < 2) return false;
     if (n.op == Op::Call) return true;
     for (NodeId a : n.operands())
@@ -332,8 +336,9 @@ class CLikeEmitter::FunctionPrinter {
   const ir::Function& f_;
   const ir::Graph& g_;
   bool pinned_;
-  spec::Precision p_;  // of the body
-  bool in_locals_;     // PrecisionSpelling::values_in_locals
+  spec::Precision p_;        // of the body
+  bool in_locals_;           // PrecisionSpelling::values_in_locals
+  bool operands_in_locals_;  // PrecisionSpelling::intrinsic_operands_in_locals
   std::vector<char> local_;
   std::vector<std::string> names_;
   std::vector<int> literal_ops_;  // per node: literal_ops() once decided; -1 before
@@ -341,6 +346,7 @@ class CLikeEmitter::FunctionPrinter {
   int temps_ = 0;
   std::vector<char> call_arg_;           // an operand of a call
   std::vector<char> compare_arg_;        // an operand of a comparison
+  std::vector<char> intrinsic_arg_;      // an operand of an intrinsic
   mutable std::set<std::string> notes_;  // half_note()s of the literals printed since the last line
 };
 

@@ -37,6 +37,8 @@ class CLikeEmitter {
  public:
   virtual ~CLikeEmitter() = default;
   std::string emit_file(const EmitUnit& unit, const EmitOptions& options);
+  // The name |f| has in a file of precision |p| (function_name below), for callers of the emitted code.
+  std::string emitted_name(const ir::Function& f, spec::Precision p) const { return function_name(f, p); }
   // Shortest round-trip decimal that reads as a float literal ("1.0", "0.5", "1e-05").
   static std::string decimal(float v);
 
@@ -48,20 +50,24 @@ class CLikeEmitter {
 
   // How a target spells code in a precision other than fp32: a table, not code.
   struct PrecisionSpelling {
-    std::string_view scalar;       // a declaration's scalar type: "half", "float16_t", "mediump float"
-    std::string_view vector;       // a declaration's vector type, before its width: "half", "f16vec", "mediump vec"
-    std::string_view constructor;  // a vector constructor, before its width: "half", "f16vec", "vec"
-    std::string_view cast;         // a scalar conversion: "half", "float16_t", "float"
-    std::string_view literal;      // a literal around its decimal, "{}" standing for it: "{}h", "half({}f)"
-    std::string_view constant;     // a named constant's declaration, "{}" standing for name, then value
-    bool suffix_functions;         // no overloads by precision: functions are named F_<precision>
+    std::string_view scalar;        // a declaration's scalar type: "half", "float16_t", "mediump float"
+    std::string_view vector;        // a declaration's vector type, before its width: "half", "f16vec", "mediump vec"
+    std::string_view constructor;   // a vector constructor, before its width: "half", "f16vec", "vec"
+    std::string_view cast;          // a scalar conversion: "half", "float16_t", "float"
+    std::string_view literal;       // a literal around its decimal, "{}" standing for it: "{}h", "half({}f)"
+    std::string_view constant;      // a named constant's declaration, "{}" standing for name, then value
+    bool suffix_functions = false;  // no overloads by precision: functions are named F_<precision>
     // The returned value and every call and comparison operand are locals (as when pinned, plus the
     // comparisons): a front end that gives an expression a precision only from the variable it is
     // assigned to (glslang's HLSL) sees every one.
-    bool values_in_locals;
+    bool values_in_locals = false;
     // Every intrinsic's result is cast to the precision's type (half(max(x, y))): a front end without the
     // precision's overloads (glslang 12's HLSL has no half intrinsics) computes them in float.
-    bool cast_intrinsics;
+    bool cast_intrinsics = false;
+    // An intrinsic's operand that is a call or a constructor is a local: glslang 12's HLSL reads such a
+    // half operand, converted implicitly to float, as 0 (exp(g(x)) is exp(0), length(half3(a * b, c, d))
+    // is 0), but not a variable.
+    bool intrinsic_operands_in_locals = false;
     std::string_view note;  // comment lines after the banner: what the includer must enable
   };
 

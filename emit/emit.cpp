@@ -39,10 +39,20 @@ spec::TracedModule prepare_terms(const std::vector<const spec::Term*>& terms, co
   if (options.exact_ops && options.precision != spec::Precision::Fp32)
     throw std::invalid_argument(
         fmt::format("exact-op mode has no {} form (fp32 only)", spec::to_string(options.precision)));
+  if (options.precision != spec::Precision::Fp32) {
+    // const-fold folds literal arithmetic in float: exact for fp32, but 0.1 * 0.3 folded in float and
+    // then rounded to half is not the half product of half(0.1) and half(0.3). In another precision the
+    // literals stay, the printer keeps any chain of them apart (locals), and each target computes them.
+    spec::TracedModule tm = spec::trace_terms(terms);
+    passes::PassManager pm;
+    for (const char* n : {"cse", "dce"}) pm.add(passes::make_pass(n));
+    if (pm.run(tm.module) == passes::Status::Failure) throw std::runtime_error("a pass failed");
+    own_common_helpers(tm.module, "");
+    return tm;
+  }
   if (!options.exact_ops) {
     spec::TracedModule tm = spec::trace_terms(terms);
     if (passes::default_pipeline().run(tm.module) == passes::Status::Failure) throw std::runtime_error("a pass failed");
-    if (options.precision != spec::Precision::Fp32) own_common_helpers(tm.module, "");
     return tm;
   }
   // The helpers first: module order is the dependency order the emitters print in.

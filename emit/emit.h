@@ -16,9 +16,10 @@ std::unique_ptr<CLikeEmitter> make_emitter(Target t);
 
 // Traces |terms| and runs the default passes; with options.exact_ops, then adds the exact-op helpers
 // (spec/exact_ops.h), rewrites every term and helper with passes::ExactOpPass and runs the default
-// passes again. In another precision than fp32, Unreal's (float) Common.ush helpers become the file's own
-// (Origin::LocalHelper); exact-op mode is fp32 only (std::invalid_argument otherwise). The module
-// emit_terms prints, for evaluators that must agree with it.
+// passes again. In another precision than fp32 the passes are cse and dce only (const-fold folds literal
+// arithmetic in float, which is not half arithmetic), and Unreal's (float) Common.ush helpers become the
+// file's own (Origin::LocalHelper); exact-op mode is fp32 only (std::invalid_argument otherwise). The
+// module emit_terms prints, for evaluators that must agree with it (ir::evaluate_half_streams in fp16).
 spec::TracedModule prepare_terms(const std::vector<const spec::Term*>& terms, const EmitOptions& options);
 
 // Traces |terms|, runs the default passes and prints them as one file for |options|.

@@ -39,32 +39,29 @@ std::string GlslEmitter::file_end_impl(const EmitOptions& o) const {
 // relaxed functions are named F_relaxed.
 const CLikeEmitter::PrecisionSpelling* GlslEmitter::precision_spelling_impl(spec::Precision p) const {
   static const PrecisionSpelling fp16{
-      "float16_t",
-      "f16vec",
-      "f16vec",
-      "float16_t",
-      "{}hf",
-      "const float16_t {} = {};",
-      false,
-      false,
-      false,
-      "// fp16: float16_t and f16vecN through GL_EXT_shader_explicit_arithmetic_types_float16, which the\n"
-      "// includer enables after its #version line, before any code (this file does not: an included file\n"
-      "// cannot promise to come first):\n"
-      "//   #extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n"
-      "// Functions overload the fp32 ones (float16_t is a type of its own); constants are NAME_fp16.\n"};
+      .scalar = "float16_t",
+      .vector = "f16vec",
+      .constructor = "f16vec",
+      .cast = "float16_t",
+      .literal = "{}hf",
+      .constant = "const float16_t {} = {};",
+      .note =
+          "// fp16: float16_t and f16vecN through GL_EXT_shader_explicit_arithmetic_types_float16, which the\n"
+          "// includer enables after its #version line, before any code (this file does not: an included file\n"
+          "// cannot promise to come first):\n"
+          "//   #extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n"
+          "// Functions overload the fp32 ones (float16_t is a type of its own); constants are NAME_fp16.\n"};
   static const PrecisionSpelling relaxed{
-      "mediump float",
-      "mediump vec",
-      "vec",
-      "float",
-      "{}",
-      "const mediump float {} = {};",
-      true,
-      false,
-      false,
-      "// relaxed: mediump float (SPIR-V RelaxedPrecision: a device may compute each operation in fp16 or\n"
-      "// fp32). mediump float is float, so functions and constants are NAME_relaxed.\n"};
+      .scalar = "mediump float",
+      .vector = "mediump vec",
+      .constructor = "vec",
+      .cast = "float",
+      .literal = "{}",
+      .constant = "const mediump float {} = {};",
+      .suffix_functions = true,
+      .note =
+          "// relaxed: mediump float (SPIR-V RelaxedPrecision: a device may compute each operation in fp16 or\n"
+          "// fp32). mediump float is float, so functions and constants are NAME_relaxed.\n"};
   return p == spec::Precision::Fp16 ? &fp16 : p == spec::Precision::Relaxed ? &relaxed : nullptr;
 }
 

@@ -40,34 +40,37 @@ std::string HlslEmitter::constant_decl_impl(const std::string& name, float value
 // (max(NoL, NoV)) a precision only from the variable it is assigned to, not from its operands nor from
 // a return: so relaxed code returns a local, and passes locals. glslang 12's HLSL has no half overloads
 // of the intrinsics (it computes them in float and gives a float): fp16 code casts each result to half
-// (a no-op for DXC, whose intrinsics take half).
+// (a no-op for DXC, whose intrinsics take half), and keeps a call or constructor that is an intrinsic's
+// operand in a local: glslang 12 reads such a half operand as 0 where the intrinsic converts it to float
+// (exp(V_Sheen_L(NoV, t)), length(half3(at * ToV, ab * BoV, NoV)); found by
+// tests/emit/literal_folding_test.cpp as a foreign 32-bit constant 0).
 const CLikeEmitter::PrecisionSpelling* HlslEmitter::precision_spelling_impl(spec::Precision p) const {
   static const PrecisionSpelling fp16{
-      "half",
-      "half",
-      "half",
-      "half",
-      "{}h",
-      "static const half {} = {};",
-      false,
-      false,
-      true,
-      "// fp16: half and halfN need 16-bit types on (DXC -enable-16bit-types, Shader Model 6.2; glslang\n"
-      "// --hlsl-enable-16bit-types); without them half is float. Functions overload the fp32 ones, and\n"
-      "// this file defines its own half helpers in every frame; constants are NAME_fp16.\n"};
+      .scalar = "half",
+      .vector = "half",
+      .constructor = "half",
+      .cast = "half",
+      .literal = "{}h",
+      .constant = "static const half {} = {};",
+      .cast_intrinsics = true,
+      .intrinsic_operands_in_locals = true,
+      .note =
+          "// fp16: half and halfN need 16-bit types on (DXC -enable-16bit-types, Shader Model 6.2; glslang\n"
+          "// --hlsl-enable-16bit-types); without them half is float. Functions overload the fp32 ones, and\n"
+          "// this file defines its own half helpers in every frame; constants are NAME_fp16.\n"};
   static const PrecisionSpelling relaxed{
-      "min16float",
-      "min16float",
-      "min16float",
-      "min16float",
-      "{}",
-      "static const min16float {} = {};",
-      true,
-      true,
-      false,
-      "// relaxed: min16float (SPIR-V RelaxedPrecision: a device may compute each operation in fp16 or fp32),\n"
-      "// for builds without 16-bit types. glslang reads min16float as float, so functions, helpers and\n"
-      "// constants are NAME_relaxed.\n"};
+      .scalar = "min16float",
+      .vector = "min16float",
+      .constructor = "min16float",
+      .cast = "min16float",
+      .literal = "{}",
+      .constant = "static const min16float {} = {};",
+      .suffix_functions = true,
+      .values_in_locals = true,
+      .note =
+          "// relaxed: min16float (SPIR-V RelaxedPrecision: a device may compute each operation in fp16 or fp32),\n"
+          "// for builds without 16-bit types. glslang reads min16float as float, so functions, helpers and\n"
+          "// constants are NAME_relaxed.\n"};
   return p == spec::Precision::Fp16 ? &fp16 : p == spec::Precision::Relaxed ? &relaxed : nullptr;
 }
 

@@ -37,6 +37,8 @@ const Golden kGoldens[] = {
     // --precision fp16 and relaxed (ue4; the other profiles print the same way).
     {"ue4_fp16_unreal.ush",
      {emit::Target::Hlsl, spec::Profile::Ue4, emit::Frame::Unreal, false, false, spec::Precision::Fp16}},
+    {"ue4_fp16.h",
+     {emit::Target::Cpp, spec::Profile::Ue4, emit::Frame::Standalone, false, false, spec::Precision::Fp16}},
     {"ue4_fp16.glsl",
      {emit::Target::Glsl, spec::Profile::Ue4, emit::Frame::Unreal, false, false, spec::Precision::Fp16}},
     {"ue4_relaxed_standalone.ush",

@@ -14,10 +14,13 @@
 
 #include "emit/emit.h"
 #include "gen/ir/float_evaluator.h"
+#include "gen/ir/half.h"
+#include "gen/ir/half_evaluator.h"
 #include "gen/passes/dependency_closure.h"
 #include "gen/passes/pass.h"
 #include "spec/dsl.h"
 #include "spec/registry.h"
+#include "tests/support/precision_kernel.h"
 #include "verify/backends/kernel_source.h"
 #include "verify/device/shader_compiler.h"
 
@@ -44,12 +47,21 @@ using Allowed = std::set<uint32_t>;
 
 // The IR's float value of node |id| of function |fn|: evaluated as the result of a copy of the module
 // in which that node is |fn|'s result (its operands are constants, so the arguments do not matter).
-std::vector<float> float_value(const ir::Module& m, uint32_t fn, ir::NodeId id) {
+// In fp16 (|half|), the IR's fp16 evaluation (gen/ir/half_evaluator.h), as floats.
+std::vector<float> float_value(const ir::Module& m, uint32_t fn, ir::NodeId id, bool half = false) {
   ir::Module copy;
   for (uint32_t i = 0; i < m.size(); ++i) copy.add(std::make_unique<ir::Function>(m.at(i)));
   ir::Function& f = copy.at(fn);
   f.result = id;
   f.result_type = f.graph.node(id).type;
+  std::vector<float> out;
+  if (half) {
+    ir::Evaluator<ir::HalfOps> e(copy);
+    std::vector<ir::Evaluator<ir::HalfOps>::V> args(f.params.size());
+    auto r = e.run(fn, args);
+    for (int c = 0; c < f.result_type.width; ++c) out.push_back(float(r.c[c]));
+    return out;
+  }
   ir::FloatEvaluator e(copy);
   std::vector<ir::FloatValue> args(f.params.size());
   ir::FloatValue r = e.run(fn, args);
@@ -63,8 +75,11 @@ void allow(Allowed& a, float v) { a.insert(std::bit_cast<uint32_t>(v)); }
 // file declares for every term (PI, a global constant whether this term uses it or not), 0 and 1 where
 // the IR saturates (glslang spells saturate clamp(x, 0.0, 1.0)) and 1 where it takes a reciprocal
 // (GLSL's 1.0 / x). The kernel wrapper adds no float constant (it indexes buffers with uints).
-Allowed allowed_constants(const ir::Module& m, uint32_t term) {
+// In fp16 (|half|) every constant is its half value, and one operation on constants is the IR's fp16
+// evaluation of it.
+Allowed allowed_constants(const ir::Module& m, uint32_t term, bool half = false) {
   Allowed a;
+  auto allow = [&](Allowed& set, float v) { ::allow(set, half ? round_to_half(v) : v); };
   for (uint32_t fn = 0; fn < m.size(); ++fn) {
     const ir::Graph& g = m.at(fn).graph;
     for (ir::NodeId id = 0; id < g.size(); ++id)
@@ -85,7 +100,7 @@ Allowed allowed_constants(const ir::Module& m, uint32_t term) {
       bool on_constants = true;
       for (ir::NodeId arg : n.operands()) on_constants &= f.graph.node(arg).op == ir::Op::Const;
       if (!on_constants) continue;
-      for (float v : float_value(m, fn, id)) allow(a, v);
+      for (float v : float_value(m, fn, id, half)) allow(a, v);
     }
   }
   return a;
@@ -157,6 +172,46 @@ std::vector<std::string> foreign_constants(spec::Profile profile, Variant v) {
   return foreign;
 }
 
+// fp16: every term of |profile| in |target| at --precision fp16 (HLSL with 16-bit types), through the
+// test's kernel (tests/support/precision_kernel.h); a 16-bit constant must be the half value of one of the
+// IR's constants or the IR's fp16 result of one operation on them, and a 32-bit one (glslang's HLSL
+// computes intrinsics in float) the float value of such a half.
+std::vector<std::string> foreign_half_constants(spec::Profile profile, emit::Target target, bool precise,
+                                                bool legalize) {
+  auto terms = spec::terms_in_profile(profile);
+  emit::EmitOptions o{target, profile, emit::Frame::Standalone, precise};
+  o.precision = spec::Precision::Fp16;
+  const std::string library = emit::emit_terms(terms, o);
+  const spec::TracedModule tm = emit::prepare_terms(terms, o);
+  const bool glsl = target == emit::Target::Glsl;
+  const test::Language lang = glsl ? test::Language::Glsl : test::Language::Hlsl;
+  std::vector<std::string> foreign;
+  size_t halves = 0;
+  for (uint32_t fn : tm.term_functions) {
+    const ir::Function& f = tm.module.at(fn);
+    std::string name = fmt::format("{}/{}/fp16/{}{}{}", spec::to_string(profile), glsl ? "glsl" : "hlsl", f.key(),
+                                   precise ? "/precise" : "", legalize ? "/legalized" : "");
+    verify::CompileOptions co;
+    co.hlsl_legalize = legalize;
+    co.hlsl_16bit_types = true;
+    std::vector<uint32_t> spirv =
+        verify::compile_to_spirv(test::precision_kernel(lang, library, f, spec::Precision::Fp16),
+                                 glsl ? verify::ShaderLanguage::Glsl : verify::ShaderLanguage::Hlsl, name, co);
+    Allowed allowed = allowed_constants(tm.module, fn, /*half=*/true);
+    for (const SpirvConstant& c : float_constants(spirv)) {
+      halves += c.width == 16;
+      const float v = c.width == 16 ? half_to_float(static_cast<uint16_t>(c.bits)) : std::bit_cast<float>(c.bits);
+      if (c.width != 16 && c.width != 32)
+        foreign.push_back(fmt::format("{}: a {}-bit float constant 0x{:x}", name, c.width, c.bits));
+      else if (!allowed.count(std::bit_cast<uint32_t>(v)))
+        foreign.push_back(fmt::format("{}: {}-bit constant 0x{:x} ({:.9g}) is no fp16 constant of the term's IR", name,
+                                      c.width, c.bits, v));
+    }
+  }
+  if (halves < terms.size()) foreign.push_back(fmt::format("only {} 16-bit constants: not fp16 code", halves));
+  return foreign;
+}
+
 void check_no_foreign_constants(spec::Profile profile, Variant v) {
   for (const std::string& line : foreign_constants(profile, v)) FAIL_CHECK(line);
 }
@@ -196,6 +251,15 @@ TEST_CASE("literal_folding_test: every float constant of the HLSL is one of the 
     check_no_foreign_constants(p, {emit::Target::Hlsl, false});
     check_no_foreign_constants(p, {emit::Target::Hlsl, true});
     check_no_foreign_constants(p, {emit::Target::Hlsl, true, true});
+  }
+}
+
+TEST_CASE("literal_folding_test: every float constant of the fp16 GLSL and HLSL is one of the IR's in half") {
+  for (auto p : spec::kProfiles) {
+    for (const std::string& line : foreign_half_constants(p, emit::Target::Glsl, false, false)) FAIL_CHECK(line);
+    for (const std::string& line : foreign_half_constants(p, emit::Target::Glsl, true, false)) FAIL_CHECK(line);
+    for (const std::string& line : foreign_half_constants(p, emit::Target::Hlsl, false, false)) FAIL_CHECK(line);
+    for (const std::string& line : foreign_half_constants(p, emit::Target::Hlsl, true, true)) FAIL_CHECK(line);
   }
 }
 

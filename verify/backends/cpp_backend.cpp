@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "emit/emit.h"
 #include "verify/backends/kernel_source.h"
 #include "verify/backends/process.h"
 
@@ -42,19 +43,30 @@ std::string driver_source(const std::vector<CppUnit>& units) {
   s += "#include <sys/mman.h>\n#include <cstdio>\n#include <cstdlib>\n\n"
        "static const float* in;\nstatic float* out;\nstatic size_t n;\n"
        "static float I(size_t stream, size_t i) { return in[stream * n + i]; }\n\n";
-  std::vector<std::pair<const ir::Function*, std::string>> fns;  // the function and its namespace prefix
+  struct Called {
+    const ir::Function* f;
+    std::string ns;  // its namespace prefix
+    spec::Precision precision;
+  };
+  std::vector<Called> fns;
   for (const CppUnit& u : units)
-    for (uint32_t fn : u.functions) fns.emplace_back(&u.module->at(fn), u.wrap.empty() ? "" : u.wrap + "::");
+    for (uint32_t fn : u.functions)
+      fns.push_back({&u.module->at(fn), u.wrap.empty() ? "" : u.wrap + "::", u.precision});
+  const std::unique_ptr<emit::CLikeEmitter> cpp = emit::make_emitter(emit::Target::Cpp);
   for (size_t k = 0; k < fns.size(); ++k) {
-    const ir::Function& f = *fns[k].first;
-    const std::string ns = fns[k].second + "brdf::";
+    const ir::Function& f = *fns[k].f;
+    const std::string ns = fns[k].ns + "brdf::";
+    const bool half = fns[k].precision == spec::Precision::Fp16;
+    // One input element: I(s, i) in fp32, brdf::half(I(s, i)) in fp16; a result component: r or float(r).
+    auto in = [&](uint32_t s) { return half ? fmt::format("{}half(I({}, i))", ns, s) : fmt::format("I({}, i)", s); };
+    auto result = [&](std::string r) { return half ? "float(" + r + ")" : r; };
     std::string args;
     uint32_t stream = 0;
     for (size_t p = 0; p < f.params.size(); ++p) {
       int w = f.params[p].type.width;
-      std::string a = w == 1 ? fmt::format("I({}, i)", stream) : fmt::format("{}float{}(", ns, w);
+      std::string a = w == 1 ? in(stream) : fmt::format("{}{}{}(", ns, half ? "half" : "float", w);
       if (w > 1) {
-        for (int c = 0; c < w; ++c) a += fmt::format("{}I({}, i)", c ? ", " : "", stream + c);
+        for (int c = 0; c < w; ++c) a += (c ? ", " : "") + in(stream + c);
         a += ")";
       }
       stream += w;
@@ -62,9 +74,10 @@ std::string driver_source(const std::vector<CppUnit>& units) {
     }
     int w = f.result_type.width;
     s += fmt::format("static void run{}() {{\n  for (size_t i = 0; i < n; ++i) {{\n    auto r = {}{}({});\n", k, ns,
-                     f.name, args);
-    if (w == 1) s += "    out[i] = r;\n";
-    for (int c = 0; c < w && w > 1; ++c) s += fmt::format("    out[{} * n + i] = r.{};\n", c, "xyzw"[c]);
+                     cpp->emitted_name(f, fns[k].precision), args);
+    if (w == 1) s += fmt::format("    out[i] = {};\n", result("r"));
+    for (int c = 0; c < w && w > 1; ++c)
+      s += fmt::format("    out[{} * n + i] = {};\n", c, result(fmt::format("r.{}", "xyzw"[c])));
     s += "  }\n}\n";
   }
   s += "\nint main(int argc, char** argv) {\n  if (argc != 2) return 2;\n  const int fd = std::atoi(argv[1]);\n"
@@ -75,7 +88,7 @@ std::string driver_source(const std::vector<CppUnit>& units) {
        "      if (map == MAP_FAILED) return 3;\n      mapped = bytes;\n    }\n"
        "    size_t ins = 0;\n    switch (fn) {\n";
   for (size_t k = 0; k < fns.size(); ++k) {
-    KernelShape sh = kernel_shape(*fns[k].first);
+    KernelShape sh = kernel_shape(*fns[k].f);
     s += fmt::format("      case {}: ins = {}; break;\n", k, sh.inputs);
   }
   s += "      default: return 2;\n    }\n    n = count;\n    in = static_cast<const float*>(map);\n"

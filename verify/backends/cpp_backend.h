@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gen/ir/module.h"
+#include "spec/term.h"
 #include "verify/backends/process.h"
 
 namespace brdf::verify {
@@ -34,6 +35,9 @@ struct CppUnit {
   const ir::Module* module = nullptr;
   std::vector<uint32_t> functions;
   std::string wrap;  // empty for the first unit
+  // The header's precision (emit --precision): fp16 functions take and return brdf::half, so the driver
+  // rounds each input to half (brdf::half(x)) and widens each result to float.
+  spec::Precision precision = spec::Precision::Fp32;
 };
 
 class CppBackend {
