@@ -54,15 +54,15 @@ struct half4 {
   half4(half x_, half y_, half z_, half w_) : x(x_), y(y_), z(z_), w(w_) {}
 };
 // Component-wise operators; a half operand broadcasts over a vector, as in HLSL and GLSL.
-#define BRDF_HALF_OPS(op)                                                                                        \
-  inline half2 operator op(half2 a, half2 b) { return {a.x op b.x, a.y op b.y}; }                                 \
-  inline half3 operator op(half3 a, half3 b) { return {a.x op b.x, a.y op b.y, a.z op b.z}; }                    \
-  inline half4 operator op(half4 a, half4 b) { return {a.x op b.x, a.y op b.y, a.z op b.z, a.w op b.w}; }       \
-  inline half2 operator op(half2 a, half s) { return {a.x op s, a.y op s}; }                                      \
-  inline half3 operator op(half3 a, half s) { return {a.x op s, a.y op s, a.z op s}; }                           \
-  inline half4 operator op(half4 a, half s) { return {a.x op s, a.y op s, a.z op s, a.w op s}; }                \
-  inline half2 operator op(half s, half2 a) { return {s op a.x, s op a.y}; }                                      \
-  inline half3 operator op(half s, half3 a) { return {s op a.x, s op a.y, s op a.z}; }                           \
+#define BRDF_HALF_OPS(op)                                                                                 \
+  inline half2 operator op(half2 a, half2 b) { return {a.x op b.x, a.y op b.y}; }                         \
+  inline half3 operator op(half3 a, half3 b) { return {a.x op b.x, a.y op b.y, a.z op b.z}; }             \
+  inline half4 operator op(half4 a, half4 b) { return {a.x op b.x, a.y op b.y, a.z op b.z, a.w op b.w}; } \
+  inline half2 operator op(half2 a, half s) { return {a.x op s, a.y op s}; }                              \
+  inline half3 operator op(half3 a, half s) { return {a.x op s, a.y op s, a.z op s}; }                    \
+  inline half4 operator op(half4 a, half s) { return {a.x op s, a.y op s, a.z op s, a.w op s}; }          \
+  inline half2 operator op(half s, half2 a) { return {s op a.x, s op a.y}; }                              \
+  inline half3 operator op(half s, half3 a) { return {s op a.x, s op a.y, s op a.z}; }                    \
   inline half4 operator op(half s, half4 a) { return {s op a.x, s op a.y, s op a.z, s op a.w}; }
 BRDF_HALF_OPS(+)
 BRDF_HALF_OPS(-)
@@ -90,7 +90,7 @@ inline half log2(half x) { return half(std::log2(float(x))); }
 inline half lerp(half a, half b, half t) { return a + (b - a) * t; }
 
 // Component-wise forms.
-#define BRDF_HALF_MAP1(f)                                     \
+#define BRDF_HALF_MAP1(f)                                      \
   inline half2 f(half2 a) { return {f(a.x), f(a.y)}; }         \
   inline half3 f(half3 a) { return {f(a.x), f(a.y), f(a.z)}; } \
   inline half4 f(half4 a) { return {f(a.x), f(a.y), f(a.z), f(a.w)}; }
@@ -104,12 +104,12 @@ BRDF_HALF_MAP1(exp2)
 BRDF_HALF_MAP1(log)
 BRDF_HALF_MAP1(log2)
 #undef BRDF_HALF_MAP1
-#define BRDF_HALF_MAP2(f)                                                                            \
-  inline half2 f(half2 a, half2 b) { return {f(a.x, b.x), f(a.y, b.y)}; }                            \
-  inline half3 f(half3 a, half3 b) { return {f(a.x, b.x), f(a.y, b.y), f(a.z, b.z)}; }               \
+#define BRDF_HALF_MAP2(f)                                                                           \
+  inline half2 f(half2 a, half2 b) { return {f(a.x, b.x), f(a.y, b.y)}; }                           \
+  inline half3 f(half3 a, half3 b) { return {f(a.x, b.x), f(a.y, b.y), f(a.z, b.z)}; }              \
   inline half4 f(half4 a, half4 b) { return {f(a.x, b.x), f(a.y, b.y), f(a.z, b.z), f(a.w, b.w)}; } \
-  inline half2 f(half2 a, half s) { return {f(a.x, s), f(a.y, s)}; }                                 \
-  inline half3 f(half3 a, half s) { return {f(a.x, s), f(a.y, s), f(a.z, s)}; }                      \
+  inline half2 f(half2 a, half s) { return {f(a.x, s), f(a.y, s)}; }                                \
+  inline half3 f(half3 a, half s) { return {f(a.x, s), f(a.y, s), f(a.z, s)}; }                     \
   inline half4 f(half4 a, half s) { return {f(a.x, s), f(a.y, s), f(a.z, s), f(a.w, s)}; }
 BRDF_HALF_MAP2(min)
 BRDF_HALF_MAP2(max)

@@ -33,7 +33,8 @@ TEST_CASE("half_semantics_test: every operation rounds to half, ties to even") {
   CHECK(float(half(std::ldexp(1.0f, -14)) * half(0.5f)) == std::ldexp(1.0f, -15));
   // Composites round after each step: rsqrt(x) = rcp(sqrt(x)), lerp = a + (b - a) * t.
   CHECK(float(rsqrt(half(3.0f))) == round_to_half(1.0f / round_to_half(std::sqrt(3.0f))));
-  CHECK(float(lerp(one, half(2.0f), h)) == float(one + (half(2.0f) - one) * h));
+  // lerp(0.030929565, 1.0341797, 0.036132812): (b - a) * t rounds before the sum; once in float, 0.067199707.
+  CHECK(float(lerp(half(0.0309295654f), half(1.03417969f), half(0.0361328125f))) == 0.0671386719f);
   // Sign operations are exact; comparisons see the half values.
   CHECK(float(-half(0.0f)) == 0.0f);
   CHECK(std::signbit(float(-half(0.0f))));

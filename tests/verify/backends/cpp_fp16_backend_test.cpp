@@ -77,8 +77,8 @@ TEST_CASE("cpp_fp16_backend_test: emitted fp16 C++ is bit-exact with the IR fp16
       if (info.params.size() == 1 && info.params[0].type.width == 1) {
         ++exhaustive;
         auto all = every_half();
-        CHECK(mismatches(cpp.run(index, all, 65536), ir::evaluate_half_streams(m, fn, all, 65536), what + " every half") ==
-              0);
+        CHECK(mismatches(cpp.run(index, all, 65536), ir::evaluate_half_streams(m, fn, all, 65536),
+                         what + " every half") == 0);
       }
     }
   }
