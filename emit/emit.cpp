@@ -1,6 +1,7 @@
 // emit/emit.cpp — the emitter factory and the trace → passes → print pipeline.
 #include "emit/emit.h"
 
+#include <fmt/format.h>
 #include <stdexcept>
 
 #include "emit/cpp_emitter.h"
@@ -25,8 +26,33 @@ std::unique_ptr<CLikeEmitter> make_emitter(Target t) {
 std::vector<EmittedParam> emitted_signature(const spec::TermInfo& info, const EmitOptions& options) {
   return make_emitter(options.target)->signature(info, options);
 }
+namespace {
+// Unreal's Common.ush helpers are float: code of another precision defines its own (half Pow5(half x)).
+void own_common_helpers(ir::Module& m, const std::string& prefix) {
+  for (uint32_t i = 0; i < m.size(); ++i) {
+    ir::Function& f = m.at(i);
+    if (f.origin != ir::Origin::CommonHelper) continue;
+    f.origin = ir::Origin::LocalHelper;
+    f.name = prefix + f.name;
+  }
+}
+}  // namespace
 
 spec::TracedModule prepare_terms(const std::vector<const spec::Term*>& terms, const EmitOptions& options) {
+  if (options.exact_ops && options.precision != spec::Precision::Fp32)
+    throw std::invalid_argument(
+        fmt::format("exact-op mode has no {} form (fp32 only)", spec::to_string(options.precision)));
+  if (options.precision != spec::Precision::Fp32) {
+    // const-fold folds literal arithmetic in float: exact for fp32, but 0.1 * 0.3 folded in float and
+    // then rounded to half is not the half product of half(0.1) and half(0.3). In another precision the
+    // literals stay, the printer keeps any chain of them apart (locals), and each target computes them.
+    spec::TracedModule tm = spec::trace_terms(terms);
+    passes::PassManager pm;
+    for (const char* n : {"cse", "dce"}) pm.add(passes::make_pass(n));
+    if (pm.run(tm.module) == passes::Status::Failure) throw std::runtime_error("a pass failed");
+    own_common_helpers(tm.module, "");
+    return tm;
+  }
   if (!options.exact_ops) {
     spec::TracedModule tm = spec::trace_terms(terms);
     if (passes::default_pipeline().run(tm.module) == passes::Status::Failure) throw std::runtime_error("a pass failed");
@@ -42,12 +68,7 @@ spec::TracedModule prepare_terms(const std::vector<const spec::Term*>& terms, co
     throw std::runtime_error("the exact-op rewrite failed");
   // Unreal's Common.ush helpers are neither the software implementations (its ClampedPow calls the native
   // pow) nor precise: in exact-op mode the file defines its own, renamed so as not to clash with them.
-  for (uint32_t i = 0; i < tm.module.size(); ++i) {
-    ir::Function& f = tm.module.at(i);
-    if (f.origin != ir::Origin::CommonHelper) continue;
-    f.origin = ir::Origin::LocalHelper;
-    f.name = "Exact" + f.name;
-  }
+  own_common_helpers(tm.module, "Exact");
   return tm;
 }
 

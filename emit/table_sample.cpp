@@ -41,7 +41,9 @@ std::string CLikeEmitter::parameter_list(const ir::Function& f, const spec::Term
   std::string s;
   for (size_t i = 0; i < params.size(); ++i) {
     const EmittedParam& p = params[i];
-    s += (i ? ", " : "") + (p.kind == EmittedParam::Value ? type_name_impl(p.type) : p.type_name) + " " + p.name;
+    s += (i ? ", " : "") +
+         (p.kind == EmittedParam::Value ? type_name(p.type, signature_precision_impl(info, o)) : p.type_name) + " " +
+         p.name;
   }
   return s;
 }
@@ -88,7 +90,12 @@ std::string CLikeEmitter::table_samples(const spec::TermInfo& info, const EmitOp
     const std::string sample = fmt::format(
         fmt::runtime(spelling->sample), fmt::arg("texture", t->texture), fmt::arg("sampler", t->sampler),
         fmt::arg("uv", coordinates(*t, type_name_impl(ir::Type::f32(2)))), fmt::arg("lod", literal_impl(t->lod)));
-    s += fmt::format("\t{} {} = {}.{};\n", type_name_impl(p.type), p.name, sample, t->channels);
+    // The table holds floats: a body of another precision converts the sampled value to its own type.
+    if (o.precision == spec::Precision::Fp32)
+      s += fmt::format("\t{} {} = {}.{};\n", type_name_impl(p.type), p.name, sample, t->channels);
+    else
+      s += fmt::format("\t{} {} = {}({}.{});\n", type_name(p.type, o.precision), p.name,
+                       constructor_name(p.type, o.precision), sample, t->channels);
   }
   return s;
 }

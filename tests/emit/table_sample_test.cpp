@@ -39,9 +39,11 @@ const char* kCitation = "// [Karis 2013, \"Real Shading in Unreal Engine 4\"]\n"
 }  // namespace
 
 TEST_CASE("table_sample_test: HLSL in Unreal's frame samples the file's table with Texture2DSampleLevel") {
+  // Spelled half, as Unreal 4.19 declares it (TermInfo::unreal_spelling); the body is float (on desktop
+  // Unreal, half is float).
   const emit::EmitOptions o{emit::Target::Hlsl, spec::Profile::Ue4, emit::Frame::Unreal, false};
   CHECK(function_text(o) == std::string(kCitation) +
-                                "float3 EnvBRDF(float3 SpecularColor, float Roughness, float NoV)\n{\n"
+                                "half3 EnvBRDF(half3 SpecularColor, half Roughness, half NoV)\n{\n"
                                 "\tfloat2 AB = Texture2DSampleLevel(PreIntegratedGF, PreIntegratedGFSampler, "
                                 "float2(NoV, Roughness), 0.0).rg;\n"
                                 "\tfloat3 GF = SpecularColor * AB.x + saturate(50.0 * SpecularColor.y) * AB.y;\n"
@@ -49,6 +51,7 @@ TEST_CASE("table_sample_test: HLSL in Unreal's frame samples the file's table wi
   const std::string file = emit::emit_terms({env_brdf()}, o);
   CHECK(file.find("Texture2D PreIntegratedGF;\nSamplerState PreIntegratedGFSampler;\n\n// [Karis") !=
         std::string::npos);
+  // emitted_signature gives the parameters' IR types (half is only how Unreal spells float there).
   CHECK(signature_text(o) == "float3 SpecularColor, float Roughness, float NoV");
 }
 
