@@ -10,7 +10,8 @@ target_link_libraries(brdfgen_verify
           SPIRV-Tools-static SPIRV-Tools-opt)
 
 target_sources(brdfgen_verify PRIVATE
-  device/shader_compiler.cpp device/vulkan_context.cpp device/compute_harness.cpp device/device_deviation.cpp)
+  device/shader_compiler.cpp device/vulkan_context.cpp device/fp16_support.cpp device/compute_harness.cpp
+  device/device_deviation.cpp)
 target_compile_definitions(brdfgen_verify PRIVATE ENABLE_HLSL)
 # glslang is built without RTTI: UBSan's vptr check (BRDFGEN_SANITIZE) would need its typeinfo symbols.
 set_source_files_properties(device/shader_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)

@@ -303,23 +303,20 @@ void VulkanContext::create(const DeviceSelector& selector, bool enable_validatio
   VkPhysicalDeviceFeatures features{};
   vkGetPhysicalDeviceFeatures(physical_device_, &features);
   std::vector<const char*> extensions;
-  auto f16 = vk_struct<VkPhysicalDeviceShaderFloat16Int8Features>(
-      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_FLOAT16_INT8_FEATURES);
   const bool core12 = info_.api_version >= VK_API_VERSION_1_2;
   const auto available = device_extensions(physical_device_);
   const bool f16_ext = has_extension(available, VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME);
-  if (core12 || f16_ext) {
-    auto query = vk_struct<VkPhysicalDeviceFeatures2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f16);
-    vkGetPhysicalDeviceFeatures2(physical_device_, &query);
-    if (!core12 && f16.shaderFloat16) extensions.push_back(VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME);
-  }
+  fp16_ = query_fp16_support(physical_device_, info_.api_version, f16_ext,
+                             has_extension(available, VK_KHR_16BIT_STORAGE_EXTENSION_NAME),
+                             has_extension(available, VK_KHR_SHADER_FLOAT_CONTROLS_EXTENSION_NAME));
+  if (!core12 && fp16_.shader_float16) extensions.push_back(VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME);
   // glslang's HLSL output (hlsl_functionality1) declares SPV_GOOGLE_hlsl_functionality1, which needs these.
   for (const char* name : {VK_GOOGLE_HLSL_FUNCTIONALITY_1_EXTENSION_NAME, VK_GOOGLE_DECORATE_STRING_EXTENSION_NAME})
     if (has_extension(available, name)) extensions.push_back(name);
   hlsl_functionality1_ = has_extension(available, VK_GOOGLE_HLSL_FUNCTIONALITY_1_EXTENSION_NAME) &&
                          has_extension(available, VK_GOOGLE_DECORATE_STRING_EXTENSION_NAME);
   float64_ = features.shaderFloat64 == VK_TRUE;
-  float16_ = f16.shaderFloat16 == VK_TRUE;
+  float16_ = fp16_.shader_float16;
   auto enable_f16 = vk_struct<VkPhysicalDeviceShaderFloat16Int8Features>(
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_FLOAT16_INT8_FEATURES);
   enable_f16.shaderFloat16 = float16_ ? VK_TRUE : VK_FALSE;

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "verify/device/fp16_support.h"
+
 namespace brdf::verify {
 
 // No usable Vulkan driver/device, or the requested device, layer or feature is not present.
@@ -133,7 +135,9 @@ class VulkanContext {
   bool timestamps_supported() const { return timestamp_valid_bits_ != 0; }
   uint32_t timestamp_valid_bits() const { return timestamp_valid_bits_; }
   bool float64_enabled() const { return float64_; }
-  bool float16_enabled() const { return float16_; }
+  bool float16_enabled() const { return float16_; }  // shaderFloat16, enabled where the device has it
+  // The device's half-precision features and float controls (read at creation; shaderFloat16 enabled).
+  const Fp16Support& fp16_support() const { return fp16_; }
   // VK_GOOGLE_hlsl_functionality1 + VK_GOOGLE_decorate_string are enabled: modules compiled with
   // CompileOptions::hlsl_functionality1 are valid here (when false, compile HLSL without it).
   bool hlsl_functionality1_enabled() const { return hlsl_functionality1_; }
@@ -165,6 +169,7 @@ class VulkanContext {
   uint32_t timestamp_valid_bits_ = 0;
   bool float64_ = false;
   bool float16_ = false;
+  Fp16Support fp16_;
   bool hlsl_functionality1_ = false;
   DeviceInfo info_;
   VkPhysicalDeviceLimits limits_{};
