@@ -152,7 +152,8 @@ T over_lanes(Tag<ir::Op::Neg>, const IntervalLanes&, const T& a) {
 
 T over_lanes(Tag<ir::Op::Add>, const IntervalLanes& o, const T& a, const T& b) {
   const VulkanIntervalOps& scalar = o.scalar;
-  if (scalar.fp16) return each(a, b, [&](const FloatInterval& x, const FloatInterval& y) { return scalar.add(x, y); });
+  if (scalar.fp16 || scalar.relaxed)
+    return each(a, b, [&](const FloatInterval& x, const FloatInterval& y) { return scalar.add(x, y); });
   T r;
   const bool flush = scalar.allow_denorm_flush;
   for (size_t i = 0; i < N; ++i) {
@@ -167,7 +168,8 @@ T over_lanes(Tag<ir::Op::Sub>, const IntervalLanes& o, const T& a, const T& b) {
 
 T over_lanes(Tag<ir::Op::Mul>, const IntervalLanes& o, const T& a, const T& b) {
   const VulkanIntervalOps& scalar = o.scalar;
-  if (scalar.fp16) return each(a, b, [&](const FloatInterval& x, const FloatInterval& y) { return scalar.mul(x, y); });
+  if (scalar.fp16 || scalar.relaxed)
+    return each(a, b, [&](const FloatInterval& x, const FloatInterval& y) { return scalar.mul(x, y); });
   T r;
   const bool flush = scalar.allow_denorm_flush;
   for (size_t i = 0; i < N; ++i) {

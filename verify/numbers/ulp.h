@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "gen/ir/half.h"
+
 namespace brdf::verify {
 
 // The next double above |x|: the smallest subnormal above either zero; +inf and NaN stay. (Outward
@@ -30,6 +32,24 @@ inline uint64_t ulp_distance(float a, float b) {
   if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b) ? 0 : std::numeric_limits<uint64_t>::max();
   int64_t d = ordered_float(a) - ordered_float(b);
   return static_cast<uint64_t>(d < 0 ? -d : d);
+}
+
+// The same on the half grid: |x| rounded to the nearest half (a half value stays), then placed on a line
+// where adjacent halves differ by one (both zeros at 0).
+inline int64_t ordered_half(float x) {
+  const uint16_t h = half_from_float(x);
+  return (h & 0x8000u) ? -static_cast<int64_t>(h & 0x7fffu) : static_cast<int64_t>(h);
+}
+// Half ULPs between |a| and |b| (each rounded to the nearest half first; fp16 and relaxed results are
+// counted so), with ulp_distance's NaN rules.
+inline uint64_t half_ulp_distance(float a, float b) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b) ? 0 : std::numeric_limits<uint64_t>::max();
+  const int64_t d = ordered_half(a) - ordered_half(b);
+  return static_cast<uint64_t>(d < 0 ? -d : d);
+}
+// ulp_distance on the float grid, or on the half grid when |half|.
+inline uint64_t ulp_distance(float a, float b, bool half) {
+  return half ? half_ulp_distance(a, b) : ulp_distance(a, b);
 }
 
 // log2(1 + ulps): 0 for exact agreement, about 23 for an error as large as the value itself.

@@ -32,6 +32,18 @@ constexpr Format kF16{10, -14, 65504.0, 0x1p-14, 0x1p-14, 0x1p14, 1.0, 0x1p-7};
 
 const Format& format_of(const VulkanIntervalOps& o) { return o.fp16 ? kF16 : kF32; }
 
+// Relaxed precision: the hull of one op under the fp16 table and under the fp32 table (each without
+// |relaxed|, so the formula of an inherited bound is evaluated in one format, not as a union per step).
+template <class Fn>
+FloatInterval relaxed_hull(const VulkanIntervalOps& o, Fn fn) {
+  VulkanIntervalOps half = o, single = o;
+  half.relaxed = single.relaxed = false;
+  half.fp16 = true, single.fp16 = false;
+  return hull(fn(half), fn(single));
+}
+#define BRDF_RELAXED(call) \
+  if (relaxed) return relaxed_hull(*this, [&](const VulkanIntervalOps& o_) { return o_.call; })
+
 // The exponent of |x| (ilogb), read off the bits for finite doubles, subnormals included; a zero gives
 // FP_ILOGB0 as ilogb does, without its domain-error path. Zero and subnormal ends are common here: a
 // result that underflowed, a clamp at 0, a zero end pushed one double outward.
@@ -201,6 +213,7 @@ FloatInterval inherit(const FloatInterval& F, Range x, const VulkanIntervalOps& 
 FloatInterval input_interval(float x, const VulkanIntervalOps& ops) { return ops.constant(x); }
 
 FloatInterval VulkanIntervalOps::constant(float v) const {
+  BRDF_RELAXED(constant(v));
   if (std::isnan(v)) return T::anything();
   const Format& f = format_of(*this);
   return finish({static_cast<float>(round_down(v, f)), static_cast<float>(round_up(v, f))}, *this);
@@ -212,6 +225,7 @@ FloatInterval VulkanIntervalOps::neg(const T& a) const {
 }
 
 FloatInterval VulkanIntervalOps::add(const T& a, const T& b) const {
+  BRDF_RELAXED(add(a, b));
   if (a.any || b.any) return T::anything();
   if ((a.lo == -kInf && b.hi == kInf) || (a.hi == kInf && b.lo == -kInf)) return T::anything();  // inf - inf
   const Format& f = format_of(*this);
@@ -223,6 +237,7 @@ FloatInterval VulkanIntervalOps::add(const T& a, const T& b) const {
 FloatInterval VulkanIntervalOps::sub(const T& a, const T& b) const { return add(a, neg(b)); }
 
 FloatInterval VulkanIntervalOps::mul(const T& a, const T& b) const {
+  BRDF_RELAXED(mul(a, b));
   if (a.any || b.any) return T::anything();
   if ((contains_zero(a) && has_inf(b)) || (contains_zero(b) && has_inf(a))) return T::anything();  // 0 * inf
   // Products of two floats are exact in double; the extremes are at the corners (for two intervals
@@ -239,6 +254,7 @@ FloatInterval VulkanIntervalOps::mul(const T& a, const T& b) const {
 }
 
 FloatInterval VulkanIntervalOps::div(const T& a, const T& b) const {
+  BRDF_RELAXED(div(a, b));
   if (a.any || b.any) return T::anything();
   const Format& f = format_of(*this);
   const bool in_range = (b.lo >= f.div_lo && b.hi <= f.div_hi) || (b.hi <= -f.div_lo && b.lo >= -f.div_hi);
@@ -296,6 +312,7 @@ FloatInterval VulkanIntervalOps::abs(const T& a) const {
 }
 
 FloatInterval VulkanIntervalOps::rsqrt(const T& a) const {
+  BRDF_RELAXED(rsqrt(a));
   if (a.any || a.lo <= 0) return T::anything();  // inversesqrt is undefined for x <= 0
   const Format& f = format_of(*this);
   const double at_hi = 1.0 / std::sqrt(double(a.hi)), at_lo = a.lo == a.hi ? at_hi : 1.0 / std::sqrt(double(a.lo));
@@ -304,6 +321,7 @@ FloatInterval VulkanIntervalOps::rsqrt(const T& a) const {
 }
 
 FloatInterval VulkanIntervalOps::sqrt(const T& a) const {
+  BRDF_RELAXED(sqrt(a));
   if (a.any || a.lo <= 0) return T::anything();  // NaN below 0; 1/inversesqrt(0) is undefined
   const T formula = div(constant(1.0f), rsqrt(a));
   const double at_lo = std::sqrt(double(a.lo)), at_hi = a.lo == a.hi ? at_lo : std::sqrt(double(a.hi));
@@ -313,6 +331,7 @@ FloatInterval VulkanIntervalOps::sqrt(const T& a) const {
 FloatInterval VulkanIntervalOps::rcp(const T& a) const { return div(constant(1.0f), a); }
 
 FloatInterval VulkanIntervalOps::pow(const T& a, const T& b) const {
+  BRDF_RELAXED(pow(a, b));
   if (a.any || b.any || a.lo < 0) return T::anything();  // undefined for x < 0
   const T formula = exp2(mul(b, log2(a)));               // any where x may be 0 (log2 undefined)
   if (formula.any) return formula;
@@ -361,9 +380,11 @@ FloatInterval log_like(const FloatInterval& a, const VulkanIntervalOps& o, Fn fn
 }  // namespace
 
 FloatInterval VulkanIntervalOps::exp(const T& a) const {
+  BRDF_RELAXED(exp(a));
   return exp_like(a, *this, [](double x) { return std::exp(x); });
 }
 FloatInterval VulkanIntervalOps::exp2(const T& a) const {
+  BRDF_RELAXED(exp2(a));
   return exp_like(a, *this, [](double x) { return std::exp2(x); });
 }
 FloatInterval exp_beyond_bound(const FloatInterval& a, double extra_ulp, const VulkanIntervalOps& o) {
@@ -375,13 +396,16 @@ FloatInterval exp2_beyond_bound(const FloatInterval& a, double extra_ulp, const 
       a, o, [](double x) { return std::exp2(x); }, extra_ulp);
 }
 FloatInterval VulkanIntervalOps::log(const T& a) const {
+  BRDF_RELAXED(log(a));
   return log_like(a, *this, [](double x) { return std::log(x); });
 }
 FloatInterval VulkanIntervalOps::log2(const T& a) const {
+  BRDF_RELAXED(log2(a));
   return log_like(a, *this, [](double x) { return std::log2(x); });
 }
 
 FloatInterval VulkanIntervalOps::lerp(const T& a, const T& b, const T& t) const {
+  BRDF_RELAXED(lerp(a, b, t));
   if (a.any || b.any || t.any) return T::anything();
   // GLSL's mix formula and its distributive rewrite a + t*(b-a) (what lavapipe evaluates): the spec
   // lets the implementation pick any equivalent formula, so the formula range is their hull.

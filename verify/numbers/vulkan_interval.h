@@ -55,6 +55,10 @@ struct VulkanIntervalOps {
   using T = FloatInterval;
   using B = IntervalBool;
   bool fp16 = false;
+  // Relaxed precision (SPIR-V RelaxedPrecision: each operation in fp16 or in fp32, the device's choice):
+  // every rounding op gives the hull of its fp16 and its fp32 interval, operation by operation; |fp16|
+  // is then ignored. Exact ops (neg, abs, min, max, select, comparisons) are the same in both.
+  bool relaxed = false;
   bool allow_denorm_flush = true;
 
   // A literal, converted to the format (correctly rounded, either neighbour).
