@@ -12,6 +12,7 @@
 #include <limits>
 #include <unordered_set>
 
+#include "gen/ir/half.h"
 #include "verify/run/parallel.h"
 
 namespace brdf::verify {
@@ -239,6 +240,16 @@ constexpr SampleKind U = SampleKind::Uniform, B = SampleKind::LogUniform, C = Sa
 constexpr SampleKind kWithGeometry[20] = {D, U, B, D, C, U, D, B, U, D, C, B, D, U, D, B, C, U, D, D};
 constexpr SampleKind kWithoutGeometry[20] = {U, B, C, U, B, U, C, B, U, B, U, C, B, U, B, U, C, B, U, C};
 
+// Distinct bit patterns, in the order given.
+std::vector<float> distinct(const std::vector<float>& v) {
+  std::vector<float> out;
+  for (float f : v)
+    if (std::none_of(out.begin(), out.end(),
+                     [&](float o) { return std::bit_cast<uint32_t>(o) == std::bit_cast<uint32_t>(f); }))
+      out.push_back(f);
+  return out;
+}
+
 // Domain ends, one ULP inside and outside them, subnormals, fp16 limits, signed zero, NaN, ±inf, ±1, 0.5;
 // negative subnormals and fp16 limits where the domain has negatives. Distinct bit patterns, fixed order.
 std::vector<float> scalar_extremes(float lo, float hi) {
@@ -250,12 +261,38 @@ std::vector<float> scalar_extremes(float lo, float hi) {
   v.insert(v.end(), {65504.0f, 0x1p-14f, 0x1p-24f});
   if (lo < 0) v.insert(v.end(), {-65504.0f, -0x1p-14f, -0x1p-24f});
   v.insert(v.end(), {0.0f, -0.0f, std::numeric_limits<float>::quiet_NaN(), inf, -inf, 1.0f, -1.0f, 0.5f});
-  std::vector<float> out;
-  for (float f : v)
-    if (std::none_of(out.begin(), out.end(),
-                     [&](float o) { return std::bit_cast<uint32_t>(o) == std::bit_cast<uint32_t>(f); }))
-      out.push_back(f);
-  return out;
+  return distinct(v);
+}
+
+// The next half after the half value |x| toward |to| (ties: none; x == to gives x).
+float next_half(float x, float to) {
+  if (x == to || x != x) return x;
+  const uint16_t h = half_from_float(x);
+  if ((h & 0x7fffu) == 0) return half_to_float(to > 0 ? 0x0001 : 0x8001);  // from either zero
+  const bool away = (to > x) == ((h & 0x8000u) == 0);                      // away from zero
+  return half_to_float(static_cast<uint16_t>(away ? h + 1 : h - 1));
+}
+
+// The same set on the half grid (fp16 and relaxed runs): the domain's ends as the halves just inside it,
+// one half ULP inside and outside them, the half subnormals (2^-24 and the largest, 2^-14 - 2^-24), the
+// smallest normal 2^-14, the largest finite 65504, signed zeros, NaN, ±inf, ±1, 0.5.
+std::vector<float> half_extremes(float lo, float hi) {
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  float lo_h = round_to_half(lo), hi_h = round_to_half(hi);
+  if (lo_h < lo) lo_h = next_half(lo_h, inf);
+  if (hi_h > hi) hi_h = next_half(hi_h, -inf);
+  const float sub_min = 0x1p-24f, sub_max = 0x1p-14f - 0x1p-24f;
+  std::vector<float> v = {lo_h, hi_h, next_half(lo_h, hi_h), next_half(hi_h, lo_h)};
+  v.insert(v.end(), {next_half(lo_h, -inf), next_half(hi_h, inf), sub_min, sub_max});
+  if (lo < 0) v.insert(v.end(), {-sub_min, -sub_max});
+  v.insert(v.end(), {65504.0f, 0x1p-14f});
+  if (lo < 0) v.insert(v.end(), {-65504.0f, -0x1p-14f});
+  v.insert(v.end(), {0.0f, -0.0f, std::numeric_limits<float>::quiet_NaN(), inf, -inf, 1.0f, -1.0f, 0.5f});
+  return distinct(v);
+}
+
+void to_half(std::vector<float>& v) {
+  for (float& x : v) x = round_to_half(x);
 }
 
 std::vector<float> nominal_value(const ParamInfo& p) {
@@ -268,8 +305,8 @@ std::vector<float> nominal_value(const ParamInfo& p) {
 
 // Every extreme value of one parameter: scalars, or per component (the others nominal) plus, for unit
 // vectors, the axes, (1,1,1)/√3 and zero, and for other vectors each scalar extreme in every component.
-std::vector<std::vector<float>> param_extremes(const ParamInfo& p, const std::vector<float>& nominal) {
-  std::vector<float> xs = scalar_extremes(p.domain.lo, p.domain.hi);
+std::vector<std::vector<float>> param_extremes(const ParamInfo& p, const std::vector<float>& nominal, bool half) {
+  std::vector<float> xs = half ? half_extremes(p.domain.lo, p.domain.hi) : scalar_extremes(p.domain.lo, p.domain.hi);
   std::vector<std::vector<float>> out;
   const size_t w = nominal.size();
   for (size_t c = 0; c < w; ++c)
@@ -333,8 +370,11 @@ std::vector<std::vector<float>> extreme_rows(const spec::TermInfo& term, const s
   std::vector<std::vector<std::vector<float>>> options_of(np);
   for (size_t p = 0; p < np; ++p) {
     std::vector<float> v = nominal_value(term.params[p]);
+    if (options.half) to_half(v);
     nominal.insert(nominal.end(), v.begin(), v.end());
-    options_of[p] = param_extremes(term.params[p], v);
+    options_of[p] = param_extremes(term.params[p], v, options.half);
+    if (options.half)
+      for (std::vector<float>& o : options_of[p]) to_half(o);  // (the unit vectors' axes and diagonal)
   }
   auto with = [&](std::vector<float> row, size_t p, const std::vector<float>& v) {
     std::copy(v.begin(), v.end(), row.begin() + static_cast<std::ptrdiff_t>(offset[p]));
@@ -435,6 +475,8 @@ InputSet generate_inputs(const spec::TermInfo& term, const InputOptions& options
       bool inside = true;
       for (size_t p = 0; p < np; ++p) {
         fill_param(term.params[p], kind, geometric_sample ? &q : nullptr, g, &row[offset[p]]);
+        if (options.half)
+          for (size_t s = offset[p]; s < offset[p + 1]; ++s) row[s] = round_to_half(row[s]);
         inside = inside && in_domain(term.params[p], &row[offset[p]]);
       }
       set.classes[i] = inside ? InputClass::InDomain : InputClass::Extreme;

@@ -21,6 +21,11 @@ struct InputOptions {
   // whole set (sample i depends only on (seed, i)), and the extreme set comes only where |extremes|.
   uint64_t first = 0;
   bool extremes = true;
+  // fp16 and relaxed runs: every input is a half value. Random samples are drawn as in float and rounded
+  // to the nearest half (a value that rounds out of its domain is classed extreme); the extreme set is
+  // drawn on the half grid (the halves at the domain's ends and one half ULP inside and outside them, the
+  // half subnormals, 2^-14, 65504, signed zeros, NaN, ±inf).
+  bool half = false;
 };
 
 // How a sample was drawn. Random samples follow a fixed 20-slot pattern (sample i gets slot i % 20):
