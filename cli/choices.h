@@ -30,4 +30,13 @@ inline std::string profile_choices() {
   return s;
 }
 
+// The precisions' names: "fp32, fp16 or relaxed".
+inline std::string precision_choices() {
+  std::string s;
+  const size_t n = std::size(spec::kPrecisions);
+  for (size_t i = 0; i < n; ++i)
+    s += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + std::string(to_string(spec::kPrecisions[i]));
+  return s;
+}
+
 }  // namespace brdf::cli

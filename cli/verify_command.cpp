@@ -80,6 +80,13 @@ CLI::App* add_verify_command(CLI::App& app, VerifyArgs& a) {
           ->delimiter(',')
           ->check(one_of(emit::parse_profile, profile_choices()))
           ->capture_default_str();
+  cmd->add_option("--precision", a.precision,
+                  "precision: " + precision_choices() +
+                      ", or a comma list (fp32,fp16,relaxed): one run each (per profile); fp16 and relaxed draw "
+                      "half inputs and count half ULPs")
+      ->delimiter(',')
+      ->check(one_of(spec::parse_precision, precision_choices()))
+      ->capture_default_str();
   CLI::Option* scene =
       cmd->add_option("--scene", a.scene,
                       "glTF 2.0 scene (.gltf, .glb): verify only the terms its materials need (--terms narrows "
@@ -165,6 +172,17 @@ std::vector<spec::Profile> parse_profiles(const std::vector<std::string>& names)
     profiles.push_back(profile);
   }
   return profiles;
+}
+
+std::vector<spec::Precision> parse_precisions(const std::vector<std::string>& names) {
+  std::vector<spec::Precision> out;
+  for (const std::string& name : names) {  // (each name was checked by the option's validator)
+    const spec::Precision p = *spec::parse_precision(name);
+    if (std::find(out.begin(), out.end(), p) != out.end())
+      throw CliError{kBadInput, fmt::format("--precision names '{}' twice", name)};
+    out.push_back(p);
+  }
+  return out;
 }
 
 // Everything of the run but its profile and terms.
@@ -266,14 +284,17 @@ int run_verify(const VerifyArgs& a) {
   verify::reuse_freed_memory();
   verify::RunCache cache;
   o.cache = &cache;
+  const std::vector<spec::Precision> precisions = parse_precisions(a.precision);
   std::vector<verify::RunResult> runs;
-  for (size_t i = 0; i < sel.profiles.size(); ++i) {
-    o.profile = sel.profiles[i];
-    o.terms = sel.terms[i];
-    runs.push_back(run_one(o, a.samples));
-    if (o.progress) fmt::print(stderr, "\r\033[K");
-    fmt::print("{}{}", verify::format_table(runs.back(), a.details), verify::format_times(runs.back()));
-  }
+  for (spec::Precision precision : precisions)
+    for (size_t i = 0; i < sel.profiles.size(); ++i) {
+      o.precision = precision;
+      o.profile = sel.profiles[i];
+      o.terms = sel.terms[i];
+      runs.push_back(run_one(o, a.samples));
+      if (o.progress) fmt::print(stderr, "\r\033[K");
+      fmt::print("{}{}", verify::format_table(runs.back(), a.details), verify::format_times(runs.back()));
+    }
   bool specialization_pass = true;
   const nlohmann::json specialization = check_specializations(sel, o, specialization_pass);
   std::vector<OutputFile> files;

@@ -9,6 +9,7 @@ namespace brdf::cli {
 struct VerifyArgs {
   std::vector<std::string> terms;
   std::vector<std::string> api{"ue4"};
+  std::vector<std::string> precision{"fp32"};  // one run per profile and precision
   size_t samples = size_t{1} << 16;
   uint64_t seed = 1;
   std::string device;  // empty: lavapipe

@@ -41,7 +41,7 @@ size_t variant_index(std::string_view name) {
 }
 
 GpuPrograms compile_gpu_programs(const spec::Term& term, spec::Profile profile, const SourceMutator& mutate,
-                                 bool exact_ops) {
+                                 bool exact_ops, spec::Precision precision) {
   auto t0 = std::chrono::steady_clock::now();
   spec::TracedModule tm = spec::trace_terms({&term});
   const ir::Function& f = tm.module.at(tm.term_functions[0]);
@@ -65,10 +65,13 @@ GpuPrograms compile_gpu_programs(const spec::Term& term, spec::Profile profile, 
       emit::EmitOptions o{glsl ? emit::Target::Glsl : emit::Target::Hlsl, profile, emit::Frame::Standalone,
                           v.form != Form::Shipped};
       o.exact_ops = v.form == Form::ExactOp;
+      o.precision = precision;
       std::string library = emit::emit_terms({&term}, o);
       if (mutate) library = mutate(term.info, v.language, v.form, std::move(library));
-      std::string source = glsl ? glsl_kernel(library, f) : hlsl_kernel(library, f);
-      emitted = compile_to_spirv(source, v.language, name);
+      std::string source = glsl ? glsl_kernel(library, f, precision) : hlsl_kernel(library, f, precision);
+      CompileOptions co;
+      co.hlsl_16bit_types = precision == spec::Precision::Fp16;
+      emitted = compile_to_spirv(source, v.language, name, co);
     } else if (emitted.empty()) {
       internal_check(false) << "gpu_variants(): an optimized variant before its emitted one";
     }

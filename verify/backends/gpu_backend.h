@@ -60,8 +60,9 @@ struct GpuPrograms {
 };
 // Throws CompileError naming the term, the backend and the line. Without |exact_ops| the exact-op
 // variants are not compiled (their spirv is empty, and make_gpu_kernels makes no kernel for them).
+// |precision|: the emission's (EmitOptions::precision) and the kernel wrapper's (kernel_source.h).
 GpuPrograms compile_gpu_programs(const spec::Term& term, spec::Profile profile, const SourceMutator& mutate,
-                                 bool exact_ops = true);
+                                 bool exact_ops = true, spec::Precision precision = spec::Precision::Fp32);
 // The kernels of compiled programs (lavapipe compiles each at its first dispatch); none for a variant
 // whose program was not compiled.
 GpuKernels make_gpu_kernels(VulkanContext& ctx, GpuPrograms programs, uint32_t workgroup_size);

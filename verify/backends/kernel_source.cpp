@@ -14,15 +14,18 @@ KernelShape kernel_shape(const ir::Function& f) {
 
 namespace {
 
-// "F(vec3(in0[i], in1[i], in2[i]), in3[i])" and the stores of each result component.
-std::string call_and_store(const ir::Function& f, std::string_view vec_prefix) {
+// "F(vec3(in0[i], in1[i], in2[i]), in3[i])" and the stores of each result component. |scalar| and
+// |vec_prefix| name the argument types ("float", "vec"; fp16: "float16_t", "f16vec"); |to_float| converts
+// the result for the float buffers ("" when it is float), |float_prefix| names float's vectors.
+std::string call_and_store(const ir::Function& f, std::string_view scalar, std::string_view vec_prefix,
+                           std::string_view to_float, std::string_view float_prefix) {
   std::string args;
   uint32_t stream = 0;
   for (size_t k = 0; k < f.params.size(); ++k) {
     int w = f.params[k].type.width;
     std::string a;
     if (w == 1) {
-      a = fmt::format("in{}[i]", stream++);
+      a = scalar == "float" ? fmt::format("in{}[i]", stream++) : fmt::format("{}(in{}[i])", scalar, stream++);
     } else {
       a = fmt::format("{}{}(", vec_prefix, w);
       for (int c = 0; c < w; ++c) a += fmt::format("{}in{}[i]", c ? ", " : "", stream++);
@@ -31,17 +34,25 @@ std::string call_and_store(const ir::Function& f, std::string_view vec_prefix) {
     args += (k ? ", " : "") + a;
   }
   int w = f.result_type.width;
-  std::string type = w == 1 ? "float" : fmt::format("{}{}", vec_prefix, w);
-  std::string s = fmt::format("\t{} r = {}({});\n", type, f.name, args);
+  // The result converted to float's type (fp16: a constructor, which also takes a float result).
+  const std::string call = fmt::format("{}({})", f.name, args);
+  std::string s;
+  if (to_float.empty())
+    s = fmt::format("\t{} r = {};\n", w == 1 ? "float" : fmt::format("{}{}", float_prefix, w), call);
+  else
+    s = w == 1 ? fmt::format("\tfloat r = {}({});\n", to_float, call)
+               : fmt::format("\t{0}{1} r = {0}{1}({2});\n", float_prefix, w, call);
   for (int c = 0; c < w; ++c) s += fmt::format("\tout{}[i] = r{};\n", c, w == 1 ? "" : std::string(".") + "xyzw"[c]);
   return s;
 }
 
 }  // namespace
 
-std::string glsl_kernel(std::string_view library, const ir::Function& f) {
+std::string glsl_kernel(std::string_view library, const ir::Function& f, spec::Precision precision) {
   KernelShape shape = kernel_shape(f);
+  const bool half = precision == spec::Precision::Fp16;
   std::string s = "#version 450\n";
+  if (half) s += "#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n";
   s += library;
   s += "\nlayout(local_size_x_id = 0) in;\n";
   for (uint32_t k = 0; k < shape.inputs; ++k)
@@ -51,11 +62,15 @@ std::string glsl_kernel(std::string_view library, const ir::Function& f) {
                      shape.inputs + k, k, k);
   s += "layout(push_constant, std430) uniform Params { uint count; uint offset; } params;\n";
   s += "void main()\n{\n\tuint i = gl_GlobalInvocationID.x;\n\tif (i >= params.count) return;\n";
-  return s + call_and_store(f, "vec") + "}\n";
+  return s +
+         (half ? call_and_store(f, "float16_t", "f16vec", "float", "vec")
+               : call_and_store(f, "float", "vec", "", "vec")) +
+         "}\n";
 }
 
-std::string hlsl_kernel(std::string_view library, const ir::Function& f) {
+std::string hlsl_kernel(std::string_view library, const ir::Function& f, spec::Precision precision) {
   KernelShape shape = kernel_shape(f);
+  const bool half = precision == spec::Precision::Fp16;
   std::string s(library);
   s += "\n";
   for (uint32_t k = 0; k < shape.inputs; ++k)
@@ -65,7 +80,10 @@ std::string hlsl_kernel(std::string_view library, const ir::Function& f) {
   s += "struct Params { uint count; uint offset; };\n[[vk::push_constant]] ConstantBuffer<Params> params;\n";
   s += "[numthreads(64, 1, 1)]\nvoid main(uint3 id : SV_DispatchThreadID)\n{\n\tuint i = id.x;\n\tif (i >= "
        "params.count) return;\n";
-  return s + call_and_store(f, "float") + "}\n";
+  return s +
+         (half ? call_and_store(f, "half", "half", "float", "float")
+               : call_and_store(f, "float", "float", "", "float")) +
+         "}\n";
 }
 
 }  // namespace brdf::verify

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "gen/ir/module.h"
+#include "spec/term.h"
 
 namespace brdf::verify {
 
@@ -16,9 +17,15 @@ struct KernelShape {
 KernelShape kernel_shape(const ir::Function& f);
 
 // A GLSL 450 compute shader: #version, then |library| (an emitted GLSL include), then main() calling |f|.
-std::string glsl_kernel(std::string_view library, const ir::Function& f);
+// fp16: the buffers stay float; the kernel enables GL_EXT_shader_explicit_arithmetic_types_float16 before
+// the library (the emitted file's banner asks the includer to), converts each input to float16_t (exact:
+// the inputs are half values) and the result back to float. Relaxed (and fp32) pass floats.
+std::string glsl_kernel(std::string_view library, const ir::Function& f,
+                        spec::Precision precision = spec::Precision::Fp32);
 // An HLSL compute shader for glslang's HLSL front end: |library| (an emitted .ush, after any fixture the
-// caller prepends), then main() calling |f|.
-std::string hlsl_kernel(std::string_view library, const ir::Function& f);
+// caller prepends), then main() calling |f|. fp16: inputs converted to half, the result to float
+// (compile with CompileOptions::hlsl_16bit_types).
+std::string hlsl_kernel(std::string_view library, const ir::Function& f,
+                        spec::Precision precision = spec::Precision::Fp32);
 
 }  // namespace brdf::verify

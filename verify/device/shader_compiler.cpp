@@ -141,7 +141,8 @@ std::vector<uint32_t> compile_to_spirv(std::string_view source, ShaderLanguage l
   shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_3);
   if (hlsl && options.hlsl_functionality1) shader.setEnvTargetHlslFunctionality1();
   auto messages =
-      static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules | (hlsl ? EShMsgReadHlsl : EShMsgDefault));
+      static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules | (hlsl ? EShMsgReadHlsl : EShMsgDefault) |
+                               (hlsl && options.hlsl_16bit_types ? EShMsgHlslEnable16BitTypes : EShMsgDefault));
 
   if (!shader.parse(GetDefaultResources(), hlsl ? 100 : 450, false, messages))
     throw CompileError(first_error(name, lang, shader.getInfoLog()));

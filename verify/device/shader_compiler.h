@@ -34,6 +34,9 @@ struct CompileOptions {
   // declares SPV_GOOGLE_hlsl_functionality1 and SPV_GOOGLE_decorate_string, which a device must enable
   // (VulkanContext::hlsl_functionality1_enabled()); turn it off for devices without them.
   bool hlsl_functionality1 = true;
+  // HLSL only: glslang's 16-bit types (EShMsgHlslEnable16BitTypes, DXC's -enable-16bit-types): `half` is
+  // binary16 (Float16), not float. fp16 kernels need it.
+  bool hlsl_16bit_types = false;
 };
 
 // Compiles one compute shader (entry point "main") for Vulkan 1.1 / SPIR-V 1.3 with glslang's default

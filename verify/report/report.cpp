@@ -91,12 +91,22 @@ const BackendResult* worst_backend(const TermResult& t) {
   return worst;
 }
 
+// fp32 runs print what they printed before precisions existed; fp16 and relaxed runs name theirs and add
+// the device's fp16 line.
 std::string header(const RunResult& r) {
+  const bool fp32 = r.precision == spec::Precision::Fp32;
   return fmt::format(
-      "brdfgen verify: profile {}, device {}, seed {}, {} random samples per term, workgroup size {}\nexact ops: "
+      "brdfgen verify: profile {}{}, device {}, seed {}, {} random samples per term, workgroup size {}\n{}exact ops: "
       "{}{}\n",
-      spec::to_string(r.profile), r.device, r.seed, r.samples, r.workgroup_size, r.op_probe.summary,
+      spec::to_string(r.profile), fp32 ? "" : fmt::format(", precision {}", spec::to_string(r.precision)), r.device,
+      r.seed, r.samples, r.workgroup_size, fp32 ? "" : describe(r.fp16) + "\n", r.op_probe.summary,
       r.op_probe.correctly_rounded ? "" : "; the exact-op backends are skipped");
+}
+
+// The message of a skipped backend: why it did not run.
+std::string skip_reason(const RunResult& r, const BackendResult& b) {
+  if (b.check == "exact") return r.op_probe.summary;
+  return fmt::format("the device has no shaderFloat16: {} kernels cannot run", spec::to_string(r.precision));
 }
 
 // Every backend's row (--details): today's columns over in-domain samples, then the extreme set's.
@@ -202,6 +212,7 @@ std::string format_table(const RunResult& r, bool details) {
   for (const TermResult& t : r.terms) failed += t.pass ? 0 : 1;
   s += fmt::format("{} terms: {} passed, {} failed", r.terms.size(), r.terms.size() - failed, failed);
   if (const size_t w = waived_samples(r); w > 0) s += fmt::format("; {} samples waived (known device deviations)", w);
+  if (r.gpu_skipped) s += fmt::format("; {} GPU backends skipped (no shaderFloat16), not passed", r.skipped_backends);
   if (const size_t o = outside_domain_samples(r); o > 0)
     s += fmt::format("; {} as-shipped results outside the domain not held to the budget", o);
   s += "\n";
@@ -223,6 +234,12 @@ nlohmann::json to_json(const RunResult& r) {
   nlohmann::json j;
   j["device"] = r.device;
   j["profile"] = std::string(spec::to_string(r.profile));
+  if (r.precision != spec::Precision::Fp32) {  // (fp32 runs keep the JSON they had before precisions existed)
+    j["precision"] = std::string(spec::to_string(r.precision));
+    j["fp16"] = to_json(r.fp16);
+    j["gpu_skipped"] = r.gpu_skipped;
+    j["skipped_backends"] = r.skipped_backends;
+  }
   j["seed"] = r.seed;
   j["op_probe"] = {{"correctly_rounded", r.op_probe.correctly_rounded},
                    {"inputs", r.op_probe.inputs},
@@ -293,14 +310,17 @@ std::string junit_suite(const RunResult& r, const std::string& indent) {
   for (const TermResult& t : r.terms)
     for (const BackendResult& b : t.backends)
       ++tests, failures += b.pass ? 0 : 1, skipped += b.skipped || b.verdict() == "waived";
+  const std::string name = r.precision == spec::Precision::Fp32
+                               ? std::string(spec::to_string(r.profile))
+                               : fmt::format("{} {}", spec::to_string(r.profile), spec::to_string(r.precision));
   std::string s = fmt::format("{}<testsuite name=\"brdfgen verify {}\" tests=\"{}\" failures=\"{}\" skipped=\"{}\">\n",
-                              indent, spec::to_string(r.profile), tests, failures, skipped);
+                              indent, name, tests, failures, skipped);
   for (const TermResult& t : r.terms)
     for (const BackendResult& b : t.backends) {
       s += fmt::format("{}  <testcase classname=\"{}\" name=\"{}\"", indent, xml_escape(t.key), xml_escape(b.backend));
       if (b.skipped) {
-        s += fmt::format(">\n{}    <skipped message=\"{}\"/>\n{}  </testcase>\n", indent,
-                         xml_escape(r.op_probe.summary), indent);
+        s += fmt::format(">\n{}    <skipped message=\"{}\"/>\n{}  </testcase>\n", indent, xml_escape(skip_reason(r, b)),
+                         indent);
         continue;
       }
       if (b.verdict() == "pass") {

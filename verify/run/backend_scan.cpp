@@ -21,16 +21,17 @@ std::string_view to_string(Check c) {
   return "?";
 }
 
-uint64_t derived_bound(const FloatInterval& iv, float cpp) {
-  return iv.any ? 0 : std::max(ulp_distance(cpp, iv.lo), ulp_distance(cpp, iv.hi));
+uint64_t derived_bound(const FloatInterval& iv, float cpp, bool half) {
+  return iv.any ? 0 : std::max(ulp_distance(cpp, iv.lo, half), ulp_distance(cpp, iv.hi, half));
 }
 
 namespace {
-bool component_fails(Check check, uint32_t budget, float got, float cpp, const FloatInterval& allowed, uint64_t bound) {
+bool component_fails(Check check, uint32_t budget, float got, float cpp, const FloatInterval& allowed, uint64_t bound,
+                     bool half) {
   if (allowed.any) return false;
   switch (check) {
     case Check::Interval: return !allowed.contains(got);
-    case Check::Budget: return ulp_distance(got, cpp) > budget + bound;
+    case Check::Budget: return ulp_distance(got, cpp, half) > budget + bound;
     case Check::Ieee: return std::bit_cast<uint32_t>(got) != std::bit_cast<uint32_t>(cpp);
     case Check::Exact: return !same_or_both_nan(got, cpp);
   }
@@ -56,15 +57,16 @@ void scan_exact(const std::vector<std::vector<float>>& got, const std::vector<st
 }
 
 bool sample_fails(Check check, uint32_t budget, std::span<const float> got, std::span<const float> cpp,
-                  std::span<const FloatInterval> allowed) {
+                  std::span<const FloatInterval> allowed, bool half) {
   for (size_t c = 0; c < got.size(); ++c)
-    if (component_fails(check, budget, got[c], cpp[c], allowed[c], derived_bound(allowed[c], cpp[c]))) return true;
+    if (component_fails(check, budget, got[c], cpp[c], allowed[c], derived_bound(allowed[c], cpp[c], half), half))
+      return true;
   return false;
 }
 
 void derive_bounds(const std::vector<std::vector<FloatInterval>>& allowed, const std::vector<std::vector<float>>& cpp,
                    size_t n, std::vector<std::vector<uint64_t>>& bound, std::vector<char>& defined,
-                   const std::vector<char>* computed, const std::vector<std::vector<float>>* exact) {
+                   const std::vector<char>* computed, const std::vector<std::vector<float>>* exact, bool half) {
   bound.resize(cpp.size());
   for (std::vector<uint64_t>& b : bound) b.assign(n, 0);  // (in place, not copies of one zeroed vector)
   defined.assign(n, 1);
@@ -74,7 +76,7 @@ void derive_bounds(const std::vector<std::vector<FloatInterval>>& allowed, const
         if (std::isnan(cpp[c][i]) || std::isnan((*exact)[c][i])) defined[i] = 0;
         continue;
       }
-      bound[c][i] = derived_bound(allowed[c][i], cpp[c][i]);
+      bound[c][i] = derived_bound(allowed[c][i], cpp[c][i], half);
       if (allowed[c][i].any) defined[i] = 0;
     }
 }
@@ -82,7 +84,7 @@ void derive_bounds(const std::vector<std::vector<FloatInterval>>& allowed, const
 namespace {
 // The checks of scan_backend for one check (a template parameter: the switch leaves the loop), over the
 // samples with an interval (the others pass: backend_scan.h).
-template <Check kCheck>
+template <Check kCheck, bool kHalf>
 void checks_with(uint32_t budget, const std::vector<std::vector<float>>& got, const ScanReference& ref,
                  size_t max_failures, ScanResult& r) {
   const size_t width = got.size();
@@ -106,10 +108,10 @@ void checks_with(uint32_t budget, const std::vector<std::vector<float>>& got, co
     for (size_t c = 0; c < width; ++c) {
       const float x = g[c][i], y = cpp[c][i];
       const uint64_t b = bound[c][i];
-      fails = fails || component_fails(kCheck, budget, x, y, allowed[c][i], b);
+      fails = fails || component_fails(kCheck, budget, x, y, allowed[c][i], b, kHalf);
       if (defined) {
         bound_ulp = std::max(bound_ulp, b);
-        const uint64_t d = ulp_distance(x, y);
+        const uint64_t d = ulp_distance(x, y, kHalf);
         if (kCheck == Check::Budget && d > b) beyond = std::max(beyond, d - b);
       }
     }
@@ -132,15 +134,23 @@ void scan_checks(Check check, uint32_t budget, const std::vector<std::vector<flo
   r.failures = 0, r.failing.clear(), r.failures_by_class = {};
   r.outside_domain = 0, r.outside_failing.clear();
   switch (check) {
-    case Check::Interval: return checks_with<Check::Interval>(budget, got, ref, max_failures, r);
-    case Check::Budget: return checks_with<Check::Budget>(budget, got, ref, max_failures, r);
-    case Check::Ieee: return checks_with<Check::Ieee>(budget, got, ref, max_failures, r);
+    case Check::Interval:
+      return ref.half_ulps ? checks_with<Check::Interval, true>(budget, got, ref, max_failures, r)
+                           : checks_with<Check::Interval, false>(budget, got, ref, max_failures, r);
+    case Check::Budget:
+      return ref.half_ulps ? checks_with<Check::Budget, true>(budget, got, ref, max_failures, r)
+                           : checks_with<Check::Budget, false>(budget, got, ref, max_failures, r);
+    case Check::Ieee:
+      return ref.half_ulps ? checks_with<Check::Ieee, true>(budget, got, ref, max_failures, r)
+                           : checks_with<Check::Ieee, false>(budget, got, ref, max_failures, r);
     case Check::Exact: return scan_exact(got, *ref.cpp, ref.n, max_failures, r, ref.classes);
   }
   throw std::invalid_argument("scan_backend: unknown check");
 }
 
-void scan_statistics(const std::vector<std::vector<float>>& got, const ScanReference& ref, ScanResult& r) {
+namespace {
+template <bool kHalf>
+void statistics_with(const std::vector<std::vector<float>>& got, const ScanReference& ref, ScanResult& r) {
   if (got.size() > 4) throw std::invalid_argument("scan_backend: more than 4 result components");
   ByClass<UlpStats> to_cpp, to_exact;
   const size_t width = got.size();
@@ -157,7 +167,7 @@ void scan_statistics(const std::vector<std::vector<float>>& got, const ScanRefer
     ++defined_count[k];
     for (size_t c = 0; c < width; ++c) {
       const float x = g[c][i];
-      const uint64_t d_cpp = ulp_distance(x, cpp[c][i]), d_exact = ulp_distance(x, exact[c][i]);
+      const uint64_t d_cpp = ulp_distance(x, cpp[c][i], kHalf), d_exact = ulp_distance(x, exact[c][i], kHalf);
       to_cpp[k].add(d_cpp);
       to_exact[k].add(d_exact);
       if (d_exact > worst[k] || worst_index[k] == SIZE_MAX) worst[k] = d_exact, worst_index[k] = i;
@@ -172,6 +182,12 @@ void scan_statistics(const std::vector<std::vector<float>>& got, const ScanRefer
     r.cpp_stats[k] = std::make_shared<const UlpStats>(to_cpp[k]);
     r.exact_stats[k] = std::make_shared<const UlpStats>(to_exact[k]);
   }
+}
+
+}  // namespace
+
+void scan_statistics(const std::vector<std::vector<float>>& got, const ScanReference& ref, ScanResult& r) {
+  return ref.half_ulps ? statistics_with<true>(got, ref, r) : statistics_with<false>(got, ref, r);
 }
 
 ScanResult scan_backend(Check check, uint32_t budget, const std::vector<std::vector<float>>& got,

@@ -21,13 +21,13 @@ enum class Check : uint8_t { Interval, Budget, Ieee, Exact };
 std::string_view to_string(Check c);
 
 // How far from the C++ value the Vulkan rules let a result lie: the farther end of the interval, in ULPs
-// (0 when any result is allowed).
-uint64_t derived_bound(const FloatInterval& iv, float cpp);
+// (0 when any result is allowed); half ULPs when |half| (fp16 and relaxed runs).
+uint64_t derived_bound(const FloatInterval& iv, float cpp, bool half = false);
 
 // Whether one sample fails: |got|, |cpp| and |allowed| hold one entry per result component; a component
 // where any result is allowed never fails.
 bool sample_fails(Check check, uint32_t budget, std::span<const float> got, std::span<const float> cpp,
-                  std::span<const FloatInterval> allowed);
+                  std::span<const FloatInterval> allowed, bool half = false);
 
 // Everything a batch is checked against, one stream per result component. A run evaluates intervals only
 // where they can matter (see interval_selection.h): |computed| marks those samples; elsewhere every pinned
@@ -49,6 +49,8 @@ struct ScanReference {
   // `precise`) is bounded by nothing, and a term promises its results only over its domain. A sample that
   // fails the budget there is counted in ScanResult::outside_domain, not as a failure.
   const std::vector<char>* outside_domain = nullptr;
+  // ULPs are counted on the half grid (fp16 and relaxed runs: ulp.h's half_ulp_distance), budgets too.
+  bool half_ulps = false;
 };
 
 // The statistics are split by input class (ulp_stats.h); the checks count every sample.
@@ -73,7 +75,8 @@ struct ScanResult {
 // defined when no component's exact or C++ value is NaN, and its bound is 0 (not known).
 void derive_bounds(const std::vector<std::vector<FloatInterval>>& allowed, const std::vector<std::vector<float>>& cpp,
                    size_t n, std::vector<std::vector<uint64_t>>& bound, std::vector<char>& defined,
-                   const std::vector<char>* computed = nullptr, const std::vector<std::vector<float>>* exact = nullptr);
+                   const std::vector<char>* computed = nullptr, const std::vector<std::vector<float>>* exact = nullptr,
+                   bool half = false);
 
 // The exact check: sets failures and failing, over all |n| samples (no interval is needed).
 void scan_exact(const std::vector<std::vector<float>>& got, const std::vector<std::vector<float>>& want, size_t n,

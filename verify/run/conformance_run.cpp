@@ -14,9 +14,12 @@
 // Each phase is timed by one PhaseTimer into RunTimes.
 #include "verify/run/conformance_run.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "verify/run/phase_timer.h"
+#include "verify/run/precision_rules.h"
 #include "verify/run/reference_pipeline.h"
 #include "verify/run/run_cache.h"
 #include "verify/run/stages/compile.h"
@@ -74,8 +77,13 @@ TermResult run_term(RunContext& r, size_t k) {
     inputs = &r.pipeline.inputs(planned.slot);
   }
   TermState s{r.options, r.plan, planned, *inputs, {}, {}, {}, {}, {}, {}, {}, {}};
-  compile_and_dispatch(r, k, s, setup, carried);
-  ahead += r.primer.prime_next(k, false, r.run.workgroup_size);  // the next term's kernels, if its programs are ready
+  if (r.plan.gpu) {
+    compile_and_dispatch(r, k, s, setup, carried);
+    ahead += r.primer.prime_next(k, false, r.run.workgroup_size);  // the next term's kernels, if its programs are ready
+  } else {  // every variant without results (GpuResults::ran is false), sharing one empty batch
+    s.gpu.batches.resize(gpu_variants().size());
+    s.gpu.same_as.assign(gpu_variants().size(), 0);
+  }
   {
     PhaseTimer timer(times.cpp);
     r.cpp.run_term(s);
@@ -84,8 +92,11 @@ TermResult run_term(RunContext& r, size_t k) {
     PhaseTimer timer(times.reference);
     ReferencePipeline::Values values = r.pipeline.values(planned.slot);
     s.exact = std::move(values.exact), s.own = std::move(values.ieee);
+    if (on_half_grid(r.options.precision))  // the exact value rounded once more, to the nearest half
+      for (auto& stream : s.exact)
+        for (float& x : stream) x = round_to_half(x);
   }
-  ahead += r.primer.prime_next(k, true, r.run.workgroup_size);
+  if (r.plan.gpu) ahead += r.primer.prime_next(k, true, r.run.workgroup_size);
   PhaseTimer intervals_time(times.intervals);
   s.intervals = select_intervals(s);
   TermWaivers waivers(r.waivers, s.module(), s.fn(), s.inputs.streams);  // (for failing samples only)
@@ -121,16 +132,23 @@ RunResult run_conformance_chunk(const VerifyOptions& o) {
   };
   VulkanContext ctx(o.device, o.validation);
   run.device = ctx.device_info().name;
-  const DeviationWaivers waivers(o.deviations, ctx.device_info());
+  run.precision = o.precision;
+  run.fp16 = o.fp16_support ? *o.fp16_support : ctx.fp16_support();
+  run.gpu_skipped = needs_shader_float16(o.precision) && !run.fp16.runs_fp16();
+  // The known deviations are measured in fp32 (bench_exp2_probe): they waive nothing in fp16 or relaxed.
+  const DeviationWaivers waivers(o.precision == spec::Precision::Fp32 ? o.deviations : std::vector<DeviceDeviation>{},
+                                 ctx.device_info());
   run.deviations = waivers.entries();
 
   PhaseTimer setup_time(run.times.compile);
-  if (o.exact_ops)
+  if (o.exact_ops && o.precision == spec::Precision::Fp32)
     run.op_probe = probe_basic_ops(ctx);
+  else if (o.exact_ops)
+    run.op_probe.summary = fmt::format("exact-op mode in {} is not built yet", spec::to_string(o.precision));
   else
     run.op_probe.summary = "exact-op mode not requested";
   if (!run.op_probe.correctly_rounded) say(0, "exact-op backends skipped: " + run.op_probe.summary);
-  RunPlan plan = make_plan(o, run.device, run.op_probe.correctly_rounded);
+  RunPlan plan = make_plan(o, run.device, run.op_probe.correctly_rounded, !run.gpu_skipped);
   // Inputs, exact and IEEE values come from a background thread, a few terms ahead of the loop below; it
   // starts now, so it also overlaps the C++ compilation.
   ReferencePipeline pipeline(plan.traced.module, std::move(plan.pipeline_terms));
@@ -145,6 +163,10 @@ RunResult run_conformance_chunk(const VerifyOptions& o) {
     say(k, planned.term->info.key());
     TermResult tr = planned.reused() ? o.cache->reuse(planned.cache_key, o.profile) : run_term(context, k);
     run.pass = run.pass && tr.pass;
+    if (run.gpu_skipped)
+      run.skipped_backends +=
+          static_cast<size_t>(std::count_if(tr.backends.begin(), tr.backends.end(),
+                                            [](const BackendResult& b) { return b.skipped && b.check != "exact"; }));
     if (!planned.reused() && plan.caching) o.cache->store(planned.cache_key, o.profile, tr);
     run.terms.push_back(std::move(tr));
     if (!planned.reused()) pipeline.release(planned.slot);

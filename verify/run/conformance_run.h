@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "spec/term.h"
 #include "verify/backends/gpu_backend.h"
 #include "verify/device/device_deviation.h"
+#include "verify/device/fp16_support.h"
 #include "verify/device/op_probe.h"
 #include "verify/device/vulkan_context.h"
 #include "verify/numbers/ulp_stats.h"
@@ -23,6 +25,13 @@ class RunCache;
 
 struct VerifyOptions {
   spec::Profile profile = spec::Profile::Ue4;
+  // The precision the terms are emitted and verified in (verify/run/precision_rules.h): fp32; fp16 (inputs
+  // and ULPs on the half grid, the fp16 column of the Vulkan table); relaxed (half inputs and ULPs, each
+  // operation within the union of its fp16 and fp32 intervals).
+  spec::Precision precision = spec::Precision::Fp32;
+  // The device's half-precision features as the run takes them: the device's own when empty; set by tests
+  // to stand for another device (a device without shaderFloat16 skips the fp16 GPU backends).
+  std::optional<Fp16Support> fp16_support;
   std::vector<const spec::Term*> terms;  // in order; empty: none
   size_t samples = size_t{1} << 16;      // random inputs per term (the extreme set comes on top)
   // A run of more samples than this streams them in chunks of this many (verify/run/chunked_run.h): peak
@@ -140,6 +149,11 @@ struct RunTimes {
 
 struct RunResult {
   std::string device;
+  spec::Precision precision = spec::Precision::Fp32;
+  Fp16Support fp16;  // the device's half-precision features (VerifyOptions::fp16_support when given)
+  // fp16 on a device without shaderFloat16: no GPU backend ran; each is reported skipped, and counted here.
+  bool gpu_skipped = false;
+  size_t skipped_backends = 0;  // backends reported skipped for that reason, over every term
   OpProbe op_probe;  // measured at the start of the run: whether exact-op mode can hold the device to the C++
   uint32_t workgroup_size = 0;  // measured at the start of the run (ComputeKernel::choose_workgroup_size)
   spec::Profile profile = spec::Profile::Ue4;

@@ -12,9 +12,10 @@ namespace {
 using Streams = std::vector<std::vector<float>>;
 }  // namespace
 
-std::vector<std::vector<FloatInterval>> intervals(const ir::Module& m, uint32_t fn, const Streams& in, size_t n) {
+std::vector<std::vector<FloatInterval>> intervals(const ir::Module& m, uint32_t fn, const Streams& in, size_t n,
+                                                  const VulkanIntervalOps& ops) {
   std::vector<std::vector<FloatInterval>> out(m.at(fn).result_type.width, std::vector<FloatInterval>(n));
-  parallel_ranges(n, [&](size_t b, size_t e) { evaluate_intervals(m, fn, VulkanIntervalOps{}, in, b, e, out); });
+  parallel_ranges(n, [&](size_t b, size_t e) { evaluate_intervals(m, fn, ops, in, b, e, out); });
   return out;
 }
 
@@ -54,7 +55,7 @@ std::vector<char> samples_needing_intervals(const std::vector<const Streams*>& g
 }
 
 std::vector<std::vector<FloatInterval>> intervals_where(const ir::Module& m, uint32_t fn, const Streams& in,
-                                                        const std::vector<char>& need) {
+                                                        const std::vector<char>& need, const VulkanIntervalOps& ops) {
   const size_t n = need.size();
   std::vector<size_t> index;
   for (size_t i = 0; i < n; ++i)
@@ -62,7 +63,7 @@ std::vector<std::vector<FloatInterval>> intervals_where(const ir::Module& m, uin
   Streams packed(in.size(), std::vector<float>(index.size()));
   for (size_t s = 0; s < in.size(); ++s)
     for (size_t j = 0; j < index.size(); ++j) packed[s][j] = in[s][index[j]];
-  const auto packed_out = intervals(m, fn, packed, index.size());
+  const auto packed_out = intervals(m, fn, packed, index.size(), ops);
   std::vector<std::vector<FloatInterval>> out(packed_out.size(), std::vector<FloatInterval>(n));
   for (size_t c = 0; c < out.size(); ++c)
     for (size_t j = 0; j < index.size(); ++j) out[c][index[j]] = packed_out[c][j];

@@ -33,12 +33,15 @@ std::vector<char> samples_needing_intervals(const std::vector<const std::vector<
                                             const std::vector<std::vector<float>>& exact, size_t n);
 
 // The acceptance interval of every result component of the first |n| samples, on every core (verify/parallel.h).
+// |ops|: the precision's table (precision_rules.h's interval_ops); fp32 by default.
 std::vector<std::vector<FloatInterval>> intervals(const ir::Module& m, uint32_t fn,
-                                                  const std::vector<std::vector<float>>& inputs, size_t n);
+                                                  const std::vector<std::vector<float>>& inputs, size_t n,
+                                                  const VulkanIntervalOps& ops = {});
 
 // The same for the samples |need| marks only; the others keep a default interval that nothing reads.
 std::vector<std::vector<FloatInterval>> intervals_where(const ir::Module& m, uint32_t fn,
                                                         const std::vector<std::vector<float>>& inputs,
-                                                        const std::vector<char>& need);
+                                                        const std::vector<char>& need,
+                                                        const VulkanIntervalOps& ops = {});
 
 }  // namespace brdf::verify

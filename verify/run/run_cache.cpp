@@ -9,13 +9,16 @@ namespace brdf::verify {
 
 std::string RunCache::key(const spec::Term& term, const VerifyOptions& o, const std::string& device) {
   // (The exact-op emission is a function of the IR, which the code below already fixes.)
-  std::string key =
-      fmt::format("{}\nseed {} samples {} max_failures {} shrink {} validation {} exact_ops {} device {}\n",
-                  term.info.key(), o.seed, o.samples, o.max_failures, o.shrink, o.validation, o.exact_ops, device);
+  std::string key = fmt::format(
+      "{}\nseed {} samples {} max_failures {} shrink {} validation {} exact_ops {} device {} precision {}\n",
+      term.info.key(), o.seed, o.samples, o.max_failures, o.shrink, o.validation, o.exact_ops, device,
+      spec::to_string(o.precision));
   for (const DeviceDeviation& d : o.deviations) key += fmt::format("deviation {}: {}\n", describe(d), d.note);
   const std::string banner = fmt::format("api profile {}", spec::to_string(o.profile));
   auto add = [&](emit::Target target, bool precise) {
-    std::string code = emit::emit_terms({&term}, {target, o.profile, emit::Frame::Standalone, precise});
+    emit::EmitOptions options{target, o.profile, emit::Frame::Standalone, precise};
+    options.precision = o.precision;
+    std::string code = emit::emit_terms({&term}, options);
     if (const size_t at = code.find(banner); at != std::string::npos) code.erase(at, banner.size());
     key += code;
   };

@@ -2,6 +2,7 @@
 #include "verify/run/stages/intervals.h"
 
 #include "verify/run/interval_selection.h"
+#include "verify/run/precision_rules.h"
 
 namespace brdf::verify {
 
@@ -13,8 +14,14 @@ TermIntervals select_intervals(const TermState& s) {
     batches.push_back(&s.gpu.of(v));
   }
   TermIntervals r;
-  r.computed = samples_needing_intervals(batches, slack, s.cpp, s.own, s.exact, s.n());
-  r.allowed = intervals_where(s.module(), s.fn(), s.inputs.streams, r.computed);
+  // fp16 and relaxed: every sample gets its interval. The premise that lets fp32 skip most of them (the
+  // C++ value lies in the interval, because it is the IEEE value of the term's operations) holds for the
+  // fp16 C++ only once it is held to the IR's fp16 evaluation, which the run does not do yet.
+  if (on_half_grid(s.options.precision))
+    r.computed.assign(s.n(), 1);
+  else
+    r.computed = samples_needing_intervals(batches, slack, s.cpp, s.own, s.exact, s.n());
+  r.allowed = intervals_where(s.module(), s.fn(), s.inputs.streams, r.computed, interval_ops(s.options.precision));
   return r;
 }
 

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "verify/run/interval_selection.h"
+#include "verify/run/precision_rules.h"
 #include "verify/run/reproducer.h"
 #include "verify/run/stages/reproducer_lines.h"
 
@@ -19,12 +20,13 @@ BatchPredicate still_fails(TermState& s, CompiledCpp& cpp, TermWaivers& waivers,
     const Streams cs = streams_of(candidates);
     const Streams g = s.kernels.kernel(v).run(cs, candidates.size());
     const Streams c = cpp.run(s.planned.slot, cs, candidates.size());
-    const auto iv = intervals(s.module(), s.fn(), cs, candidates.size());
+    const auto iv = intervals(s.module(), s.fn(), cs, candidates.size(), interval_ops(s.options.precision));
     for (size_t i = 0; i < candidates.size(); ++i) {
       std::vector<FloatInterval> allowed(width);
       std::vector<float> gv(width), cv(width);
       for (int q = 0; q < width; ++q) allowed[q] = iv[q][i], gv[q] = g[q][i], cv[q] = c[q][i];
-      if (sample_fails(check, budget, gv, cv, allowed) && !waivers.covers(check, budget, candidates[i], gv, cv))
+      if (sample_fails(check, budget, gv, cv, allowed, on_half_grid(s.options.precision)) &&
+          !waivers.covers(check, budget, candidates[i], gv, cv))
         return static_cast<int>(i);
     }
     return -1;
@@ -95,6 +97,14 @@ void take_scan(BackendResult& b, const ScanResult& scan, size_t n, bool keep_sta
 
 void judge_checked(TermState& s, const TermScans& t, CompiledCpp& cpp, TermWaivers& waivers, TermResult& tr) {
   for (size_t v : checked_variants()) {
+    if (!s.plan.gpu) {  // fp16 on a device without shaderFloat16: skipped, not passed
+      BackendResult b;
+      b.backend = gpu_variants()[v].name();
+      b.check = std::string(to_string(check_for(gpu_variants()[v])));
+      b.skipped = true;
+      tr.backends.push_back(std::move(b));
+      continue;
+    }
     BackendResult b = judge_variant(s, t, cpp, waivers, v);
     tr.pass = tr.pass && b.pass;
     tr.backends.push_back(std::move(b));

@@ -4,6 +4,7 @@
 #include "emit/emit.h"
 #include "spec/exact_ops.h"
 #include "verify/run/input_generator.h"
+#include "verify/run/precision_rules.h"
 #include "verify/run/run_cache.h"
 
 namespace brdf::verify {
@@ -18,13 +19,18 @@ uint64_t term_seed(uint64_t seed, const std::string& key) {
   return h;
 }
 
-PipelineTerm pipeline_term(const VerifyOptions& o, const spec::Term* term, uint32_t fn, bool exact_ops) {
+PipelineTerm pipeline_term(const VerifyOptions& o, const spec::Term* term, uint32_t fn, bool exact_ops, bool gpu) {
   InputOptions io;
   io.random = o.samples;
   io.first = o.first_sample, io.extremes = o.extremes;
   io.seed = term_seed(o.seed, input_key(term->info));
-  return {&term->info, fn, io,
-          [term, &o, exact_ops] { return compile_gpu_programs(*term, o.profile, o.mutate_source, exact_ops); }};
+  io.half = on_half_grid(o.precision);
+  PipelineTerm t{&term->info, fn, io, nullptr};
+  if (gpu)
+    t.programs = [term, &o, exact_ops] {
+      return compile_gpu_programs(*term, o.profile, o.mutate_source, exact_ops, o.precision);
+    };
+  return t;
 }
 
 }  // namespace
@@ -36,8 +42,9 @@ std::vector<const spec::Term*> shard_terms(const VerifyOptions& o) {
   return terms;
 }
 
-RunPlan make_plan(const VerifyOptions& o, const std::string& device, bool exact_ops) {
+RunPlan make_plan(const VerifyOptions& o, const std::string& device, bool exact_ops, bool gpu) {
   RunPlan plan;
+  plan.gpu = gpu;
   plan.exact_ops = exact_ops;
   plan.caching = o.cache && !o.mutate_source;
   const std::vector<const spec::Term*> terms = shard_terms(o);
@@ -57,7 +64,7 @@ RunPlan make_plan(const VerifyOptions& o, const std::string& device, bool exact_
       plan.fresh.push_back(t.term);
       plan.fresh_functions.push_back(t.fn);
       if (exact_ops) plan.fresh_exact_functions.push_back(t.exact_fn);
-      plan.pipeline_terms.push_back(pipeline_term(o, t.term, t.fn, exact_ops));
+      plan.pipeline_terms.push_back(pipeline_term(o, t.term, t.fn, exact_ops, gpu));
     }
     plan.terms.push_back(std::move(t));
   }

@@ -30,6 +30,7 @@ struct PlannedTerm {
 
 struct RunPlan {
   std::vector<PlannedTerm> terms;
+  bool gpu = true;         // the GPU backends run (not: fp16 on a device without shaderFloat16)
   bool exact_ops = false;  // exact-op mode runs (the device's basic operations are correctly rounded)
   bool caching = false;
   spec::TracedModule traced;  // the shard's terms as emitted
@@ -43,8 +44,9 @@ struct RunPlan {
 // The terms this shard checks (VerifyOptions::shard_index of shard_count), in order.
 std::vector<const spec::Term*> shard_terms(const VerifyOptions& options);
 
-// |device| names the run's device (for the cache keys); |exact_ops| whether exact-op mode runs.
-RunPlan make_plan(const VerifyOptions& options, const std::string& device, bool exact_ops);
+// |device| names the run's device (for the cache keys); |exact_ops| whether exact-op mode runs; |gpu|
+// whether the GPU backends do (without them no shader program is compiled).
+RunPlan make_plan(const VerifyOptions& options, const std::string& device, bool exact_ops, bool gpu = true);
 
 // The C++ emission of exact-op mode: the compiled exact-op C++, and the plan's exact module.
 emit::EmitOptions exact_cpp_options(spec::Profile profile);

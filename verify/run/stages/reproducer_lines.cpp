@@ -6,6 +6,7 @@
 
 #include "verify/numbers/exact_reference.h"
 #include "verify/run/interval_selection.h"
+#include "verify/run/precision_rules.h"
 #include "verify/run/reproducer.h"
 
 namespace brdf::verify {
@@ -26,8 +27,11 @@ std::string ReproducerLines::head(const std::string& backend, const std::string&
   const VerifyOptions& o = s_.options;
   const std::string source =
       o.reproduce_with.empty() ? fmt::format("--api {}", spec::to_string(o.profile)) : o.reproduce_with;
-  std::string line = fmt::format("brdfgen verify {} --terms {} --seed {}: {} {} {}:", source, s_.term().info.name,
-                                 o.seed, s_.term().info.key(), backend, label);
+  const std::string precision = o.precision == spec::Precision::Fp32
+                                    ? std::string()
+                                    : fmt::format(" --precision {}", spec::to_string(o.precision));
+  std::string line = fmt::format("brdfgen verify {} --terms {}{} --seed {}: {} {} {}:", source, s_.term().info.name,
+                                 precision, o.seed, s_.term().info.key(), backend, label);
   for (size_t q = 0; q < inputs.size(); ++q)
     line += fmt::format(" {}={}", s_.inputs.stream_names[q], hex_and_decimal(inputs[q]));
   return line;
@@ -36,7 +40,8 @@ std::string ReproducerLines::head(const std::string& backend, const std::string&
 Line ReproducerLines::format(const std::string& backend, const std::string& label, const std::vector<float>& inputs,
                              const std::vector<float>& gpu_out, const std::vector<float>& cpp_out,
                              const std::vector<float>& exact_out, const std::vector<FloatInterval>& allowed) const {
-  const std::vector<size_t>& shown = checked_variants();
+  static const std::vector<size_t> none;
+  const std::vector<size_t>& shown = s_.plan.gpu ? checked_variants() : none;  // (no GPU backend ran)
   const int width = s_.width();
   Line line;
   line.full = line.brief = head(backend, label, inputs);
@@ -61,14 +66,16 @@ Line ReproducerLines::sample(const std::string& backend, size_t i, const Streams
   const int width = s_.width();
   std::vector<float> gpu_out, cpp_out, exact_out;
   std::vector<FloatInterval> allowed;
-  for (size_t v : checked_variants())
-    for (int c = 0; c < width; ++c) gpu_out.push_back(s_.gpu.of(v)[c][i]);
+  if (s_.plan.gpu)
+    for (size_t v : checked_variants())
+      for (int c = 0; c < width; ++c) gpu_out.push_back(s_.gpu.of(v)[c][i]);
   for (int c = 0; c < width; ++c) cpp_out.push_back(cpp_column[c][i]), exact_out.push_back(s_.exact[c][i]);
   const std::vector<float> inputs = row(s_.inputs.streams, i);
   if (s_.intervals.computed[i]) {
     for (int c = 0; c < width; ++c) allowed.push_back(s_.intervals.allowed[c][i]);
   } else {  // (the worst sample, say, where every backend agreed with the C++)
-    for (auto& stream : intervals(s_.module(), s_.fn(), streams_of({inputs}), 1)) allowed.push_back(stream[0]);
+    for (auto& stream : intervals(s_.module(), s_.fn(), streams_of({inputs}), 1, interval_ops(s_.options.precision)))
+      allowed.push_back(stream[0]);
   }
   return format(backend, fmt::format("sample {}", s_.options.first_sample + i), inputs, gpu_out, cpp_out, exact_out,
                 allowed);
@@ -80,9 +87,11 @@ Line ReproducerLines::shrunk(const std::string& backend, const std::vector<float
   for (size_t v : checked_variants())
     for (auto& stream : s_.kernels.kernel(v).run(one, 1)) gpu_out.push_back(stream[0]);
   const std::vector<float> cpp_out = first_of_each(cpp_.run(s_.planned.slot, one, 1));
-  const std::vector<float> exact_out = first_of_each(ExactReference(s_.module()).evaluate_streams(s_.fn(), one, 1));
+  std::vector<float> exact_out = first_of_each(ExactReference(s_.module()).evaluate_streams(s_.fn(), one, 1));
+  for (float& x : exact_out) x = to_grid(s_.options.precision, x);
   std::vector<FloatInterval> allowed;
-  for (auto& stream : intervals(s_.module(), s_.fn(), one, 1)) allowed.push_back(stream[0]);
+  for (auto& stream : intervals(s_.module(), s_.fn(), one, 1, interval_ops(s_.options.precision)))
+    allowed.push_back(stream[0]);
   return format(backend, "shrunk", inputs, gpu_out, cpp_out, exact_out, allowed);
 }
 

@@ -4,15 +4,18 @@
 #include <functional>
 
 #include "verify/run/parallel.h"
+#include "verify/run/precision_rules.h"
 
 namespace brdf::verify {
 namespace {
 
 void make_references(TermState& s, TermScans& t) {
   TermIntervals& iv = s.intervals;
-  derive_bounds(iv.allowed, s.cpp, s.n(), iv.bound, iv.defined, &iv.computed, &s.exact);
+  const bool half = on_half_grid(s.options.precision);
+  derive_bounds(iv.allowed, s.cpp, s.n(), iv.bound, iv.defined, &iv.computed, &s.exact, half);
   t.ref = {s.n(), &s.cpp, &s.exact, &iv.allowed, &iv.bound, &iv.defined, &iv.computed, &s.inputs.classes};
   t.ref.keep_histograms = s.options.keep_statistics;
+  t.ref.half_ulps = half;
   s.outside_domain = outside_domain_samples(s.term().info, s.inputs);
   t.ref.outside_domain = &s.outside_domain;
   t.own_ref = t.ref;
