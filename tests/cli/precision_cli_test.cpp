@@ -1,0 +1,47 @@
+// tests/cli/precision_cli_test.cpp — `brdfgen verify --precision`: a comma list runs each precision in turn
+// (fp32's header and JSON as before, the others naming theirs with the device's fp16 line), and a bad or
+// repeated value is one line with exit status 2.
+#include <doctest/doctest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/support/test_support.h"
+#include "verify/backends/process.h"
+
+using namespace brdf;
+
+namespace {
+verify::ProcessResult brdfgen(std::vector<std::string> args) {
+  args.insert(args.begin(), BRDFGEN_CLI_PATH);
+  return verify::run_process(args);
+}
+bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+}  // namespace
+
+TEST_CASE("precision_cli_test: verify --precision fp32,relaxed runs both, each with its header and JSON") {
+  test::TempDir dir;
+  const std::string json = (dir.path / "r.json").string();
+  auto r = brdfgen({"verify", "--terms", "Vis_Kelemen", "--samples", "64", "--precision", "fp32,relaxed", "--json", json});
+  CAPTURE(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(has(r.output, "brdfgen verify: profile ue4, device llvmpipe"));
+  CHECK(has(r.output, "brdfgen verify: profile ue4, precision relaxed, device llvmpipe"));
+  CHECK(has(r.output, "\nfp16: shaderFloat16 yes; 16-bit storage buffers yes,"));
+  CHECK(has(r.output, "\nexact ops: exact-op mode in relaxed is not built yet; the exact-op backends are skipped\n"));
+  const nlohmann::json j = nlohmann::json::parse(test::read_file(json));
+  REQUIRE(j["runs"].size() == 2);
+  CHECK_FALSE(j["runs"][0].contains("precision"));  // fp32: the JSON it always had
+  CHECK(j["runs"][1]["precision"] == "relaxed");
+  CHECK(j["runs"][1]["fp16"]["shader_float16"] == true);
+  CHECK(j["runs"][1]["skipped_backends"] == 0);
+}
+
+TEST_CASE("precision_cli_test: an unknown or repeated precision is one line and exit status 2") {
+  auto unknown = brdfgen({"verify", "--precision", "fp8"});
+  CHECK(unknown.status == 2);
+  CHECK(unknown.output ==
+        "brdfgen: error: --precision: unknown value 'fp8' (expected fp32, fp16 or relaxed) (see brdfgen --help)\n");
+  auto twice = brdfgen({"verify", "--precision", "fp16,relaxed,fp16"});
+  CHECK(twice.status == 2);
+  CHECK(twice.output == "brdfgen: error: --precision names 'fp16' twice\n");
+}
