@@ -21,7 +21,8 @@ bool has(const std::string& s, const std::string& part) { return s.find(part) !=
 TEST_CASE("precision_cli_test: verify --precision fp32,relaxed runs both, each with its header and JSON") {
   test::TempDir dir;
   const std::string json = (dir.path / "r.json").string();
-  auto r = brdfgen({"verify", "--terms", "Vis_Kelemen", "--samples", "64", "--precision", "fp32,relaxed", "--json", json});
+  auto r =
+      brdfgen({"verify", "--terms", "Vis_Kelemen", "--samples", "64", "--precision", "fp32,relaxed", "--json", json});
   CAPTURE(r.output);
   REQUIRE(r.status == 0);
   CHECK(has(r.output, "brdfgen verify: profile ue4, device llvmpipe"));

@@ -15,9 +15,9 @@ Fp16Support query_fp16_support(VkPhysicalDevice device, uint32_t api_version, bo
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_FLOAT16_INT8_FEATURES);
   auto storage = vk_struct<VkPhysicalDevice16BitStorageFeatures>(
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_16BIT_STORAGE_FEATURES, (core12 || has_float16_int8) ? &f16 : nullptr);
-  const void* chain = (core11 || has_16bit_storage) ? static_cast<const void*>(&storage)
+  const void* chain = (core11 || has_16bit_storage)  ? static_cast<const void*>(&storage)
                       : (core12 || has_float16_int8) ? static_cast<const void*>(&f16)
-                                                      : nullptr;
+                                                     : nullptr;
   auto features = vk_struct<VkPhysicalDeviceFeatures2>(VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, chain);
   vkGetPhysicalDeviceFeatures2(device, &features);
   s.shader_float16 = (core12 || has_float16_int8) && f16.shaderFloat16 == VK_TRUE;
@@ -47,16 +47,16 @@ const char* yes(bool b) { return b ? "yes" : "no"; }
 }  // namespace
 
 std::string describe(const Fp16Support& s) {
-  const std::string storage = fmt::format("16-bit storage buffers {}, uniform buffers {}, push constants {}, input/output {}",
-                                          yes(s.storage_buffer_16bit), yes(s.uniform_storage_16bit),
-                                          yes(s.push_constant_16bit), yes(s.input_output_16bit));
-  const std::string controls =
-      s.float_controls_known
-          ? fmt::format("fp16 denormal preserve {}, flush to zero {}; rounding modes RTE {}, RTZ {}; "
-                        "signed zero/inf/NaN preserve {}",
-                        yes(s.denorm_preserve), yes(s.denorm_flush_to_zero), yes(s.rounding_rte), yes(s.rounding_rtz),
-                        yes(s.signed_zero_inf_nan_preserve))
-          : std::string("fp16 float controls not reported");
+  const std::string storage = fmt::format(
+      "16-bit storage buffers {}, uniform buffers {}, push constants {}, input/output {}", yes(s.storage_buffer_16bit),
+      yes(s.uniform_storage_16bit), yes(s.push_constant_16bit), yes(s.input_output_16bit));
+  const std::string controls = s.float_controls_known
+                                   ? fmt::format(
+                                         "fp16 denormal preserve {}, flush to zero {}; rounding modes RTE {}, RTZ {}; "
+                                         "signed zero/inf/NaN preserve {}",
+                                         yes(s.denorm_preserve), yes(s.denorm_flush_to_zero), yes(s.rounding_rte),
+                                         yes(s.rounding_rtz), yes(s.signed_zero_inf_nan_preserve))
+                                   : std::string("fp16 float controls not reported");
   if (!s.shader_float16)
     return fmt::format("fp16: the device has no shaderFloat16, so the fp16 GPU backends are skipped ({}; {})", storage,
                        controls);

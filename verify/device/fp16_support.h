@@ -13,17 +13,17 @@
 namespace brdf::verify {
 
 struct Fp16Support {
-  bool shader_float16 = false;           // fp16 arithmetic in shaders (Float16 capability)
-  bool storage_buffer_16bit = false;     // storageBuffer16BitAccess
-  bool uniform_storage_16bit = false;    // uniformAndStorageBuffer16BitAccess
-  bool push_constant_16bit = false;      // storagePushConstant16
-  bool input_output_16bit = false;       // storageInputOutput16
-  bool float_controls_known = false;     // VkPhysicalDeviceFloatControlsProperties was read (Vulkan 1.2 or
-                                         // VK_KHR_shader_float_controls); the fields below are false otherwise
-  bool denorm_preserve = false;          // shaderDenormPreserveFloat16
-  bool denorm_flush_to_zero = false;     // shaderDenormFlushToZeroFloat16
-  bool rounding_rte = false;             // shaderRoundingModeRTEFloat16
-  bool rounding_rtz = false;             // shaderRoundingModeRTZFloat16
+  bool shader_float16 = false;                // fp16 arithmetic in shaders (Float16 capability)
+  bool storage_buffer_16bit = false;          // storageBuffer16BitAccess
+  bool uniform_storage_16bit = false;         // uniformAndStorageBuffer16BitAccess
+  bool push_constant_16bit = false;           // storagePushConstant16
+  bool input_output_16bit = false;            // storageInputOutput16
+  bool float_controls_known = false;          // VkPhysicalDeviceFloatControlsProperties was read (Vulkan 1.2 or
+                                              // VK_KHR_shader_float_controls); the fields below are false otherwise
+  bool denorm_preserve = false;               // shaderDenormPreserveFloat16
+  bool denorm_flush_to_zero = false;          // shaderDenormFlushToZeroFloat16
+  bool rounding_rte = false;                  // shaderRoundingModeRTEFloat16
+  bool rounding_rtz = false;                  // shaderRoundingModeRTZFloat16
   bool signed_zero_inf_nan_preserve = false;  // shaderSignedZeroInfNanPreserveFloat16
 
   // Whether fp16 kernels can run (the fp16 backends are skipped, not passed, where they cannot).

@@ -40,9 +40,9 @@ TEST_CASE("relaxed_interval_test: the union is taken per operation, so a later o
   CHECK(r.lo > 635.0f);
   CHECK(r.lo < 636.0f);
   CHECK(r.hi == kInf);
-  const FloatInterval f16 =
-      verify::interval_ops(spec::Precision::Fp16)
-          .mul(verify::interval_ops(spec::Precision::Fp16).exp(FloatInterval::point(12.0f)), FloatInterval::point(0x1p-8f));
+  const FloatInterval f16 = verify::interval_ops(spec::Precision::Fp16)
+                                .mul(verify::interval_ops(spec::Precision::Fp16).exp(FloatInterval::point(12.0f)),
+                                     FloatInterval::point(0x1p-8f));
   CHECK(f16.lo == kInf);
   // A correctly rounded op on half values: the fp16 interval is [RD, RU] on the half grid, which holds the
   // float one; 1.0009765625^2 = 1 + 2^-9 + 2^-20 exactly (a float, not a half).

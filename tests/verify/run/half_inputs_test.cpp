@@ -17,7 +17,8 @@ using namespace brdf;
 
 namespace {
 bool has_bits(const std::vector<float>& v, float x) {
-  return std::any_of(v.begin(), v.end(), [&](float y) { return std::bit_cast<uint32_t>(y) == std::bit_cast<uint32_t>(x); });
+  return std::any_of(v.begin(), v.end(),
+                     [&](float y) { return std::bit_cast<uint32_t>(y) == std::bit_cast<uint32_t>(x); });
 }
 }  // namespace
 
@@ -73,8 +74,8 @@ TEST_CASE("half_inputs_test: a domain end that is not a half becomes the half ju
   o.random = 0;
   o.half = true;
   const std::vector<float> x = verify::generate_inputs(info, o).streams.at(0);
-  CHECK(has_bits(x, 0.0200042725f));   // the smallest half >= 0.02
-  CHECK(has_bits(x, 0.0199890137f));   // one half outside
-  CHECK(has_bits(x, 0.0200195312f));   // one half inside
+  CHECK(has_bits(x, 0.0200042725f));  // the smallest half >= 0.02
+  CHECK(has_bits(x, 0.0199890137f));  // one half outside
+  CHECK(has_bits(x, 0.0200195312f));  // one half inside
   CHECK_FALSE(has_bits(x, 0.02f));
 }

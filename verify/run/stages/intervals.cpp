@@ -14,10 +14,12 @@ TermIntervals select_intervals(const TermState& s) {
     batches.push_back(&s.gpu.of(v));
   }
   TermIntervals r;
-  // fp16 and relaxed: every sample gets its interval. The premise that lets fp32 skip most of them (the
-  // C++ value lies in the interval, because it is the IEEE value of the term's operations) holds for the
-  // fp16 C++ only once it is held to the IR's fp16 evaluation, which the run does not do yet.
-  if (on_half_grid(s.options.precision))
+  // fp16: every sample gets its interval. The premise that lets fp32 skip most of them (the C++ value lies
+  // in the interval, because it is the IEEE value of the term's operations) holds for the fp16 C++ only
+  // once it is held to the IR's fp16 evaluation, which the run does not do yet. Relaxed keeps the shortcut:
+  // |own| is the IEEE float evaluation at the (half) inputs, each of its operations inside the fp32 bound
+  // and so inside the relaxed union (tests/verify/relaxed_premise_test.cpp checks it for every term).
+  if (s.options.precision == spec::Precision::Fp16)
     r.computed.assign(s.n(), 1);
   else
     r.computed = samples_needing_intervals(batches, slack, s.cpp, s.own, s.exact, s.n());
