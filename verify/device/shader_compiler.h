@@ -34,8 +34,8 @@ struct CompileOptions {
   // declares SPV_GOOGLE_hlsl_functionality1 and SPV_GOOGLE_decorate_string, which a device must enable
   // (VulkanContext::hlsl_functionality1_enabled()); turn it off for devices without them.
   bool hlsl_functionality1 = true;
-  // HLSL only: glslang's 16-bit types (EShMsgHlslEnable16BitTypes, DXC's -enable-16bit-types): `half` is
-  // binary16 (Float16), not float. fp16 kernels need it.
+  // HLSL only: 16-bit types (glslang's --hlsl-enable-16bit-types, DXC's -enable-16bit-types): half is
+  // binary16 (SPIR-V Float16) instead of float. The emitted fp16 HLSL needs it.
   bool hlsl_16bit_types = false;
 };
 
