@@ -39,6 +39,9 @@ class CLikeEmitter {
   std::string emit_file(const EmitUnit& unit, const EmitOptions& options);
   // Shortest round-trip decimal that reads as a float literal ("1.0", "0.5", "1e-05").
   static std::string decimal(float v);
+  // Function |f|'s name in the file of precision |p| (see symbol_name below): public for the verifier's
+  // kernel wrappers, which call it.
+  std::string function_name(const ir::Function& f, spec::Precision p) const;
 
  protected:
   // Per-target spelling of an intrinsic: a function name ("mix"), or a template where $0 is an operand
@@ -90,7 +93,6 @@ class CLikeEmitter {
   // A named constant's (|symbol|) or a function's name in the file of precision |p|. A function without a
   // float parameter (Vis_Implicit()) cannot overload by precision: it takes the suffix in every language.
   std::string symbol_name(const std::string& symbol, spec::Precision p) const;
-  std::string function_name(const ir::Function& f, spec::Precision p) const;
   // The precision of the file being emitted (set by emit_file), for hooks that take no options.
   spec::Precision precision() const { return precision_; }
 

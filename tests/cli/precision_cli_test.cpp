@@ -39,8 +39,8 @@ TEST_CASE("precision_cli_test: a comma list writes one file per target and preci
   auto r = brdfgen({"emit", "--target", "hlsl,glsl", "--precision", "fp32,fp16,relaxed", "--terms", "D_GGX", "-o",
                     dir.path.string()});
   REQUIRE(r.status == 0);
-  for (const char* f : {"brdf.ush", "brdf.glsl", "brdf_fp16.ush", "brdf_fp16.glsl", "brdf_relaxed.ush",
-                        "brdf_relaxed.glsl"}) {
+  for (const char* f :
+       {"brdf.ush", "brdf.glsl", "brdf_fp16.ush", "brdf_fp16.glsl", "brdf_relaxed.ush", "brdf_relaxed.glsl"}) {
     CAPTURE(f);
     CHECK(fs::exists(dir.path / f));
     CHECK(r.output.find((dir.path / f).string() + " (1 terms, ") != std::string::npos);

@@ -34,9 +34,8 @@ std::vector<uint32_t> compile(test::Language lang, const std::string& src, const
   verify::CompileOptions co;
   co.hlsl_16bit_types = p == Precision::Fp16;
   co.hlsl_legalize = legalize;
-  return verify::compile_to_spirv(src, lang == test::Language::Glsl ? verify::ShaderLanguage::Glsl
-                                                                    : verify::ShaderLanguage::Hlsl,
-                                  name, co);
+  return verify::compile_to_spirv(
+      src, lang == test::Language::Glsl ? verify::ShaderLanguage::Glsl : verify::ShaderLanguage::Hlsl, name, co);
 }
 
 // Compiles every term of |profile| in |o|'s target, frame and precision; returns each term's SPIR-V.
@@ -54,8 +53,8 @@ std::map<std::string, std::vector<uint32_t>> compile_all(const emit::EmitOptions
                                    spec::to_string(o.precision), f.key());
     CAPTURE(name);
     std::vector<uint32_t> spirv;
-    REQUIRE_NOTHROW(spirv = compile(lang, test::precision_kernel(lang, library, f, o.precision), name, o.precision,
-                                    legalize));
+    REQUIRE_NOTHROW(
+        spirv = compile(lang, test::precision_kernel(lang, library, f, o.precision), name, o.precision, legalize));
     CHECK(verify::validate_spirv(spirv) == std::nullopt);
     out[name] = std::move(spirv);
   }
@@ -80,7 +79,8 @@ RelaxedCount relaxed_operations(const std::vector<uint32_t>& spirv) {
   std::vector<std::pair<std::string, std::string>> ops;  // result id, line
   static const std::regex decoration(R"(OpDecorate (%\S+) RelaxedPrecision)");
   static const std::regex function(R"((%\S+) = OpFunction )");
-  static const std::regex op(R"((%\S+) = (OpF(Add|Sub|Mul|Div|Negate)|OpExtInst|OpDot|OpVectorTimesScalar) %(v\d)?float)");
+  static const std::regex op(
+      R"((%\S+) = (OpF(Add|Sub|Mul|Div|Negate)|OpExtInst|OpDot|OpVectorTimesScalar) %(v\d)?float)");
   std::string line, current;
   std::smatch m;
   while (std::getline(text, line)) {
@@ -123,7 +123,7 @@ TEST_CASE("precision_emit_test: relaxed GLSL and HLSL put RelaxedPrecision on ev
     for (auto& v : {options(Target::Glsl, p, Frame::Standalone, Precision::Relaxed),
                     options(Target::Hlsl, p, Frame::Standalone, Precision::Relaxed),
                     options(Target::Hlsl, p, Frame::Unreal, Precision::Relaxed)})
-      // HLSL before legalization, which inlines the functions into main (the decorations go with them).
+    // HLSL before legalization, which inlines the functions into main (the decorations go with them).
     {
       size_t operations = 0;
       for (auto& [name, spirv] : compile_all(v, /*legalize=*/false)) {
@@ -140,12 +140,13 @@ TEST_CASE("precision_emit_test: relaxed GLSL and HLSL put RelaxedPrecision on ev
 TEST_CASE("precision_emit_test: the check sees an fp32 operation in relaxed code") {
   // The same term emitted fp32 and compiled: every operation undecorated.
   auto terms = spec::find_terms(spec::Profile::Ue4, "D_GGX");
-  std::string fp32 = emit::emit_terms(terms, options(emit::Target::Glsl, spec::Profile::Ue4,
-                                                     emit::Frame::Standalone, Precision::Fp32));
+  std::string fp32 = emit::emit_terms(
+      terms, options(emit::Target::Glsl, spec::Profile::Ue4, emit::Frame::Standalone, Precision::Fp32));
   spec::TracedModule tm = spec::trace_terms(terms);
   const ir::Function& f = tm.module.at(tm.term_functions[0]);
-  RelaxedCount c = relaxed_operations(compile(
-      test::Language::Glsl, test::precision_kernel(test::Language::Glsl, fp32, f, Precision::Fp32), "D_GGX", Precision::Fp32));
+  RelaxedCount c = relaxed_operations(compile(test::Language::Glsl,
+                                              test::precision_kernel(test::Language::Glsl, fp32, f, Precision::Fp32),
+                                              "D_GGX", Precision::Fp32));
   CHECK(c.operations > 0);
   CHECK(c.undecorated.size() == c.operations);
 }
@@ -158,7 +159,8 @@ TEST_CASE("precision_emit_test: files of every precision are included together w
     spec::TracedModule tm = spec::trace_terms(terms);
     const ir::Function& f = tm.module.at(tm.term_functions[0]);
     std::string glsl;
-    for (Precision q : spec::kPrecisions) glsl += emit::emit_terms(terms, options(Target::Glsl, p, Frame::Standalone, q));
+    for (Precision q : spec::kPrecisions)
+      glsl += emit::emit_terms(terms, options(Target::Glsl, p, Frame::Standalone, q));
     CAPTURE(spec::to_string(p));
     for (Precision q : spec::kPrecisions)
       CHECK_NOTHROW(compile(test::Language::Glsl, test::precision_kernel(test::Language::Glsl, glsl, f, q), "glsl", q));
@@ -167,29 +169,29 @@ TEST_CASE("precision_emit_test: files of every precision are included together w
       std::string hlsl = emit::emit_terms(terms, options(Target::Hlsl, p, Frame::Standalone, Precision::Fp32)) +
                          emit::emit_terms(terms, options(Target::Hlsl, p, Frame::Standalone, q));
       CHECK_NOTHROW(compile(test::Language::Hlsl, test::precision_kernel(test::Language::Hlsl, hlsl, f, q), "hlsl", q));
-      CHECK_NOTHROW(
-          compile(test::Language::Hlsl, test::precision_kernel(test::Language::Hlsl, hlsl, f, Precision::Fp32), "hlsl", q));
+      CHECK_NOTHROW(compile(test::Language::Hlsl,
+                            test::precision_kernel(test::Language::Hlsl, hlsl, f, Precision::Fp32), "hlsl", q));
     }
   }
 }
 
 TEST_CASE("precision_emit_test: fp16 literals are half values, with a comment where the spec's value changes") {
   auto kelemen = spec::find_terms(spec::Profile::Ue4, "Vis_Kelemen");
-  std::string glsl = emit::emit_terms(kelemen, options(emit::Target::Glsl, spec::Profile::Ue4,
-                                                       emit::Frame::Standalone, Precision::Fp16));
+  std::string glsl = emit::emit_terms(
+      kelemen, options(emit::Target::Glsl, spec::Profile::Ue4, emit::Frame::Standalone, Precision::Fp16));
   CHECK(glsl.find("float16_t Vis_Kelemen(float16_t VoH)\n{\n"
                   "\treturn (1.0hf / (4.0hf * VoH * VoH + 1.001358e-05hf)); "
                   "// 1e-05 is 1.001358e-05 in half (subnormal in half)\n}") != std::string::npos);
-  std::string hlsl = emit::emit_terms(spec::find_terms(spec::Profile::Ue4, "D_GGX"),
-                                      options(emit::Target::Hlsl, spec::Profile::Ue4, emit::Frame::Unreal,
-                                              Precision::Fp16));
+  std::string hlsl =
+      emit::emit_terms(spec::find_terms(spec::Profile::Ue4, "D_GGX"),
+                       options(emit::Target::Hlsl, spec::Profile::Ue4, emit::Frame::Unreal, Precision::Fp16));
   CHECK(hlsl.find("static const half PI_fp16 = 3.140625h; // 3.1415927 is 3.140625 in half (rounded)\n") !=
         std::string::npos);
   CHECK(hlsl.find("\thalf d = (NoH * a2 - NoH) * NoH + 1.0h;\n\treturn a2 / (PI_fp16 * d * d);\n") !=
         std::string::npos);
   // Relaxed keeps the spec's value (a device may run fp32) and says what fp16 would make of it.
-  std::string relaxed = emit::emit_terms(kelemen, options(emit::Target::Glsl, spec::Profile::Ue4,
-                                                          emit::Frame::Standalone, Precision::Relaxed));
+  std::string relaxed = emit::emit_terms(
+      kelemen, options(emit::Target::Glsl, spec::Profile::Ue4, emit::Frame::Standalone, Precision::Relaxed));
   CHECK(relaxed.find("mediump float Vis_Kelemen_relaxed(mediump float VoH)\n{\n"
                      "\treturn (1.0 / (4.0 * VoH * VoH + 1e-05)); "
                      "// 1e-05 may be 1.001358e-05 in half (subnormal in half)\n}") != std::string::npos);

@@ -38,7 +38,8 @@ inline std::string precision_kernel(Language lang, const std::string& library, c
                                     spec::Precision p) {
   const bool glsl = lang == Language::Glsl;
   std::string s = glsl ? "#version 450\n" : "";
-  if (glsl && (p == spec::Precision::Fp16 || library.find("float16_t") != std::string::npos)) s += "#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n";
+  if (glsl && (p == spec::Precision::Fp16 || library.find("float16_t") != std::string::npos))
+    s += "#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require\n";
   s += library + "\n";
   uint32_t in = 0;
   for (const ir::Parameter& q : f.params) in += q.type.width;

@@ -16,7 +16,8 @@
 
 using namespace brdf;
 
-TEST_CASE("relaxed_premise_test: the IEEE float evaluation and the half-rounded exact value lie in the relaxed interval") {
+TEST_CASE(
+    "relaxed_premise_test: the IEEE float evaluation and the half-rounded exact value lie in the relaxed interval") {
   size_t fp32_refuses_exact = 0, fp16_refuses_own = 0;
   for (spec::Profile p : {spec::Profile::Ue4, spec::Profile::Ue5}) {
     const std::vector<const spec::Term*> terms = spec::terms_in_profile(p);

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include "emit/emit.h"
+
 namespace brdf::verify {
 
 KernelShape kernel_shape(const ir::Function& f) {
@@ -17,8 +19,8 @@ namespace {
 // "F(vec3(in0[i], in1[i], in2[i]), in3[i])" and the stores of each result component. |scalar| and
 // |vec_prefix| name the argument types ("float", "vec"; fp16: "float16_t", "f16vec"); |to_float| converts
 // the result for the float buffers ("" when it is float), |float_prefix| names float's vectors.
-std::string call_and_store(const ir::Function& f, std::string_view scalar, std::string_view vec_prefix,
-                           std::string_view to_float, std::string_view float_prefix) {
+std::string call_and_store(const ir::Function& f, const std::string& name, std::string_view scalar,
+                           std::string_view vec_prefix, std::string_view to_float, std::string_view float_prefix) {
   std::string args;
   uint32_t stream = 0;
   for (size_t k = 0; k < f.params.size(); ++k) {
@@ -35,7 +37,7 @@ std::string call_and_store(const ir::Function& f, std::string_view scalar, std::
   }
   int w = f.result_type.width;
   // The result converted to float's type (fp16: a constructor, which also takes a float result).
-  const std::string call = fmt::format("{}({})", f.name, args);
+  const std::string call = fmt::format("{}({})", name, args);
   std::string s;
   if (to_float.empty())
     s = fmt::format("\t{} r = {};\n", w == 1 ? "float" : fmt::format("{}{}", float_prefix, w), call);
@@ -62,9 +64,10 @@ std::string glsl_kernel(std::string_view library, const ir::Function& f, spec::P
                      shape.inputs + k, k, k);
   s += "layout(push_constant, std430) uniform Params { uint count; uint offset; } params;\n";
   s += "void main()\n{\n\tuint i = gl_GlobalInvocationID.x;\n\tif (i >= params.count) return;\n";
+  const std::string name = emit::make_emitter(emit::Target::Glsl)->function_name(f, precision);
   return s +
-         (half ? call_and_store(f, "float16_t", "f16vec", "float", "vec")
-               : call_and_store(f, "float", "vec", "", "vec")) +
+         (half ? call_and_store(f, name, "float16_t", "f16vec", "float", "vec")
+               : call_and_store(f, name, "float", "vec", "", "vec")) +
          "}\n";
 }
 
@@ -80,9 +83,10 @@ std::string hlsl_kernel(std::string_view library, const ir::Function& f, spec::P
   s += "struct Params { uint count; uint offset; };\n[[vk::push_constant]] ConstantBuffer<Params> params;\n";
   s += "[numthreads(64, 1, 1)]\nvoid main(uint3 id : SV_DispatchThreadID)\n{\n\tuint i = id.x;\n\tif (i >= "
        "params.count) return;\n";
+  const std::string name = emit::make_emitter(emit::Target::Hlsl)->function_name(f, precision);
   return s +
-         (half ? call_and_store(f, "half", "half", "float", "float")
-               : call_and_store(f, "float", "float", "", "float")) +
+         (half ? call_and_store(f, name, "half", "half", "float", "float")
+               : call_and_store(f, name, "float", "float", "", "float")) +
          "}\n";
 }
 

@@ -19,7 +19,8 @@ KernelShape kernel_shape(const ir::Function& f);
 // A GLSL 450 compute shader: #version, then |library| (an emitted GLSL include), then main() calling |f|.
 // fp16: the buffers stay float; the kernel enables GL_EXT_shader_explicit_arithmetic_types_float16 before
 // the library (the emitted file's banner asks the includer to), converts each input to float16_t (exact:
-// the inputs are half values) and the result back to float. Relaxed (and fp32) pass floats.
+// the inputs are half values) and the result back to float. Relaxed (and fp32) pass floats. The function
+// is called by its name in the file of that precision (CLikeEmitter::function_name: D_GGX_relaxed in GLSL).
 std::string glsl_kernel(std::string_view library, const ir::Function& f,
                         spec::Precision precision = spec::Precision::Fp32);
 // An HLSL compute shader for glslang's HLSL front end: |library| (an emitted .ush, after any fixture the

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <algorithm>
 
+#include "verify/run/precision_rules.h"
 #include "verify/run/reproducer.h"
 
 namespace brdf::verify {
@@ -91,6 +92,14 @@ const BackendResult* worst_backend(const TermResult& t) {
   return worst;
 }
 
+// What the C++ is in an fp16 or relaxed run, where it is not that precision's ("" where it is).
+std::string cpp_line(const RunResult& r) {
+  if (r.precision == spec::Precision::Relaxed) return "cpp: C++ has no relaxed type: the float C++ is relaxed's\n";
+  if (cpp_stands_in(r.precision))
+    return "cpp: the C++ target has no fp16 yet (brdf::half): the float C++ stands in as the reference, not judged\n";
+  return "";
+}
+
 // fp32 runs print what they printed before precisions existed; fp16 and relaxed runs name theirs and add
 // the device's fp16 line.
 std::string header(const RunResult& r) {
@@ -99,13 +108,15 @@ std::string header(const RunResult& r) {
       "brdfgen verify: profile {}{}, device {}, seed {}, {} random samples per term, workgroup size {}\n{}exact ops: "
       "{}{}\n",
       spec::to_string(r.profile), fp32 ? "" : fmt::format(", precision {}", spec::to_string(r.precision)), r.device,
-      r.seed, r.samples, r.workgroup_size, fp32 ? "" : describe(r.fp16) + "\n", r.op_probe.summary,
+      r.seed, r.samples, r.workgroup_size, fp32 ? "" : describe(r.fp16) + "\n" + cpp_line(r), r.op_probe.summary,
       r.op_probe.correctly_rounded ? "" : "; the exact-op backends are skipped");
 }
 
 // The message of a skipped backend: why it did not run.
 std::string skip_reason(const RunResult& r, const BackendResult& b) {
   if (b.check == "exact") return r.op_probe.summary;
+  if (b.backend == "cpp")
+    return "the C++ target has no fp16 yet (brdf::half): the float C++ stands in as the reference, not judged";
   return fmt::format("the device has no shaderFloat16: {} kernels cannot run", spec::to_string(r.precision));
 }
 

@@ -165,8 +165,9 @@ RunResult run_conformance_chunk(const VerifyOptions& o) {
     run.pass = run.pass && tr.pass;
     if (run.gpu_skipped)
       run.skipped_backends +=
-          static_cast<size_t>(std::count_if(tr.backends.begin(), tr.backends.end(),
-                                            [](const BackendResult& b) { return b.skipped && b.check != "exact"; }));
+          static_cast<size_t>(std::count_if(tr.backends.begin(), tr.backends.end(), [](const BackendResult& b) {
+            return b.skipped && b.check != "exact" && b.backend != "cpp";
+          }));
     if (!planned.reused() && plan.caching) o.cache->store(planned.cache_key, o.profile, tr);
     run.terms.push_back(std::move(tr));
     if (!planned.reused()) pipeline.release(planned.slot);

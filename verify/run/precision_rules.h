@@ -3,7 +3,11 @@
 // the grid inputs are drawn on and ULPs are counted on (half for fp16 and relaxed), and whether the GPU
 // backends need the device's shaderFloat16 (fp16 only: relaxed code is fp32 code a device may narrow).
 #pragma once
+#include <stdexcept>
+
+#include "emit/emit.h"
 #include "gen/ir/half.h"
+#include "spec/registry.h"
 #include "spec/term.h"
 #include "verify/numbers/vulkan_interval.h"
 
@@ -23,5 +27,31 @@ inline bool on_half_grid(spec::Precision p) { return p != spec::Precision::Fp32;
 inline float to_grid(spec::Precision p, float x) { return on_half_grid(p) ? round_to_half(x) : x; }
 
 inline bool needs_shader_float16(spec::Precision p) { return p == spec::Precision::Fp16; }
+
+// Whether the C++ target emits fp16 (brdf::half, the fp16-emit work; it refuses the precision until then).
+inline bool cpp_emits_fp16() {
+  static const bool emits = [] {
+    emit::EmitOptions o{emit::Target::Cpp, spec::Profile::Ue4, emit::Frame::Standalone, false};
+    o.precision = spec::Precision::Fp16;
+    try {
+      emit::emit_terms({spec::terms_in_profile(spec::Profile::Ue4).front()}, o);
+      return true;
+    } catch (const std::invalid_argument&) {
+      return false;
+    }
+  }();
+  return emits;
+}
+
+// The precision of the C++ a run compiles: C++ has no relaxed type (emit refuses it), so a relaxed run's
+// C++ is the float emission, held to the IEEE float evaluation: one of the results relaxed allows. fp16
+// is brdf::half where the C++ target has it; until then the float emission stands in as the reference
+// of the GPU statistics and of the as-shipped budget, and the cpp backend is reported skipped.
+inline spec::Precision cpp_precision(spec::Precision p) {
+  if (p == spec::Precision::Relaxed || (p == spec::Precision::Fp16 && !cpp_emits_fp16())) return spec::Precision::Fp32;
+  return p;
+}
+// The float C++ stands in for the fp16 C++ (see cpp_precision): the cpp backend is skipped, not passed.
+inline bool cpp_stands_in(spec::Precision p) { return cpp_precision(p) != p && p == spec::Precision::Fp16; }
 
 }  // namespace brdf::verify

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "emit/emit.h"
+#include "verify/run/precision_rules.h"
 
 namespace brdf::verify {
 
@@ -17,7 +18,7 @@ std::string RunCache::key(const spec::Term& term, const VerifyOptions& o, const 
   const std::string banner = fmt::format("api profile {}", spec::to_string(o.profile));
   auto add = [&](emit::Target target, bool precise) {
     emit::EmitOptions options{target, o.profile, emit::Frame::Standalone, precise};
-    options.precision = o.precision;
+    options.precision = target == emit::Target::Cpp ? cpp_precision(o.precision) : o.precision;
     std::string code = emit::emit_terms({&term}, options);
     if (const size_t at = code.find(banner); at != std::string::npos) code.erase(at, banner.size());
     key += code;

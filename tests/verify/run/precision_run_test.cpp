@@ -12,6 +12,7 @@
 #include "spec/registry.h"
 #include "verify/report/report.h"
 #include "verify/run/conformance_run.h"
+#include "verify/run/precision_rules.h"
 #include "verify/run/run_cache.h"
 
 using namespace brdf;
@@ -60,8 +61,9 @@ void check_all_pass(const std::vector<verify::RunResult>& runs, spec::Precision 
       REQUIRE(t.backends.size() == 12);
       for (const verify::BackendResult& b : t.backends) {
         CAPTURE(b.backend);
-        // The exact-op backends are skipped in fp16 and relaxed (not built yet); every other one ran.
-        CHECK(b.skipped == (b.check == "exact"));
+        // The exact-op backends are skipped in fp16 and relaxed (not built yet), and the C++ in fp16 while
+        // the float C++ stands in for brdf::half; every other one ran.
+        CHECK(b.skipped == (b.check == "exact" || (b.backend == "cpp" && verify::cpp_stands_in(precision))));
         CHECK(b.pass);
       }
     }
@@ -142,7 +144,9 @@ TEST_CASE("precision_run_test: a device without shaderFloat16 skips the fp16 GPU
   REQUIRE(r.terms.size() == 1);
   for (const verify::BackendResult& b : r.terms[0].backends) {
     CAPTURE(b.backend);
-    CHECK(b.skipped == (b.backend != "cpp"));  // the C++ needs no device; exact-op is skipped in fp16 anyway
+    // The C++ needs no device, but is skipped while the float C++ stands in for the fp16 one; exact-op is
+    // skipped in fp16 anyway.
+    CHECK(b.skipped == (b.backend != "cpp" || verify::cpp_stands_in(spec::Precision::Fp16)));
   }
   CHECK(table.find("\nfp16: the device has no shaderFloat16, so the fp16 GPU backends are skipped (16-bit storage "
                    "buffers no, uniform buffers no, push constants no, input/output no; fp16 float controls not "
@@ -154,7 +158,9 @@ TEST_CASE("precision_run_test: a device without shaderFloat16 skips the fp16 GPU
   CHECK(j["fp16"]["shader_float16"] == false);
   CHECK(j["gpu_skipped"] == true);
   CHECK(j["skipped_backends"] == 8);
-  CHECK(verify::to_junit(r).find("skipped=\"11\"") != std::string::npos);  // 8 GPU + 3 exact-op
+  const bool cpp_skipped = verify::cpp_stands_in(spec::Precision::Fp16);
+  CHECK(verify::to_junit(r).find(cpp_skipped ? "skipped=\"12\"" : "skipped=\"11\"") !=
+        std::string::npos);  // 8 GPU + 3 exact-op (+ the C++)
 
   // The same device in relaxed precision runs everything but exact-op: relaxed code needs no fp16.
   o.precision = spec::Precision::Relaxed;

@@ -2,13 +2,14 @@
 #include "verify/run/stages/cpp_run.h"
 
 #include "emit/emit.h"
+#include "verify/run/precision_rules.h"
 
 namespace brdf::verify {
 
 CompiledCpp::CompiledCpp(const RunPlan& plan, const VerifyOptions& o) : fresh_(plan.fresh.size()) {
   if (plan.fresh.empty()) return;
   emit::EmitOptions emitted{emit::Target::Cpp, o.profile, emit::Frame::Standalone, false};
-  emitted.precision = o.precision;
+  emitted.precision = cpp_precision(o.precision);
   std::vector<CppUnit> units{{emit::emit_terms(plan.fresh, emitted), &plan.traced.module, plan.fresh_functions, ""}};
   if (plan.exact_ops)
     units.push_back({emit::emit_terms(plan.fresh, exact_cpp_options(o.profile)), &plan.exact.module,

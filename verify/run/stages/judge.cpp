@@ -112,6 +112,11 @@ void judge_checked(TermState& s, const TermScans& t, CompiledCpp& cpp, TermWaive
   BackendResult cb;
   cb.backend = "cpp";
   cb.check = std::string(to_string(Check::Ieee));
+  if (cpp_stands_in(s.options.precision)) {  // the float C++, standing in for the fp16 one: not judged
+    cb.skipped = true;
+    tr.backends.push_back(std::move(cb));
+    return;
+  }
   take_scan(cb, t.cpp, s.n(), s.options.keep_statistics);
   ReproducerLines lines(s, cpp);
   add_lines(s, lines, cb, t.cpp, s.own, nullptr);  // its lines show the IEEE value it is held to as cpp
