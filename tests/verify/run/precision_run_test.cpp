@@ -41,14 +41,6 @@ std::vector<verify::RunResult> run_both_profiles(spec::Precision precision) {
   return runs;
 }
 
-// Whether the emitter writes fp16 GLSL yet (the fp16-emit work): until it does, --precision fp16 emits float
-// code, which the fp16 rules must reject (the run then fails, as the fault test below shows on purpose).
-bool emits_half_glsl() {
-  emit::EmitOptions o{emit::Target::Glsl, spec::Profile::Ue4, emit::Frame::Standalone, true};
-  o.precision = spec::Precision::Fp16;
-  return emit::emit_terms(spec::find_terms(spec::Profile::Ue4, "D_GGX"), o).find("float16_t") != std::string::npos;
-}
-
 void check_all_pass(const std::vector<verify::RunResult>& runs, spec::Precision precision) {
   for (const verify::RunResult& r : runs) {
     CAPTURE(verify::format_table(r));
@@ -77,16 +69,10 @@ TEST_CASE("precision_run_test: every term of ue4 and ue5 passes in relaxed preci
   check_all_pass(run_both_profiles(spec::Precision::Relaxed), spec::Precision::Relaxed);
 }
 
-TEST_CASE("precision_run_test: every term of ue4 and ue5 in fp16 on lavapipe, validation on") {
-  const std::vector<verify::RunResult> runs = run_both_profiles(spec::Precision::Fp16);
-  if (emits_half_glsl()) {
-    check_all_pass(runs, spec::Precision::Fp16);
-    return;
-  }
-  // Not yet: the "fp16" kernels are float code. The run must say so: ue5's D_Beckmann overflows half at
-  // a2 = 2^-14 (the extreme set) where float gives 2.7e31 (the fault test below pins the sample).
-  MESSAGE("the emitter writes float code for --precision fp16 (fp16-emit not merged): the run must fail");
-  CHECK_FALSE(runs[1].pass);
+// (Fails today on ue5's Vis_SmithJointAniso in HLSL: glslang 12 folds HLSL length() of a half3 to 0, so the
+// four HLSL variants return inf; GLSL passes. README, "--precision".)
+TEST_CASE("precision_run_test: every term of ue4 and ue5 passes in fp16 on lavapipe, validation on") {
+  check_all_pass(run_both_profiles(spec::Precision::Fp16), spec::Precision::Fp16);
 }
 
 TEST_CASE("precision_run_test: a kernel computed in float is caught by the fp16 rules, and passes the fp32 ones") {
