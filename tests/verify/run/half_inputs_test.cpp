@@ -63,13 +63,7 @@ TEST_CASE("half_inputs_test: the extreme set of a [0, 1] parameter on the half g
 TEST_CASE("half_inputs_test: a domain end that is not a half becomes the half just inside it") {
   // 0.02 lies between the halves 0.0199890137 and 0.0200042725.
   spec::TermInfo info;
-  info.name = "T";
-  spec::ParamInfo p;
-  p.name = "r";
-  p.type = ir::Type::f32(1);
-  p.semantic = spec::Semantic::Roughness;
-  p.domain = {spec::Domain::Interval, 0.02f, 1.0f};
-  info.params.push_back(p);
+  info.params.push_back({"r", ir::Type::f32(1), spec::Semantic::Roughness, {spec::Domain::Interval, 0.02f, 1.0f}});
   verify::InputOptions o;
   o.random = 0;
   o.half = true;
