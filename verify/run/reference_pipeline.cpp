@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "gen/ir/float_evaluator.h"
+#include "gen/ir/half_evaluator.h"
 #include "verify/numbers/exact_reference.h"
 #include "verify/run/phase_timer.h"
 
@@ -102,6 +103,14 @@ void ReferencePipeline::prepare_all() {
   }
 }
 
+void ReferencePipeline::half_range(uint32_t fn, const std::vector<std::vector<float>>& in, size_t b, size_t e,
+                                   std::vector<std::vector<float>>& out) const {
+  std::vector<std::vector<float>> part(in.size());
+  for (size_t s = 0; s < in.size(); ++s) part[s].assign(in[s].begin() + b, in[s].begin() + e);
+  const auto r = ir::evaluate_half_streams(module_, fn, part, e - b);
+  for (size_t c = 0; c < r.size(); ++c) std::copy(r[c].begin(), r[c].end(), out[c].begin() + b);
+}
+
 void ReferencePipeline::work_on(size_t k) {
   Slot* slot;
   {
@@ -117,7 +126,10 @@ void ReferencePipeline::work_on(size_t k) {
   for (size_t b; (b = slot->next.fetch_add(kChunk)) < n;) {
     const size_t e = std::min(n, b + kChunk);
     ref.evaluate_range(terms_[k].fn, inputs.streams, b, e, slot->values.exact, nullptr);
-    ir::evaluate_float_range(module_, terms_[k].fn, inputs.streams, b, e, slot->values.ieee);
+    if (terms_[k].half_ieee)
+      half_range(terms_[k].fn, inputs.streams, b, e, slot->values.ieee);
+    else
+      ir::evaluate_float_range(module_, terms_[k].fn, inputs.streams, b, e, slot->values.ieee);
     {
       std::lock_guard lock(mutex_);
       slot->done += e - b;

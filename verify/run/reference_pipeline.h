@@ -29,6 +29,9 @@ struct PipelineTerm {
   // The term's shader programs (compile_gpu_programs), compiled on whichever thread gets to them first;
   // null: none.
   std::function<GpuPrograms()> programs;
+  // The IEEE values in fp16 (ir::evaluate_half_streams: the emitted brdf::half C++'s semantics) instead of
+  // in float: an fp16 run's C++ is held to them.
+  bool half_ieee = false;
 };
 
 class ReferencePipeline {
@@ -90,6 +93,9 @@ class ReferencePipeline {
   void prepare_all();
   // Claims and evaluates chunks of |k| until none is left.
   void work_on(size_t k);
+  // The fp16 evaluation of |fn| for elements [b, e) of |in| into |out| (PipelineTerm::half_ieee).
+  void half_range(uint32_t fn, const std::vector<std::vector<float>>& in, size_t b, size_t e,
+                  std::vector<std::vector<float>>& out) const;
   // Compiles term k's programs unless another thread has claimed them; true when this call did.
   bool compile_programs(size_t k);
   void add_seconds(std::atomic<double>& total, double s);

@@ -10,7 +10,8 @@ CompiledCpp::CompiledCpp(const RunPlan& plan, const VerifyOptions& o) : fresh_(p
   if (plan.fresh.empty()) return;
   emit::EmitOptions emitted{emit::Target::Cpp, o.profile, emit::Frame::Standalone, false};
   emitted.precision = cpp_precision(o.precision);
-  std::vector<CppUnit> units{{emit::emit_terms(plan.fresh, emitted), &plan.traced.module, plan.fresh_functions, ""}};
+  std::vector<CppUnit> units{
+      {emit::emit_terms(plan.fresh, emitted), &plan.traced.module, plan.fresh_functions, "", emitted.precision}};
   if (plan.exact_ops)
     units.push_back({emit::emit_terms(plan.fresh, exact_cpp_options(o.profile)), &plan.exact.module,
                      plan.fresh_exact_functions, "exact_op"});

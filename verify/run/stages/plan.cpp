@@ -25,7 +25,7 @@ PipelineTerm pipeline_term(const VerifyOptions& o, const spec::Term* term, uint3
   io.first = o.first_sample, io.extremes = o.extremes;
   io.seed = term_seed(o.seed, input_key(term->info));
   io.half = on_half_grid(o.precision);
-  PipelineTerm t{&term->info, fn, io, nullptr};
+  PipelineTerm t{&term->info, fn, io, nullptr, cpp_precision(o.precision) == spec::Precision::Fp16};
   if (gpu)
     t.programs = [term, &o, exact_ops] {
       return compile_gpu_programs(*term, o.profile, o.mutate_source, exact_ops, o.precision);
