@@ -2,13 +2,16 @@
 #include "verify/run/stages/cpp_run.h"
 
 #include "emit/emit.h"
+#include "verify/run/precision_rules.h"
 
 namespace brdf::verify {
 
 CompiledCpp::CompiledCpp(const RunPlan& plan, const VerifyOptions& o) : fresh_(plan.fresh.size()) {
   if (plan.fresh.empty()) return;
-  const emit::EmitOptions emitted{emit::Target::Cpp, o.profile, emit::Frame::Standalone, false};
-  std::vector<CppUnit> units{{emit::emit_terms(plan.fresh, emitted), &plan.traced.module, plan.fresh_functions, ""}};
+  emit::EmitOptions emitted{emit::Target::Cpp, o.profile, emit::Frame::Standalone, false};
+  emitted.precision = cpp_precision(o.precision);
+  std::vector<CppUnit> units{
+      {emit::emit_terms(plan.fresh, emitted), &plan.traced.module, plan.fresh_functions, "", emitted.precision}};
   if (plan.exact_ops)
     units.push_back({emit::emit_terms(plan.fresh, exact_cpp_options(o.profile)), &plan.exact.module,
                      plan.fresh_exact_functions, "exact_op"});
