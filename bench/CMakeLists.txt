@@ -78,6 +78,11 @@ add_custom_target(bench-conformance
   DEPENDS bench_conformance
   COMMENT "full conformance run, both profiles, 2^20 random inputs per term"
   USES_TERMINAL VERBATIM)
+add_custom_target(bench-conformance-precisions
+  COMMAND ${CMAKE_COMMAND} -E env MESA_SHADER_CACHE_DISABLE=true $<TARGET_FILE:bench_conformance> --precision fp32,fp16,relaxed
+  DEPENDS bench_conformance
+  COMMENT "full conformance run, both profiles, fp32 + fp16 + relaxed, 2^20 random inputs per term and precision"
+  USES_TERMINAL VERBATIM)
 
 # ---- 5. the CPU side per term: `ninja bench-reference` ---------------------------------------------
 add_executable(bench_reference reference_bench.cpp)

@@ -4,7 +4,9 @@
 // in both profiles is verified once). Prints the wall time, where it went, checked samples per second,
 // and the peak resident memory. Targets: <= 15 s wall, >= 50 M checked samples/s per term, <= 2 GiB.
 // Exact-op mode's backends included (glsl/exact-op, hlsl/exact-op, cpp/exact-op) unless --no-exact-ops.
-//   bench_conformance [samples] [--no-exact-ops]
+// --precision fp32,fp16,relaxed runs each precision in turn (issue 12's target: the three, both profiles,
+// 2^20 random inputs per term and precision, <= 30 s wall and <= 2 GiB).
+//   bench_conformance [samples] [--no-exact-ops] [--precision LIST]
 #include <fmt/format.h>
 #include <sys/resource.h>
 
@@ -19,16 +21,30 @@
 #include "verify/run/memory_reuse.h"
 #include "verify/run/run_cache.h"
 
+#include <optional>
+
 int main(int argc, char** argv) {
   using namespace brdf;
   verify::reuse_freed_memory();  // as `brdfgen verify` does
   size_t samples = size_t{1} << 20;
   bool exact_ops = true;  // --no-exact-ops: without exact-op mode's backends (to measure what they cost)
+  std::vector<spec::Precision> precisions{spec::Precision::Fp32};
   for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]) == "--no-exact-ops")
+    if (std::string(argv[i]) == "--no-exact-ops") {
       exact_ops = false;
-    else
+    } else if (std::string(argv[i]) == "--precision" && i + 1 < argc) {
+      precisions.clear();
+      std::string list = argv[++i];
+      for (size_t at = 0; at <= list.size();) {
+        const size_t comma = std::min(list.find(',', at), list.size());
+        const std::optional<spec::Precision> p = spec::parse_precision(list.substr(at, comma - at));
+        if (!p) return fmt::print(stderr, "bench_conformance: unknown precision in '{}'\n", list), 2;
+        precisions.push_back(*p);
+        at = comma + 1;
+      }
+    } else {
       samples = std::strtoull(argv[i], nullptr, 10);
+    }
   }
   double total = 0, checked = 0;
   size_t intervals = 0;
@@ -42,36 +58,39 @@ int main(int argc, char** argv) {
   std::vector<Steady> steady;  // per term: samples / (term wall - its compile and first dispatches)
   verify::RunCache cache;      // as `brdfgen verify --api ue4,ue5`: a term the same in both profiles runs once
   size_t reused = 0;
-  for (auto profile : {spec::Profile::Ue4, spec::Profile::Ue5}) {
-    verify::VerifyOptions o;
-    o.cache = &cache;
-    o.profile = profile;
-    o.terms = spec::terms_in_profile(profile);
-    o.samples = samples;
-    o.shrink = false;
-    o.exact_ops = exact_ops;
-    verify::RunResult r = verify::run_conformance(o);
-    pass = pass && r.pass;
-    fmt::print("{}: {} terms, {}", spec::to_string(profile), r.terms.size(), verify::format_times(r));
-    total += r.times.total;
-    for (const auto& t : r.terms) {
-      checked += static_cast<double>(t.samples);
-      if (!t.reused_from.empty()) {
-        ++reused;
-        continue;
+  for (spec::Precision precision : precisions)
+    for (auto profile : {spec::Profile::Ue4, spec::Profile::Ue5}) {
+      verify::VerifyOptions o;
+      o.cache = &cache;
+      o.precision = precision;
+      o.profile = profile;
+      o.terms = spec::terms_in_profile(profile);
+      o.samples = samples;
+      o.shrink = false;
+      o.exact_ops = exact_ops;
+      verify::RunResult r = verify::run_conformance(o);
+      pass = pass && r.pass;
+      fmt::print("{} {}: {} terms, {}", spec::to_string(profile), spec::to_string(precision), r.terms.size(),
+                 verify::format_times(r));
+      total += r.times.total;
+      for (const auto& t : r.terms) {
+        checked += static_cast<double>(t.samples);
+        if (!t.reused_from.empty()) {
+          ++reused;
+          continue;
+        }
+        steady.push_back({static_cast<double>(t.samples) / std::max(1e-9, t.seconds - t.setup_seconds),
+                          fmt::format("{} {}", spec::to_string(profile), t.key), t.backends.size()});
+        for (const auto& b : t.backends)
+          if (!b.pass)
+            fmt::print("FAIL {} {}: {} of {} samples\n  {}\n", t.key, b.backend, b.failures, b.samples,
+                       b.reproducers.empty() ? std::string("(no reproducer)") : b.reproducers[0].substr(0, 1500));
       }
-      steady.push_back({static_cast<double>(t.samples) / std::max(1e-9, t.seconds - t.setup_seconds),
-                        fmt::format("{} {}", spec::to_string(profile), t.key), t.backends.size()});
-      for (const auto& b : t.backends)
-        if (!b.pass)
-          fmt::print("FAIL {} {}: {} of {} samples\n  {}\n", t.key, b.backend, b.failures, b.samples,
-                     b.reproducers.empty() ? std::string("(no reproducer)") : b.reproducers[0].substr(0, 1500));
+      sum.inputs += r.times.inputs, sum.compile += r.times.compile, sum.first_dispatch += r.times.first_dispatch;
+      sum.dispatch += r.times.dispatch, sum.cpp += r.times.cpp, sum.reference += r.times.reference;
+      sum.compare += r.times.compare, sum.intervals += r.times.intervals;
+      intervals += r.intervals_computed;
     }
-    sum.inputs += r.times.inputs, sum.compile += r.times.compile, sum.first_dispatch += r.times.first_dispatch;
-    sum.dispatch += r.times.dispatch, sum.cpp += r.times.cpp, sum.reference += r.times.reference;
-    sum.compare += r.times.compare, sum.intervals += r.times.intervals;
-    intervals += r.intervals_computed;
-  }
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   fmt::print(
