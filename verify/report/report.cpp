@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <algorithm>
 
+#include "verify/report/xml_escape.h"
 #include "verify/run/precision_rules.h"
 #include "verify/run/reproducer.h"
 
@@ -12,19 +13,6 @@ namespace brdf::verify {
 namespace {
 std::string ulps(uint64_t u) {
   return u == UINT64_MAX ? std::string("NaN") : u >= (uint64_t{1} << 32) ? std::string(">2^32") : std::to_string(u);
-}
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 // Exact-op rows measure the distance to the exact value only where it is another backend's (see
 // verify/run/stages/scan.h): "-" (JSON null) where it was not measured.

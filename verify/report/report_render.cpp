@@ -8,6 +8,7 @@
 #include "verify/numbers/ulp.h"
 #include "verify/report/findings_json.h"
 #include "verify/report/svg_chart.h"
+#include "verify/report/xml_escape.h"
 
 namespace brdf::verify {
 namespace {
@@ -66,12 +67,6 @@ const std::vector<std::string> kHeader = {"term",
 
 std::string md_row(const std::vector<std::string>& cells) {
   return "| " + fmt::format("{}", fmt::join(cells, " | ")) + " |\n";
-}
-
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-  return out;
 }
 
 std::vector<const Finding*> in_domain_findings(const ReportData& r) {
@@ -208,22 +203,22 @@ std::string report_html(const ReportData& r) {
       "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}td:first-child,th:first-child{text-align:left}"
       "tr:nth-child(even){background:#f6f6f6}svg .point:hover circle{r:6}</style></head><body>\n"
       "<h1>brdfgen report: error against run time</h1>\n<p>" +
-      html_escape(device_note(r)) +
+      xml_escape(device_note(r)) +
       " Errors are in ULPs against the exact value of each term's own mathematics over in-domain random inputs; "
       "point at a chart's point for its numbers.</p>\n";
   auto table = [](const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& body) {
     std::string t = "<table><tr>";
-    for (const std::string& h : header) t += "<th>" + html_escape(h) + "</th>";
+    for (const std::string& h : header) t += "<th>" + xml_escape(h) + "</th>";
     t += "</tr>\n";
     for (const std::vector<std::string>& row : body) {
       t += "<tr>";
-      for (const std::string& c : row) t += "<td>" + html_escape(c) + "</td>";
+      for (const std::string& c : row) t += "<td>" + xml_escape(c) + "</td>";
       t += "</tr>\n";
     }
     return t + "</table>\n";
   };
   for (const std::string& fam : families(r))
-    s += "<h2>" + html_escape(fam) + "</h2>\n" + charts.at(fam) + table(kHeader, rows(r, fam));
+    s += "<h2>" + xml_escape(fam) + "</h2>\n" + charts.at(fam) + table(kHeader, rows(r, fam));
   const std::vector<const Finding*> fs = in_domain_findings(r);
   std::vector<std::vector<std::string>> body;
   for (size_t i = 0; i < fs.size() && i < kTopFindings; ++i) body.push_back(finding_cells(*fs[i]));

@@ -7,22 +7,10 @@
 #include <cmath>
 #include <map>
 
+#include "verify/report/xml_escape.h"
+
 namespace brdf::verify {
 namespace {
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // A log10 axis over [10^lo, 10^hi] (whole decades) mapped onto [a, b] pixels.
 struct LogAxis {
@@ -82,7 +70,7 @@ std::string svg_chart(const std::vector<ChartPoint>& points, const ChartOptions&
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
       "font-family=\"sans-serif\" font-size=\"11\">\n<title>{}</title>\n"
       "<text x=\"{}\" y=\"20\" font-size=\"14\" font-weight=\"bold\">{}</text>\n",
-      o.width, o.height, o.width, o.height, escape(o.title), left, escape(o.title));
+      o.width, o.height, o.width, o.height, xml_escape(o.title), left, xml_escape(o.title));
   // Axes, decades and their grid.
   s += fmt::format(
       "<g stroke=\"#444\"><line x1=\"{0}\" y1=\"{2}\" x2=\"{1}\" y2=\"{2}\"/>"
@@ -100,9 +88,9 @@ std::string svg_chart(const std::vector<ChartPoint>& points, const ChartOptions&
         left, right, yaxis.at(std::pow(10, e)), left - 6, yaxis.at(std::pow(10, e)) + 4, decade(e));
   s += fmt::format("<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\">0</text>\n", left - 6, floor_y + 4);
   s += fmt::format("<text x=\"{:.1f}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", (left + right) / 2, o.height - 8,
-                   escape(o.x_label));
+                   xml_escape(o.x_label));
   s += fmt::format("<text transform=\"translate(16 {:.1f}) rotate(-90)\" text-anchor=\"middle\">{}</text>\n",
-                   (top + bottom) / 2, escape(o.y_label));
+                   (top + bottom) / 2, xml_escape(o.y_label));
   // The Pareto front, as steps from one point to the next.
   const std::vector<size_t> front = pareto_front(points);
   if (!front.empty()) {
@@ -123,15 +111,15 @@ std::string svg_chart(const std::vector<ChartPoint>& points, const ChartOptions&
     s += fmt::format(
         "<g class=\"point\"><circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"{}\"><title>{} ({}): cost "
         "{:.4g}, error {:.4g} ULP{}</title></circle><text x=\"{:.1f}\" y=\"{:.1f}\">{}</text></g>\n",
-        cx, cy, colour[p.series], escape(p.label), escape(p.series), p.cost, p.error,
-        p.detail.empty() ? "" : "; " + escape(p.detail), cx + 6, cy - 5, escape(p.label));
+        cx, cy, colour[p.series], xml_escape(p.label), xml_escape(p.series), p.cost, p.error,
+        p.detail.empty() ? "" : "; " + xml_escape(p.detail), cx + 6, cy - 5, xml_escape(p.label));
   }
   // Legend.
   double ly = top;
   for (const auto& [series, c] : colour) {
     s += fmt::format(
         "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"{}\"/><text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n",
-        right + 20, ly, c, right + 30, ly + 4, escape(series));
+        right + 20, ly, c, right + 30, ly + 4, xml_escape(series));
     ly += 16;
   }
   s += fmt::format(
