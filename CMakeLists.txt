@@ -70,5 +70,9 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
-find_package(benchmark QUIET)
-add_subdirectory(bench)
+# The benchmarks measure release builds: the sanitizer build (scripts/test.sh's second half) leaves them out,
+# which keeps CI's sanitizer run to what it checks.
+if(NOT BRDFGEN_SANITIZE)
+  find_package(benchmark QUIET)
+  add_subdirectory(bench)
+endif()

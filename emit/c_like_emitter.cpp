@@ -401,8 +401,8 @@ std::string CLikeEmitter::emit_file(const EmitUnit& unit, const EmitOptions& o) 
     if (m.at(fn).origin != ir::Origin::Term && defines_impl(m.at(fn), o)) s += emit_function(m, fn, nullptr, o) + "\n";
   std::vector<std::string> tables;  // declared at file scope so far
   for (size_t i = 0; i < unit.term_functions.size(); ++i)
-    s += table_declarations(*unit.infos[i], o, tables) + emit_function(m, unit.term_functions[i], unit.infos[i], o) +
-         "\n";
+    s += (unit.infos[i] ? table_declarations(*unit.infos[i], o, tables) : std::string()) +
+         emit_function(m, unit.term_functions[i], unit.infos[i], o) + "\n";
   return s + file_end_impl(o);
 }
 
