@@ -4,10 +4,12 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "cli/choices.h"
 #include "cli/exit_status.h"
 #include "cli/output_files.h"
+#include "cli/scene_selection.h"
 #include "cli/term_selection.h"
 #include "emit/emit_options.h"
 #include "verify/backends/cpp_backend.h"
@@ -22,9 +24,16 @@ CLI::App* add_report_command(CLI::App& app, ReportArgs& a) {
       "Error against run time and the stability findings, as report.html, report.md, report.json and "
       "one SVG chart per family");
   cmd->add_option("--terms", a.terms, "comma list of term names (default: every term of the profile)")->delimiter(',');
-  cmd->add_option("--api", a.api, "API profile: " + profile_choices() + ", or a comma list")
-      ->delimiter(',')
-      ->check(one_of(emit::parse_profile, profile_choices()))
+  CLI::Option* api = cmd->add_option("--api", a.api, "API profile: " + profile_choices() + ", or a comma list")
+                         ->delimiter(',')
+                         ->check(one_of(emit::parse_profile, profile_choices()))
+                         ->capture_default_str();
+  CLI::Option* scene = cmd->add_option("--scene", a.scene,
+                                       "glTF 2.0 scene (.gltf, .glb): only the terms its materials need (--terms "
+                                       "narrows them further), over the parameter ranges its materials give them");
+  scene->excludes(api);
+  cmd->add_option("--profile", a.profile, "scene profile: unreal, gltf, filament, or a profile file")
+      ->needs(scene)
       ->capture_default_str();
   cmd->add_option("--precision", a.precision,
                   "fp32 (fp16 and relaxed are not in the report yet: `brdfgen verify --precision` checks them)")
@@ -44,7 +53,14 @@ CLI::App* add_report_command(CLI::App& app, ReportArgs& a) {
 int run_report(const ReportArgs& a) {
   verify::ReportOptions o;
   o.profiles.clear();
-  for (const std::string& name : a.api) {
+  std::optional<SceneSelection> scene;  // keeps the scene's narrowed terms alive
+  if (!a.scene.empty()) {
+    scene = select_scene(a.scene, a.profile);
+    o.profiles.push_back(scene->api);
+    o.terms.push_back(scene_terms(*scene, a.terms));
+    fmt::print("{}\n", scene->summary);
+  }
+  for (const std::string& name : a.scene.empty() ? a.api : std::vector<std::string>{}) {
     const spec::Profile p = *emit::parse_profile(name);
     if (std::find(o.profiles.begin(), o.profiles.end(), p) != o.profiles.end())
       throw CliError{kBadInput, fmt::format("--api names '{}' twice", name)};

@@ -17,6 +17,8 @@ struct ReportArgs {
   size_t samples = size_t{1} << 16;
   uint64_t seed = 1;
   bool no_cpu_timing = false;
+  std::string scene;               // a glTF scene: only the terms it needs, over its ranges
+  std::string profile = "unreal";  // the scene profile
 };
 
 CLI::App* add_report_command(CLI::App& app, ReportArgs& args);

@@ -71,4 +71,14 @@ SceneSelection select_scene(const std::string& scene_file, const std::string& pr
   }
 }
 
+std::vector<const spec::Term*> scene_terms(const SceneSelection& scene, const std::vector<std::string>& names) {
+  std::vector<const spec::Term*> out;
+  for (const std::string& name : names)
+    if (std::none_of(scene.narrowed.begin(), scene.narrowed.end(), [&](const auto& t) { return t->info.name == name; }))
+      throw CliError{kBadInput, fmt::format("--terms: the scene does not need '{}'", name)};
+  for (const auto& t : scene.narrowed)
+    if (names.empty() || std::find(names.begin(), names.end(), t->info.name) != names.end()) out.push_back(t.get());
+  return out;
+}
+
 }  // namespace brdf::cli

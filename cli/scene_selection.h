@@ -23,4 +23,8 @@ struct SceneSelection {
 // whose API this build lacks, and a needed term this build's spec does not have in that API.
 SceneSelection select_scene(const std::string& scene_file, const std::string& profile);
 
+// The narrowed terms of |scene| named in |names| (all of them when empty), in spec order. A name the scene
+// does not need is a CliError(kBadInput): "--terms: the scene does not need 'D_Beckmann'".
+std::vector<const spec::Term*> scene_terms(const SceneSelection& scene, const std::vector<std::string>& names);
+
 }  // namespace brdf::cli

@@ -29,18 +29,6 @@
 namespace brdf::cli {
 namespace {
 
-// The scene's terms, narrowed to its ranges; with --terms, those of them named there (a name the scene does
-// not need is an error).
-std::vector<const spec::Term*> scene_terms(const SceneSelection& scene, const std::vector<std::string>& names) {
-  std::vector<const spec::Term*> out;
-  for (const std::string& name : names)
-    if (std::none_of(scene.narrowed.begin(), scene.narrowed.end(), [&](const auto& t) { return t->info.name == name; }))
-      throw CliError{kBadInput, fmt::format("--terms: the scene does not need '{}'", name)};
-  for (const auto& t : scene.narrowed)
-    if (names.empty() || std::find(names.begin(), names.end(), t->info.name) != names.end()) out.push_back(t.get());
-  return out;
-}
-
 // The specialized terms of |selected| (narrowed terms of |scene|), each with its unspecialized one.
 std::vector<std::pair<const spec::Term*, const spec::Term*>> specialized_pairs(
     const SceneSelection& scene, const SceneSpecialization& s, const std::vector<const spec::Term*>& selected) {

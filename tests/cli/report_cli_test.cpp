@@ -68,3 +68,26 @@ TEST_CASE("report_cli_test: a precision the report does not have yet, and an out
   CHECK(w.status == 4);
   CHECK(has(w.output, file + ": cannot create the directory"));
 }
+
+TEST_CASE("report_cli_test: --scene reports only the terms the scene needs, in its profile's API") {
+  test::TempDir dir;
+  const std::string out = (dir.path / "r").string();
+  auto r = brdfgen({"report", "--scene", test::source_path("tests/fixtures/scenes/CompareRoughness.gltf"), "--samples",
+                    "1024", "--no-cpu-timing", "--out", out});
+  CAPTURE(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(has(r.output, "profile unreal (ue5): 4 terms needed"));
+  const auto j = nlohmann::json::parse(test::read_file(out + "/report.json"));
+  std::vector<std::string> terms;
+  for (const auto& t : j["terms"]) {
+    terms.push_back(t["term"]);
+    CHECK(t["api"] == "ue5");
+  }
+  CHECK(terms == std::vector<std::string>{"Diffuse_Lambert(float3)", "D_GGX(float,float)",
+                                          "Vis_SmithJointApprox(float,float,float)", "F_Schlick(float3,float)",
+                                          "F_Schlick(float3,float3,float)"});
+  auto bad =
+      brdfgen({"report", "--scene", test::source_path("tests/fixtures/scenes/CompareRoughness.gltf"), "--api", "ue4"});
+  CHECK(bad.status == 2);
+  CHECK(has(bad.output, "--api excludes --scene"));
+}
