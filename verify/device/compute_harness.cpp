@@ -32,7 +32,6 @@ DeviceHandle<Handle> own(VkDevice device, Handle handle, typename DeviceHandle<H
 ComputeKernel::ComputeKernel(VulkanContext& context, std::vector<uint32_t> spirv, uint32_t inputs, uint32_t outputs,
                              KernelOptions options)
     : context_(context), inputs_(inputs), outputs_(outputs), options_(options) {
-  const VkDevice device = context_.device();
   const VkPhysicalDeviceLimits& limits = context_.limits();
   if (outputs_ == 0) throw std::invalid_argument("compute kernel needs at least one output stream");
   if (!workgroup_size_allowed(limits, options_.workgroup_size))
@@ -44,6 +43,15 @@ ComputeKernel::ComputeKernel(VulkanContext& context, std::vector<uint32_t> spirv
       std::min(buffer_bytes / sizeof(float), size_t{limits.maxComputeWorkGroupCount[0]} * options_.workgroup_size);
   if (options_.max_chunk_elements != 0) chunk_elements_ = std::min(chunk_elements_, options_.max_chunk_elements);
 
+  create_pipeline(std::move(spirv));
+  create_descriptor_set();
+  create_commands();
+}
+
+// The shader module (workgroup size x made specialization constant 0), the set layout of one storage
+// buffer per stream, the push constants (count, offset) and the compute pipeline.
+void ComputeKernel::create_pipeline(std::vector<uint32_t> spirv) {
+  const VkDevice device = context_.device();
   spirv = make_workgroup_size_x_specializable(spirv, 0);
   auto module_info = vk_struct<VkShaderModuleCreateInfo>(VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO);
   module_info.codeSize = spirv.size() * sizeof(uint32_t);
@@ -88,7 +96,13 @@ ComputeKernel::ComputeKernel(VulkanContext& context, std::vector<uint32_t> spirv
   check_vk(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipeline_info, nullptr, &pipeline),
            "vkCreateComputePipelines");
   pipeline_ = own(device, pipeline, vkDestroyPipeline);
+}
 
+// One descriptor set for the kernel's buffers, from a pool of its own.
+void ComputeKernel::create_descriptor_set() {
+  const VkDevice device = context_.device();
+  const uint32_t bindings = inputs_ + outputs_;
+  VkDescriptorSetLayout set_layout = set_layout_.get();
   const VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindings};
   auto pool_info = vk_struct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
   pool_info.maxSets = 1;
@@ -100,7 +114,11 @@ ComputeKernel::ComputeKernel(VulkanContext& context, std::vector<uint32_t> spirv
   VkDescriptorSetAllocateInfo set_alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO, nullptr, descriptor_pool, 1,
                                         &set_layout};
   check_vk(vkAllocateDescriptorSets(device, &set_alloc, &descriptor_set_), "vkAllocateDescriptorSets");
+}
 
+// The command buffer, the fence a submission waits on, and the timestamp queries where the queue has them.
+void ComputeKernel::create_commands() {
+  const VkDevice device = context_.device();
   auto command_pool_info = vk_struct<VkCommandPoolCreateInfo>(VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO);
   command_pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   command_pool_info.queueFamilyIndex = context_.queue_family();

@@ -142,6 +142,10 @@ class ComputeKernel {
   void check_shape(size_t streams, size_t n) const;
   void ensure_capacity(size_t elements);
   void release_outputs();
+  // The constructor's steps, in order.
+  void create_pipeline(std::vector<uint32_t> spirv);
+  void create_descriptor_set();
+  void create_commands();
   static constexpr size_t kKeptOutputElements = 4096;  // run() releases larger output buffers after use
   void bind_inputs(const std::vector<HostBuffer>& segment);
   void submit(uint32_t count, uint32_t offset);
