@@ -11,9 +11,9 @@ std::vector<std::vector<float>> evaluate_half_streams(const Module& m, uint32_t 
   std::vector<std::vector<float>> out(width, std::vector<float>(n));
   Evaluator<Lanes<HalfOps, 64>> lanes(m);
   run_streams(
-      lanes, fn, inputs, 0, n, [](HalfOps&, float x) { return half(x); },
+      lanes, fn, inputs, 0, n, [](HalfOps&, float x) { return round_to_half(x); },
       [&](size_t i, size_t l, const auto& r) {
-        for (int c = 0; c < width; ++c) out[c][i] = float(r.c[c][l]);
+        for (int c = 0; c < width; ++c) out[c][i] = r.c[c][l];
       });
   return out;
 }

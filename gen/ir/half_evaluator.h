@@ -9,36 +9,40 @@
 
 namespace brdf::ir {
 
-// Each op is the half prelude's function or operator of the same name.
+// Each op is the half prelude's function or operator of the same name, computed on the float value a
+// half holds (T is a float on the half grid, so that the lanes run without converting to 16 bits and
+// back at every step): the float operation rounded once to half, exactly what brdf::half's operators do.
+// The emitted fp16 C++ is held to this bit for bit (tests/verify/backends/cpp_fp16_backend_test.cpp).
 struct HalfOps {
-  using T = brdf::half;
+  using T = float;
   using B = bool;
-  static half constant(float v) { return half(v); }
+  static float r(float v) { return round_to_half(v); }
+  static float constant(float v) { return r(v); }
   static bool bool_constant(bool v) { return v; }
-  static half neg(half a) { return -a; }
-  static half add(half a, half b) { return a + b; }
-  static half sub(half a, half b) { return a - b; }
-  static half mul(half a, half b) { return a * b; }
-  static half div(half a, half b) { return a / b; }
-  static bool lt(half a, half b) { return a < b; }
-  static bool le(half a, half b) { return a <= b; }
-  static bool eq(half a, half b) { return a == b; }
-  static bool ne(half a, half b) { return a != b; }
-  static half select(bool c, half a, half b) { return c ? a : b; }
-  static half min(half a, half b) { return brdf::min(a, b); }
-  static half max(half a, half b) { return brdf::max(a, b); }
-  static half clamp(half x, half lo, half hi) { return brdf::clamp(x, lo, hi); }
-  static half saturate(half a) { return brdf::saturate(a); }
-  static half abs(half a) { return brdf::abs(a); }
-  static half sqrt(half a) { return brdf::sqrt(a); }
-  static half rsqrt(half a) { return brdf::rsqrt(a); }
-  static half rcp(half a) { return brdf::rcp(a); }
-  static half pow(half a, half b) { return brdf::pow(a, b); }
-  static half exp(half a) { return brdf::exp(a); }
-  static half exp2(half a) { return brdf::exp2(a); }
-  static half log(half a) { return brdf::log(a); }
-  static half log2(half a) { return brdf::log2(a); }
-  static half lerp(half a, half b, half t) { return brdf::lerp(a, b, t); }
+  static float neg(float a) { return -a; }
+  static float add(float a, float b) { return r(a + b); }
+  static float sub(float a, float b) { return r(a - b); }
+  static float mul(float a, float b) { return r(a * b); }
+  static float div(float a, float b) { return r(a / b); }
+  static bool lt(float a, float b) { return a < b; }
+  static bool le(float a, float b) { return a <= b; }
+  static bool eq(float a, float b) { return a == b; }
+  static bool ne(float a, float b) { return a != b; }
+  static float select(bool c, float a, float b) { return c ? a : b; }
+  static float min(float a, float b) { return b < a ? b : a; }
+  static float max(float a, float b) { return a < b ? b : a; }
+  static float clamp(float x, float lo, float hi) { return min(max(x, lo), hi); }
+  static float saturate(float a) { return clamp(a, 0.0f, 1.0f); }
+  static float abs(float a) { return std::fabs(a); }
+  static float sqrt(float a) { return r(std::sqrt(a)); }
+  static float rcp(float a) { return r(1.0f / a); }
+  static float rsqrt(float a) { return rcp(sqrt(a)); }
+  static float pow(float a, float b) { return r(std::pow(a, b)); }
+  static float exp(float a) { return r(std::exp(a)); }
+  static float exp2(float a) { return r(std::exp2(a)); }
+  static float log(float a) { return r(std::log(a)); }
+  static float log2(float a) { return r(std::log2(a)); }
+  static float lerp(float a, float b, float t) { return add(a, mul(sub(b, a), t)); }
 };
 
 // Batch form over structure-of-arrays float streams (one per parameter component, |n| elements): each

@@ -1,6 +1,7 @@
 // tests/gen/half_test.cpp — gen/ir/half.h against GCC's own _Float16 conversions (libgcc's, an independent
 // implementation): every one of the 65,536 halves to float, and float -> half on every float whose low 8
 // bits are 0 plus every float within 64 of each half's midpoint neighbours (the ties and their neighbours).
+// round_to_half (which never leaves float) against the same, NaN payloads included.
 #include "gen/ir/half.h"
 
 #include <doctest/doctest.h>
@@ -58,4 +59,23 @@ TEST_CASE("half_test: float to half rounds as GCC's _Float16 does, ties and subn
   CHECK(half_from_float(std::nextafter(std::ldexp(1.0f, -25), 1.0f)) == 1);
   CHECK(std::isnan(half_to_float(half_from_float(std::nanf("")))));
   CHECK((half_from_float(-std::numeric_limits<float>::quiet_NaN()) & 0x8000u) == 0x8000u);  // the sign stays
+}
+
+TEST_CASE("half_test: round_to_half is the float of the half GCC's _Float16 rounds to, NaNs bit for bit") {
+  size_t wrong = 0, checked = 0;
+  auto check = [&](float f) {
+    const uint32_t want = std::bit_cast<uint32_t>(gcc_float(gcc_half(f)));
+    wrong += std::bit_cast<uint32_t>(round_to_half(f)) != want, ++checked;
+  };
+  for (uint64_t x = 0; x < (uint64_t{1} << 32); x += 255) check(std::bit_cast<float>(static_cast<uint32_t>(x)));
+  for (uint32_t h = 0; h < 0x7c00; ++h) {  // around every midpoint, both signs
+    const float lo = half_to_float(static_cast<uint16_t>(h)), hi = half_to_float(static_cast<uint16_t>(h + 1));
+    const uint32_t mid = std::bit_cast<uint32_t>(static_cast<float>((static_cast<double>(lo) + hi) / 2));
+    for (uint32_t d = mid - 8; d <= mid + 8; ++d)
+      for (uint32_t s : {0u, 0x80000000u}) check(std::bit_cast<float>(d | s));
+  }
+  CHECK(checked > 16000000);
+  CHECK(wrong == 0);
+  CHECK(std::bit_cast<uint32_t>(round_to_half(65520.0f)) == 0x7f800000u);
+  CHECK(std::bit_cast<uint32_t>(round_to_half(-std::ldexp(1.0f, -25))) == 0x80000000u);
 }
