@@ -7,17 +7,15 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/cli_process.h"
 #include "tests/support/test_support.h"
-#include "verify/backends/process.h"
 
 using namespace brdf;
+using test::brdfgen;
+using test::has;
 namespace fs = std::filesystem;
 
 namespace {
-verify::ProcessResult brdfgen(std::vector<std::string> args) {
-  args.insert(args.begin(), BRDFGEN_CLI_PATH);
-  return verify::run_process(args);
-}
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 using test::TempDir;

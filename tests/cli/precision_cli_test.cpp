@@ -4,18 +4,13 @@
 
 #include <filesystem>
 
+#include "tests/support/cli_process.h"
 #include "tests/support/test_support.h"
-#include "verify/backends/process.h"
 
 using namespace brdf;
+using test::brdfgen;
+using test::has;
 namespace fs = std::filesystem;
-
-namespace {
-verify::ProcessResult brdfgen(std::vector<std::string> args) {
-  args.insert(args.begin(), BRDFGEN_CLI_PATH);
-  return verify::run_process(args);
-}
-}  // namespace
 
 TEST_CASE("precision_cli_test: a bad --precision, relaxed C++ and fp16 exact ops are one line with status 2") {
   auto bad = brdfgen({"emit", "--precision", "fp8"});

@@ -6,18 +6,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/cli_process.h"
 #include "tests/support/test_support.h"
-#include "verify/backends/process.h"
 
 using namespace brdf;
-
-namespace {
-verify::ProcessResult brdfgen(std::vector<std::string> args) {
-  args.insert(args.begin(), BRDFGEN_CLI_PATH);
-  return verify::run_process(args);
-}
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-}  // namespace
+using test::brdfgen;
+using test::has;
 
 TEST_CASE("report_cli_test: D_GGX and Vis_Neumann: the page, the Markdown, the JSON and a chart per family") {
   test::TempDir dir;

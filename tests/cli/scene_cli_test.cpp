@@ -7,18 +7,16 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/cli_process.h"
 #include "tests/support/test_support.h"
-#include "verify/backends/process.h"
 #include "verify/device/shader_compiler.h"
 
 using namespace brdf;
+using test::brdfgen;
+using test::has;
 namespace fs = std::filesystem;
 
 namespace {
-verify::ProcessResult brdfgen(std::vector<std::string> args) {
-  args.insert(args.begin(), BRDFGEN_CLI_PATH);
-  return verify::run_process(args);
-}
 std::string scene(const std::string& name) { return test::source_path("tests/fixtures/scenes/" + name); }
 }  // namespace
 

@@ -5,19 +5,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/cli_process.h"
 #include "tests/support/test_support.h"
-#include "verify/backends/process.h"
 
 using namespace brdf;
+using test::brdfgen;
+using test::has;
 
 namespace {
-verify::ProcessResult brdfgen(std::vector<std::string> args) {
-  args.insert(args.begin(), BRDFGEN_CLI_PATH);
-  return verify::run_process(args);
-}
 const std::string kScene = test::source_path("tests/fixtures/scenes/CompareRoughness.gltf");
 const std::string kProfile = test::source_path("tests/fixtures/profiles/unreal_gotanda.json");
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 }  // namespace
 
 TEST_CASE("specialize_cli_test: emit --scene --specialize lists each removal in manifest.json and drops it") {

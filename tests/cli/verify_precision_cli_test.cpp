@@ -5,18 +5,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/cli_process.h"
 #include "tests/support/test_support.h"
-#include "verify/backends/process.h"
 
 using namespace brdf;
-
-namespace {
-verify::ProcessResult brdfgen(std::vector<std::string> args) {
-  args.insert(args.begin(), BRDFGEN_CLI_PATH);
-  return verify::run_process(args);
-}
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-}  // namespace
+using test::brdfgen;
+using test::has;
 
 TEST_CASE("verify_precision_cli_test: verify --precision fp32,relaxed runs both, each with its header and JSON") {
   test::TempDir dir;
