@@ -44,6 +44,24 @@ class Evaluator {
     return out;
   }
 
+  // Every node's value of function |fn| on |args|, dead nodes too, by node id: an analysis's view of the
+  // whole graph (gen/passes/range_analysis.h). Callees are evaluated as run() does, their nodes not kept.
+  std::vector<V> run_every_node(uint32_t fn, std::span<const V> args) {
+    const Function& f = module_.at(fn);
+    internal_check(args.size() == f.params.size()) << f.name << ": wrong argument count";
+    std::vector<V> vals(f.graph.size());
+    std::vector<const V*> at(f.graph.size());
+    for (NodeId id = 0; id < f.graph.size(); ++id) {
+      const Node& n = f.graph.node(id);
+      if (n.op == Op::Param)
+        vals[id] = args[n.aux];
+      else
+        eval_node(f.graph, n, at, vals[id]);
+      at[id] = &vals[id];
+    }
+    return vals;
+  }
+
   Ops& ops() { return ops_; }
   const Module& module() const { return module_; }
 
@@ -112,10 +130,10 @@ class Evaluator {
 #define BRDF_EVAL_select(member, arity) \
   for (int i = 0; i < w; ++i) r.c[i] = o.member(arg(0).b, arg(1).c[i], arg(2).c[i])
 #define BRDF_EVAL_constant(member, arity) \
-  if (n.type.is_float())                  \
-    r.c[0] = o.member(n.value);           \
+  if (!n.type.is_float())                 \
+    r.b = o.bool_##member(n.value != 0);  \
   else                                    \
-    r.b = o.bool_##member(n.value != 0)
+    r.c[0] = constant(n)
 #define BRDF_EVAL_own(member, arity) eval_##member(g, n, at, r)
 #define BRDF_OP(name, token, prec, arity, flags, eval, member) \
   case Op::name: BRDF_EVAL_##eval(member, arity); return;
@@ -130,6 +148,15 @@ class Evaluator {
 #undef BRDF_EVAL_compare
 #undef BRDF_EVAL_map
     internal_check(false) << "unknown op";
+  }
+
+  // A float constant: a named symbol (PI, aux 1) through Ops's |symbol| where it has one (an analysis may
+  // take a symbol as the floats around its value, since a target may spell it in more digits), else its value.
+  T constant(const Node& n) {
+    if constexpr (requires { ops_.symbol(n.value); }) {
+      if (n.aux == 1) return ops_.symbol(n.value);
+    }
+    return ops_.constant(n.value);
   }
 
   // The ops of eval |own| (ops.def), with eval_node's arguments.

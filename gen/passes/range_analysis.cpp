@@ -295,101 +295,8 @@ ValueRange RangeOps::normalize_component(const T& x, const T& dot) {
   return r;
 }
 
-namespace {
-using namespace brdf::ir;
-
-// One node's range from its operands' (|at|), as ir::Evaluator computes it: one case per op of ops.def.
-class Walk {
- public:
-  Walk(const Module& m, const Function& f, std::vector<RangeValue>& vals) : m_(m), f_(f), vals_(vals) {}
-
-  void node(NodeId id, std::span<const RangeValue> params) {
-    const Node& n = f_.graph.node(id);
-    RangeValue& r = vals_[id];
-    const int w = std::min<int>(n.type.width, 4);
-    auto arg = [&](int k) -> const RangeValue& { return vals_[n.args[k]]; };
-    auto comp = [&](int k, int i) -> const ValueRange& {
-      return arg(k).c[f_.graph.node(n.args[k]).type.width == 1 ? 0 : i];
-    };
-    auto map = [&]<int... k>(std::integer_sequence<int, k...>, auto fn) {
-      for (int i = 0; i < w; ++i) r.c[i] = fn(comp(k, i)...);
-    };
-    RangeOps o;
-#define BRDF_EVAL_map(member, arity) \
-  map(std::make_integer_sequence<int, arity>{}, [&](const auto&... x) { return o.member(x...); })
-#define BRDF_EVAL_compare(member, arity) r.b = o.member(arg(0).c[0], arg(1).c[0])
-#define BRDF_EVAL_swapped(member, arity) r.b = o.member(arg(1).c[0], arg(0).c[0])
-#define BRDF_EVAL_select(member, arity) \
-  for (int i = 0; i < w; ++i) r.c[i] = o.member(arg(0).b, arg(1).c[i], arg(2).c[i])
-#define BRDF_EVAL_constant(member, arity) \
-  if (!n.type.is_float())                 \
-    r.b = o.bool_##member(n.value != 0);  \
-  else if (n.aux == 1)                    \
-    r.c[0] = symbol(n.value);             \
-  else                                    \
-    r.c[0] = o.member(n.value)
-#define BRDF_EVAL_own(member, arity) own_##member(n, r, params)
-#define BRDF_OP(name, token, prec, arity, flags, eval, member) \
-  case Op::name: BRDF_EVAL_##eval(member, arity); return;
-    switch (n.op) {
-#include "gen/ir/ops.def"
-    }
-#undef BRDF_OP
-#undef BRDF_EVAL_own
-#undef BRDF_EVAL_constant
-#undef BRDF_EVAL_select
-#undef BRDF_EVAL_swapped
-#undef BRDF_EVAL_compare
-#undef BRDF_EVAL_map
-  }
-
- private:
-  ValueRange dot(const RangeValue& a, const RangeValue& b, int w) {
-    ValueRange s = RangeOps::mul(a.c[0], b.c[0]);
-    for (int i = 1; i < w; ++i) s = RangeOps::add(s, RangeOps::mul(a.c[i], b.c[i]));
-    return s;
-  }
-  // A named symbol (PI): a target may spell it in more digits than the float holds (Unreal's PI), so it is
-  // taken as the floats either side of its value, never as one value to fold with.
-  static ValueRange symbol(float v) {
-    return ValueRange::of(std::nextafter(v, -INFINITY), std::nextafter(v, INFINITY));
-  }
-  int width(const Node& n, int k) const { return f_.graph.node(n.args[k]).type.width; }
-  void own_param(const Node& n, RangeValue& r, std::span<const RangeValue> params) { r = params[n.aux]; }
-  void own_dot(const Node& n, RangeValue& r, std::span<const RangeValue>) {
-    r.c[0] = dot(vals_[n.args[0]], vals_[n.args[1]], width(n, 0));
-  }
-  void own_length(const Node& n, RangeValue& r, std::span<const RangeValue>) {
-    r.c[0] = RangeOps::sqrt(dot(vals_[n.args[0]], vals_[n.args[0]], width(n, 0)));
-  }
-  void own_normalize(const Node& n, RangeValue& r, std::span<const RangeValue>) {
-    const RangeValue& a = vals_[n.args[0]];
-    const ValueRange d = dot(a, a, n.type.width);
-    for (int i = 0; i < n.type.width; ++i) r.c[i] = RangeOps::normalize_component(a.c[i], d);
-  }
-  void own_swizzle(const Node& n, RangeValue& r, std::span<const RangeValue>) {
-    for (int i = 0; i < n.type.width; ++i) r.c[i] = vals_[n.args[0]].c[swizzle_component(n.aux, i)];
-  }
-  void own_construct(const Node& n, RangeValue& r, std::span<const RangeValue>) {
-    for (int i = 0; i < n.type.width; ++i) r.c[i] = vals_[n.args[i]].c[0];
-  }
-  // The callee analysed with the argument ranges (its own nodes are not kept).
-  void own_call(const Node& n, RangeValue& r, std::span<const RangeValue>) {
-    std::vector<RangeValue> args;
-    for (int k = 0; k < n.nargs; ++k) args.push_back(vals_[n.args[k]]);
-    Evaluator<RangeOps> callee(m_);
-    r = callee.run(n.aux, args);
-  }
-
-  const Module& m_;
-  const Function& f_;
-  std::vector<RangeValue>& vals_;
-};
-
-}  // namespace
-
 std::vector<RangeValue> analyse_ranges(const ir::Module& m, uint32_t fn, std::span<const ValueRange> params) {
-  const Function& f = m.at(fn);
+  const ir::Function& f = m.at(fn);
   std::vector<RangeValue> per_param(f.params.size());
   size_t k = 0;
   for (size_t i = 0; i < f.params.size(); ++i)
@@ -399,10 +306,8 @@ std::vector<RangeValue> analyse_ranges(const ir::Module& m, uint32_t fn, std::sp
     }
   internal_check(k == params.size()) << f.name << ": " << params.size() << " parameter component ranges, " << k
                                      << " expected";
-  std::vector<RangeValue> vals(f.graph.size());
-  Walk walk(m, f, vals);
-  for (NodeId id = 0; id < f.graph.size(); ++id) walk.node(id, per_param);
-  return vals;
+  ir::Evaluator<RangeOps> walk(m);
+  return walk.run_every_node(fn, per_param);
 }
 
 }  // namespace brdf::passes

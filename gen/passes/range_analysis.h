@@ -9,6 +9,7 @@
 // its argument ranges (ir::Evaluator over RangeOps): nothing gives up to "anything" except pow where the GPU
 // leaves it undefined (a base that may be negative, or 0^0).
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -51,6 +52,9 @@ struct RangeOps {
   using T = ValueRange;
   using B = BoolRange;
   static T constant(float v) { return T::point(v); }
+  // A named symbol (PI): a target may spell it in more digits than the float holds (Unreal's PI), so it is
+  // the floats either side of its value, never one value to fold with.
+  static T symbol(float v) { return T::of(std::nextafter(v, -INFINITY), std::nextafter(v, INFINITY)); }
   static B bool_constant(bool v) { return {!v, v}; }
   static T neg(const T& a);
   static T add(const T& a, const T& b);
