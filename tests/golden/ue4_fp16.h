@@ -31,7 +31,7 @@ inline uint16_t half_from_float(float f) {
   std::memcpy(&b, &biased, sizeof b);
   const uint32_t subnormal = b - 0x3f000000u;
   uint32_t h = a < 0x38800000u ? subnormal : normal;
-  h = a >= 0x47800000u ? 0x7c00u : h;                         // >= 65536 (and inf): infinity
+  h = a >= 0x47800000u ? 0x7c00u : h;                          // >= 65536 (and inf): infinity
   h = a > 0x7f800000u ? (0x7e00u | ((a >> 13) & 0x3ffu)) : h;  // NaN: quiet, the payload's top bits kept
   return static_cast<uint16_t>(sign | h);
 }
