@@ -29,7 +29,7 @@ TEST_CASE("precision_cli_test: a bad --precision, relaxed C++ and fp16 exact ops
   CHECK(several.output == "brdfgen: error: several --precision values need -o DIRECTORY\n");
 }
 
-TEST_CASE("precision_cli_test: a comma list writes one file per target and precision; fp32 is the default") {
+TEST_CASE("precision_cli_test: a comma list writes one file per target and precision, fp32 is the default") {
   test::TempDir dir;
   auto r = brdfgen({"emit", "--target", "hlsl,glsl", "--precision", "fp32,fp16,relaxed", "--terms", "D_GGX", "-o",
                     dir.path.string()});

@@ -116,7 +116,7 @@ TEST_CASE("dce_pass_test: drops what the result does not reach, keeps parameters
   CHECK(passes::DcePass().run(m) == passes::Status::Unchanged);
 }
 
-TEST_CASE("cse_pass_test: nodes that folding makes equal are merged; CSE then finds nothing left") {
+TEST_CASE("cse_pass_test: nodes that folding makes equal are merged, CSE then finds nothing left") {
   // (x * 1) * (x * 1) + x * x: folding x * 1 → x rebuilds through Graph::make, which hash-conses, so both
   // products become one node; CsePass's rebuild confirms there is nothing more to merge.
   ir::Module m = module_of(+[](Float x) { return (x * 1) * (x * 1) + x * x; });

@@ -12,7 +12,7 @@ using test::gltf_with;
 using test::R;
 using test::scene_error;
 
-TEST_CASE("gltf_reader_test: Avocado: textures make [0, factor]; the .bin it names is never opened") {
+TEST_CASE("gltf_reader_test: Avocado: textures make [0, factor], the .bin it names is never opened") {
   // "uri": "Avocado.bin" is not among the fixtures: a reader that loaded buffers would fail here.
   REQUIRE_FALSE(std::filesystem::exists(test::scene_path("Avocado.bin")));
   const scene::Scene s = test::sample_scene("Avocado.gltf");
@@ -46,7 +46,7 @@ TEST_CASE("gltf_reader_test: CompareSpecular: a specularColorFactor above 1 is v
   CHECK(s.materials[0][Parameter::Specular].range() == R(1, 1));
 }
 
-TEST_CASE("gltf_reader_test: CompareIor: ior read; transmission and volume named as not covered") {
+TEST_CASE("gltf_reader_test: CompareIor: ior read, transmission and volume named as not covered") {
   const scene::Scene s = test::sample_scene("CompareIor.gltf");
   REQUIRE(s.materials.size() == 3);
   CHECK(s.not_covered == std::vector<std::string>{"KHR_materials_transmission", "KHR_materials_volume"});
@@ -129,7 +129,7 @@ TEST_CASE("gltf_reader_test: wrong types are named at their path") {
         "v.gltf:1:12: asset.version: glTF version 1.0 (brdfgen reads 2.x)");
 }
 
-TEST_CASE("gltf_reader_test: an unsupported extension in extensionsRequired is an error; covered ones are not") {
+TEST_CASE("gltf_reader_test: an unsupported extension in extensionsRequired is an error, covered ones are not") {
   const std::string required = R"(  "extensionsRequired": ["KHR_texture_transform", "KHR_materials_transmission"],)"
                                "\n";
   CHECK(scene_error([&] { scene::read_gltf(gltf_with("[]", required), "q.gltf"); }) ==

@@ -57,7 +57,7 @@ TEST_CASE("role_ranges_test: F0 lies between the dielectric's (0.04 at ior 1.5) 
   check_range(scene::role_ranges(Role::Fresnel, material(R(0, 0), R(0.5, 0.5))).specular_colour, 0.02, 0.02);
 }
 
-TEST_CASE("role_ranges_test: ior, specular and specularColor scale the dielectric F0; specular is its F90") {
+TEST_CASE("role_ranges_test: ior, specular and specularColor scale the dielectric F0, specular is its F90") {
   // ior 2: ((2 - 1) / (2 + 1))^2 = 1/9.
   check_range(scene::role_ranges(Role::Fresnel, material(R(0, 1), R(0, 0), R(2, 2))).specular_colour, 1.0 / 9, 1.0 / 9);
   // specularColor 10 (KHR_materials_specular allows above 1): min(0.04 * 10, 1) = 0.4; times specular 0.5.
@@ -76,7 +76,7 @@ TEST_CASE("role_ranges_test: ior, specular and specularColor scale the dielectri
   CHECK_FALSE(scene::role_ranges(Role::Fresnel, material(R(0, 1), R(0, 0), R(0, 0))).specular_colour);
 }
 
-TEST_CASE("role_ranges_test: the clear coat's Fresnel is ior 1.5's, F90 1; a term filling two roles takes both") {
+TEST_CASE("role_ranges_test: the clear coat's Fresnel is ior 1.5's, F90 1, a term filling two roles takes both") {
   const scene::TermRanges coat = scene::role_ranges(Role::ClearcoatFresnel, material(R(0.5, 0.9), R(1, 1)));
   check_range(coat.specular_colour, 0.04, 0.04);
   check_range(coat.f90, 1, 1);

@@ -95,7 +95,7 @@ TEST_CASE("scene_needs_test: Avocado: core only, every range [0, 1] from its tex
   CHECK_FALSE(term(n, "D_GGX").ranges.specular_colour);  // D reads no colour
 }
 
-TEST_CASE("scene_needs_test: CompareRoughness: roughness 0 and [0, 0.5]; metallic 0 even with its texture") {
+TEST_CASE("scene_needs_test: CompareRoughness: roughness 0 and [0, 0.5], metallic 0 even with its texture") {
   const scene::SceneNeeds n = needs_of("CompareRoughness.gltf");
   REQUIRE(n.materials.size() == 2);
   for (const scene::MaterialNeeds& m : n.materials) CHECK(roles(m) == kCoreRoles);
@@ -146,7 +146,7 @@ TEST_CASE("scene_needs_test: CompareSpecular: specular changes ranges, not lobes
   check_range(term(n, "F_Schlick").ranges.f90, 0, 1);
 }
 
-TEST_CASE("scene_needs_test: CompareIor: ior 2.42; transmission and volume not covered, the rest emitted") {
+TEST_CASE("scene_needs_test: CompareIor: ior 2.42, transmission and volume not covered, the rest emitted") {
   const scene::SceneNeeds n = needs_of("CompareIor.gltf");
   REQUIRE(n.materials.size() == 3);
   CHECK(range(n.materials[1].ranges, Parameter::Ior) == R(2.42, 2.42));
@@ -231,7 +231,7 @@ TEST_CASE("scene_needs_test: AnisotropyStrengthTest: the anisotropic pair replac
   check_range(term(n, "F_Schlick").ranges.f90, 1, 1);
 }
 
-TEST_CASE("scene_needs_test: AnisotropyBarnLamp: anisotropy with clear coat; glass and emission not covered") {
+TEST_CASE("scene_needs_test: AnisotropyBarnLamp: anisotropy with clear coat, glass and emission not covered") {
   const scene::SceneNeeds n = needs_of("AnisotropyBarnLamp.gltf");
   REQUIRE(n.materials.size() == 3);
   const scene::MaterialNeeds& metal = n.materials[0];
@@ -267,7 +267,7 @@ TEST_CASE("scene_needs_test: the default material is fully metallic: no diffuse"
   check_range(term(n, "F_Schlick").ranges.specular_colour, 1, 1);  // a white metal
 }
 
-TEST_CASE("scene_needs_test: a profile's ranges clamp the scene's; a profile without sheen terms says so") {
+TEST_CASE("scene_needs_test: a profile's ranges clamp the scene's, a profile without sheen terms says so") {
   const std::string text = R"({"name": "mine", "api": "ue5", "ranges": {"roughness": [0.02, 0.5]},
     "roles": {"diffuse": "Diffuse_Lambert", "D": "D_GGX", "visibility": "Vis_SmithJoint", "fresnel": "F_Schlick"}})";
   const scene::SceneNeeds n =

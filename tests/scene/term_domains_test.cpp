@@ -58,7 +58,7 @@ TEST_CASE("term_domains_test: alpha is squared, and the declared domain still bo
   CHECK(param(none, "alpha").domain.hi == param(v, "alpha").domain.hi);
 }
 
-TEST_CASE("term_domains_test: each colour takes its own role's range; the cosine keeps its domain") {
+TEST_CASE("term_domains_test: each colour takes its own role's range, the cosine keeps its domain") {
   const std::vector<const spec::Term*> overloads = spec::find_terms(spec::Profile::Ue5, "F_Schlick");
   REQUIRE(overloads.size() == 2);
   const spec::Term& f = *overloads[1];  // ue5's F_Schlick(F0, F90, VoH)

@@ -75,11 +75,11 @@ TEST_CASE("conformance_test: every term of both profiles passes on lavapipe with
 // far outside the cosine domain, where the budget is not held: its four as-shipped variants report
 // those samples as outside the domain and pass. Asserted so that a change is seen.
 TEST_CASE(
-    "conformance_test: the gltf profile on lavapipe: every term passes; D_GGXalpha as shipped, outside the domain") {
+    "conformance_test: the gltf profile on lavapipe: every term passes, D_GGXalpha as shipped, outside the domain") {
   check_profile_passes(spec::Profile::Gltf, std::max<size_t>(test_samples() / 4, 1), {"D_GGXalpha"});
 }
 
-TEST_CASE("conformance_test: two runs with the same seed give identical JSON; another seed differs") {
+TEST_CASE("conformance_test: two runs with the same seed give identical JSON, another seed differs") {
   verify::VerifyOptions o;
   o.terms = {spec::find_terms(spec::Profile::Ue4, "D_GGX")[0], spec::find_terms(spec::Profile::Ue4, "F_Fresnel")[0]};
   o.samples = 4096;

@@ -23,7 +23,7 @@ std::string kernel(const std::string& body) {
 }
 }  // namespace
 
-TEST_CASE("kernel_timing_test: timestamps on lavapipe; 64 exp2 per element cost more than none") {
+TEST_CASE("kernel_timing_test: timestamps on lavapipe, 64 exp2 per element cost more than none") {
   VulkanContext context(DeviceSelector::lavapipe(), true);
   const size_t n = size_t{1} << 18;
   std::vector<std::vector<float>> in(1, std::vector<float>(n));

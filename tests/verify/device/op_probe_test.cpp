@@ -11,7 +11,7 @@
 
 using namespace brdf;
 
-TEST_CASE("op_probe_test: lavapipe's basic operations are correctly rounded; a reciprocal division is caught") {
+TEST_CASE("op_probe_test: lavapipe's basic operations are correctly rounded, a reciprocal division is caught") {
   verify::VulkanContext ctx(verify::DeviceSelector::lavapipe());
   const verify::OpProbe ok = verify::probe_basic_ops(ctx);
   CHECK(ok.correctly_rounded);

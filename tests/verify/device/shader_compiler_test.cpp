@@ -196,7 +196,7 @@ TEST_CASE("verify: HLSL modules get a specializable workgroup size while GLSL lo
   CHECK_THROWS_AS(make_workgroup_size_x_specializable(glsl, 3), CompileError);
 }
 
-TEST_CASE("verify: modules that differ only in debug names are one program; a changed constant is another") {
+TEST_CASE("verify: modules that differ only in debug names are one program, a changed constant is another") {
   std::string renamed = kGlsl;
   for (auto [from, to] : {std::pair<std::string, std::string>{"in0", "source"}, {"out0", "result"}, {"Params", "Push"}})
     for (size_t at; (at = renamed.find(from)) != std::string::npos;) renamed.replace(at, from.size(), to);

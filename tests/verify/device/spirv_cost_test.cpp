@@ -48,7 +48,7 @@ TEST_CASE("spirv_cost_test: each weight of the table") {
   CHECK(p.transcendental == 1);
 }
 
-TEST_CASE("spirv_cost_test: vectors count per component; dot, length and normalize by their scalar work") {
+TEST_CASE("spirv_cost_test: vectors count per component, dot, length and normalize by their scalar work") {
   CHECK(cost_of("vec3", "v * x + v").weighted == 6);  // OpVectorTimesScalar (3) and OpFAdd (3)
   CHECK(cost_of("float", "dot(v, v)").weighted == 5);
   CHECK(cost_of("float", "length(v)").weighted == 9);

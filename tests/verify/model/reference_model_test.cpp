@@ -46,7 +46,7 @@ TEST_CASE(
   CHECK(quarter->model[0] == doctest::Approx(0.755929).epsilon(1e-5));
 }
 
-TEST_CASE("reference_model_test: statistics over sampled configurations; terms without a model say so") {
+TEST_CASE("reference_model_test: statistics over sampled configurations, terms without a model say so") {
   const std::optional<verify::ModelError> e =
       verify::model_error(term(spec::Profile::Ue5, "Vis_SmithJointApprox"), 512);
   REQUIRE(e);

@@ -59,7 +59,7 @@ TEST_CASE("backend_scan_test: the budget check allows the derived bound plus the
   CHECK(r1.failures == 0);  // a budget of one ULP covers it
 }
 
-TEST_CASE("backend_scan_test: the budget is not held at inputs outside the domain; the interval still is") {
+TEST_CASE("backend_scan_test: the budget is not held at inputs outside the domain, the interval still is") {
   Batch b;
   const std::vector<char> outside{0, 1, 0, 0};  // sample 1's inputs lie outside their declared domain
   ScanReference ref = b.ref();

@@ -31,7 +31,7 @@ bool same_streams(const std::vector<std::vector<float>>& a, const std::vector<st
 }
 }  // namespace
 
-TEST_CASE("reference_pipeline_test: terms of one input key share their inputs; the values are the reference's") {
+TEST_CASE("reference_pipeline_test: terms of one input key share their inputs, the values are the reference's") {
   // D_GGX and D_Blinn take the same (Roughness, NoH); Vis_Smith does not, and sits between them.
   const std::vector<const spec::Term*> terms = {find("D_GGX"), find("Vis_Smith"), find("D_Blinn")};
   CHECK(verify::input_key(terms[0]->info) == verify::input_key(terms[2]->info));

@@ -42,7 +42,7 @@ struct Probe {
 };
 }  // namespace
 
-TEST_CASE("classify_test: (1 + x) - 1 near 0 is unstable; away from 0 it is fine") {
+TEST_CASE("classify_test: (1 + x) - 1 near 0 is unstable, away from 0 it is fine") {
   Probe p(spec::define_term(kTest("cancel", {}, {spec::weight("x", -1, 1)}), &cancel));
   const verify::StabilityVerdict near = p.at({1e-8f});  // 1 + 1e-8 rounds to 1: the result is 0, the exact 1e-8
   CHECK(near.classification == verify::Classification::Unstable);
