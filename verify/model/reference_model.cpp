@@ -1,6 +1,9 @@
 // verify/model/reference_model.cpp — configurations, the models, and the error statistics (see reference_model.h).
 #include "verify/model/reference_model.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -70,6 +73,23 @@ double exact_fresnel(double f0, double c) {
   return 0.5 * a * a * (1 + b * b);
 }
 
+// The qualitative Oren–Nayar model (Oren & Nayar 1994, TERMS.md's last table) for albedo |rho| at |c|, as a
+// BRDF: TERMS.md writes it as the radiance L = ρ/π·cosθi·(A + B·max(0, cos(φr − φi))·sin α·tan β) under unit
+// irradiance; Unreal's diffuse terms return the BRDF (the caller multiplies by NoL), so this is L / cosθi.
+// θi, θr, φr − φi come from the configuration's N (= z), V and L: cosθi = NoL, cosθr = NoV, and
+// cos(φr − φi) = (VoL − NoV·NoL) / (sinθi·sinθr) with VoL = 2·VoH² − 1 (H bisects V and L). σ is Gotanda's
+// (spec/terms/diffuse.cpp, Diffuse_OrenNayar): s = a = Roughness², its s² standing for σ², so σ = Roughness².
+double oren_nayar(double rho, const ShadingConfiguration& c) {
+  const double theta_i = std::acos(std::clamp(c.nol, -1.0, 1.0)), theta_r = std::acos(std::clamp(c.nov, -1.0, 1.0));
+  const double sin_i = std::sin(theta_i), sin_r = std::sin(theta_r);
+  const double vol = 2 * c.voh * c.voh - 1;
+  const double cos_phi = sin_i * sin_r > 0 ? std::clamp((vol - c.nov * c.nol) / (sin_i * sin_r), -1.0, 1.0) : 0;
+  const double alpha = std::max(theta_i, theta_r), beta = std::min(theta_i, theta_r);
+  const double sigma = c.roughness * c.roughness, s2 = sigma * sigma;
+  const double a = 1 - 0.5 * s2 / (s2 + 0.33), b = 0.45 * s2 / (s2 + 0.09);
+  return rho / std::numbers::pi * (a + b * std::max(0.0, cos_phi) * std::sin(alpha) * std::tan(beta));
+}
+
 const spec::Term* model_term(const std::string& name) {
   for (spec::Profile p : spec::kProfiles)
     if (const std::vector<const spec::Term*> t = spec::find_terms(p, name); !t.empty()) return t.front();
@@ -110,6 +130,8 @@ std::optional<ModelValues> model_values(const spec::Term& term, const ShadingCon
   ModelValues v{evaluate(term, c), {}};
   if (ref == "F_Fresnel without the 0.99 clamp") {
     for (double f0 : c.colour) v.model.push_back(exact_fresnel(f0, c.voh));
+  } else if (ref == "Oren-Nayar qualitative model") {
+    for (double rho : c.colour) v.model.push_back(oren_nayar(rho, c));
   } else if (ref == "split-sum pre-integrated GGX Smith Schlick") {
     const SplitSum s = integrate_split_sum(c.roughness, c.nov, 1024);
     const bool coloured = term.info.result.width == 3;
@@ -121,6 +143,18 @@ std::optional<ModelValues> model_values(const spec::Term& term, const ShadingCon
   }
   if (v.model.size() != v.approximation.size()) return std::nullopt;  // (a scalar model of a colour term)
   return v;
+}
+
+std::string no_model_reason(const spec::Term& term) {
+  for (const spec::ParamInfo& p : term.info.params)
+    if (p.semantic == spec::Semantic::Sampled)
+      return fmt::format("no model error: its input {} is read from a table, no function of the shading geometry",
+                         p.name);
+  const std::string& ref = term.info.reference;
+  if (ref.empty()) return "no reference model in the spec";
+  if (ref == term.info.name) return "the term is its own model";
+  if (model_values(term, shading_configurations(1, 1).front())) return "";
+  return fmt::format("its model ({}) is not computed yet", ref);
 }
 
 std::optional<ModelError> model_error(const spec::Term& term, size_t samples, uint64_t seed) {

@@ -7,9 +7,11 @@
 // the mathematics', not the float evaluation's. The models:
 //   - a term of the spec named by the reference (Vis_SmithJoint, D_Beckmann, V_Sheen), in any profile;
 //   - "F_Fresnel without the 0.99 clamp": the exact dielectric Fresnel of n = (1 + √F0) / (1 − √F0);
-//   - "split-sum pre-integrated GGX Smith Schlick": verify/model/split_sum.h.
-// Other references (Oren–Nayar's qualitative model), and terms with a sampled input (EnvBRDF, whose AB is the
-// table's), are not computed yet: model_error says none.
+//   - "split-sum pre-integrated GGX Smith Schlick": verify/model/split_sum.h;
+//   - "Oren-Nayar qualitative model": Oren & Nayar's qualitative model as a BRDF, σ = Roughness² as Gotanda's
+//     fit takes it (reference_model.cpp says how the angles come from N, V, L).
+// Terms with a sampled input (EnvBRDF, whose AB is the table's) have no model error: model_error says none,
+// and no_model_reason why.
 #pragma once
 #include <optional>
 #include <string>
@@ -44,6 +46,10 @@ struct ModelError {
   double max_abs = 0, mean_abs = 0, max_rel = 0, mean_rel = 0;  // over samples and result components; rel
                                                                 // where the model is not 0
 };
+
+// Why |term| has no model error, in words for the report ("no model error: its input AB is read from a
+// table, ..."); empty when it has one.
+std::string no_model_reason(const spec::Term& term);
 
 std::optional<ModelError> model_error(const spec::Term& term, size_t samples = 4096, uint64_t seed = 1);
 

@@ -1,6 +1,7 @@
 // tests/verify/model/reference_model_test.cpp — verify/model/reference_model.h: approximation and model at
 // configurations worked by hand (Schlick against exact Fresnel, Vis_SmithJointApprox against
-// Vis_SmithJoint), the statistics over sampled configurations, and the terms without a model.
+// Vis_SmithJoint, Diffuse_OrenNayar against the qualitative Oren–Nayar model), the statistics over sampled
+// configurations, and the terms without a model.
 #include "verify/model/reference_model.h"
 
 #include <doctest/doctest.h>
@@ -46,6 +47,40 @@ TEST_CASE(
   CHECK(quarter->model[0] == doctest::Approx(0.755929).epsilon(1e-5));
 }
 
+TEST_CASE("reference_model_test: Diffuse_OrenNayar against the qualitative Oren-Nayar model, sigma = Roughness^2") {
+  // Roughness 2^-1/2: sigma = 1/2, sigma^2 = 1/4; A = 1 - 0.125 / 0.58 = 0.784483, B = 0.1125 / 0.34 = 0.330882.
+  // Gotanda's fit multiplies by 1 + Roughness / 2 = 1.353553, the model does not.
+  const spec::Term& on = term(spec::Profile::Ue4, "Diffuse_OrenNayar");
+  const double r = std::sqrt(0.5), energy = 1 + r / 2;
+  // theta_i = theta_r = 60 deg, V = L (phi_r - phi_i = 0, VoH = 1): sin(alpha) tan(beta) = (sqrt3/2) sqrt3 = 1.5;
+  // (A + 1.5 B) / pi = 0.407693. Albedo 1 and 1/2 per channel.
+  verify::ShadingConfiguration same = config(0.5, 0.5, 1, r, 1);
+  same.colour = {1, 0.5, 0};
+  const auto v = verify::model_values(on, same);
+  REQUIRE(v);
+  REQUIRE(v->model.size() == 3);
+  CHECK(v->model[0] == doctest::Approx(0.407693).epsilon(1e-6));
+  CHECK(v->model[1] == doctest::Approx(0.407693 / 2).epsilon(1e-6));
+  CHECK(v->model[2] == 0);
+  // theta_i = 30 deg, theta_r = 60 deg, phi_r - phi_i = 0 (VoL = cos 30 deg, VoH = cos 15 deg = 0.965926):
+  // sin 60 tan 30 = 0.5, (A + 0.5 B) / pi = 0.302370. Gotanda's Cosri / max(NoL, NoV) is that same 0.5.
+  const auto split = verify::model_values(on, config(0.5, std::sqrt(3.0) / 2, 0.965926, r, 1));
+  REQUIRE(split);
+  CHECK(split->model[0] == doctest::Approx(0.302370).epsilon(1e-5));
+  CHECK(split->approximation[0] == doctest::Approx(0.302370 * energy).epsilon(1e-5));
+  // Opposite azimuths (VoL = cos 120 deg, VoH = 1/2): the model's max(0, cos) drops B, A / pi = 0.249709; the fit
+  // keeps B * Cosri = B * (-0.75): (A - 0.75 B) / pi * 1.353553 = 0.231074.
+  const auto back = verify::model_values(on, config(0.5, 0.5, 0.5, r, 1));
+  REQUIRE(back);
+  CHECK(back->model[0] == doctest::Approx(0.249709).epsilon(1e-5));
+  CHECK(back->approximation[0] == doctest::Approx(0.231074).epsilon(1e-5));
+  const std::optional<verify::ModelError> e = verify::model_error(on, 256);
+  REQUIRE(e);
+  CHECK(e->model == "Oren-Nayar qualitative model");
+  CHECK(e->samples == 256);
+  CHECK(verify::no_model_reason(on).empty());
+}
+
 TEST_CASE("reference_model_test: statistics over sampled configurations; terms without a model say so") {
   const std::optional<verify::ModelError> e =
       verify::model_error(term(spec::Profile::Ue5, "Vis_SmithJointApprox"), 512);
@@ -65,4 +100,10 @@ TEST_CASE("reference_model_test: statistics over sampled configurations; terms w
   REQUIRE(env);
   CHECK(env->model == "split-sum pre-integrated GGX Smith Schlick");
   CHECK(env->mean_abs > 0.002);
+  // EnvBRDF takes the table's AB: no function of the configuration, so no model error, and the page says why.
+  const spec::Term& sampled = term(spec::Profile::Ue4, "EnvBRDF");
+  CHECK_FALSE(verify::model_error(sampled, 16));
+  CHECK(verify::no_model_reason(sampled) ==
+        "no model error: its input AB is read from a table, no function of the shading geometry");
+  CHECK(verify::no_model_reason(term(spec::Profile::Ue5, "D_GGX")) == "no reference model in the spec");
 }
