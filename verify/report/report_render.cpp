@@ -8,6 +8,7 @@
 #include "verify/numbers/ulp.h"
 #include "verify/report/findings_json.h"
 #include "verify/report/svg_chart.h"
+#include "verify/report/term_summary.h"
 #include "verify/report/xml_escape.h"
 
 namespace brdf::verify {
@@ -111,6 +112,24 @@ std::string device_note(const ReportData& r) {
 
 constexpr size_t kTopFindings = 40;
 
+// The family's terms without a model error, each with why ("EnvBRDF(float3,float2): no model error: ...").
+std::vector<std::string> model_notes(const ReportData& r, const std::string& family) {
+  std::vector<std::string> out;
+  for (const TermData& t : r.terms)
+    if (family_of(t) == family && !t.model)
+      if (const std::string why = no_model_reason(*t.term); !why.empty()) out.push_back(t.key + ": " + why + ".");
+  return out;
+}
+
+// The family's per-term stability paragraphs (term_summary.h), in the report's term order.
+std::vector<std::string> summaries(const ReportData& r, const std::string& family) {
+  std::vector<std::string> out;
+  for (const TermData& t : r.terms)
+    if (family_of(t) == family)
+      if (std::string s = term_summary(t.findings); !s.empty()) out.push_back(std::move(s));
+  return out;
+}
+
 }  // namespace
 
 bool has_unstable_finding(const ReportData& r) {
@@ -166,6 +185,9 @@ std::string report_markdown(const ReportData& r) {
     s += fmt::format("\n## {}\n\n![{} chart]({}.svg)\n\n", fam, fam, fam) + md_row(kHeader) +
          md_row(std::vector<std::string>(kHeader.size(), "---"));
     for (const std::vector<std::string>& row : rows(r, fam)) s += md_row(row);
+    const std::vector<std::string> notes = model_notes(r, fam), said = summaries(r, fam);
+    if (!notes.empty()) s += "\nModel: " + fmt::format("{}", fmt::join(notes, " ")) + "\n";
+    if (!said.empty()) s += "\n### Where it breaks\n\n" + fmt::format("{}", fmt::join(said, "\n\n")) + "\n";
   }
   const std::vector<const Finding*> fs = in_domain_findings(r);
   s += fmt::format("\n## Stability findings (in domain: {}; the first {} shown)\n\n", fs.size(),
@@ -217,14 +239,25 @@ std::string report_html(const ReportData& r) {
     }
     return t + "</table>\n";
   };
-  for (const std::string& fam : families(r))
-    s += "<h2>" + xml_escape(fam) + "</h2>\n" + charts.at(fam) + table(kHeader, rows(r, fam));
+  for (const std::string& fam : families(r)) {
+    s += "<section class=\"family\" id=\"family-" + xml_escape(fam) + "\">\n<h2>" + xml_escape(fam) + "</h2>\n" +
+         charts.at(fam) + table(kHeader, rows(r, fam));
+    if (const std::vector<std::string> notes = model_notes(r, fam); !notes.empty())
+      s += "<p class=\"model-note\">Model: " + xml_escape(fmt::format("{}", fmt::join(notes, " "))) + "</p>\n";
+    if (const std::vector<std::string> said = summaries(r, fam); !said.empty()) {
+      s += "<h3>Where it breaks</h3>\n";
+      for (const std::string& p : said) s += "<p class=\"summary\">" + xml_escape(p) + "</p>\n";
+    }
+    s += "</section>\n";
+  }
   const std::vector<const Finding*> fs = in_domain_findings(r);
   std::vector<std::vector<std::string>> body;
   for (size_t i = 0; i < fs.size() && i < kTopFindings; ++i) body.push_back(finding_cells(*fs[i]));
-  s += fmt::format("<h2>Stability findings</h2>\n<p>{} in-domain regions; the first {} by severity.</p>\n", fs.size(),
-                   body.size()) +
-       table(kFindingHeader, body) + "</body></html>\n";
+  s += fmt::format(
+           "<section id=\"findings\">\n<h2>Stability findings</h2>\n<p>{} in-domain regions; the first {} by "
+           "severity.</p>\n",
+           fs.size(), body.size()) +
+       table(kFindingHeader, body) + "</section>\n</body></html>\n";
   return s;
 }
 

@@ -10,6 +10,7 @@
 // region: one finding, with its worst sample; those with an input outside its domain form one region per kind.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,6 +39,9 @@ struct Finding {
   uint64_t ulp = 0;
   double condition = 0;  // κ with the renderer's input errors (condition.h)
   size_t samples = 0;    // in the region
+  // A variant of the same term in the spec that is stable in this region; none while the spec has no such
+  // variant (verify/report/term_summary.h says so on the page).
+  std::optional<std::string> stable_variant = std::nullopt;
 };
 
 struct SweepOptions {
