@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # scripts/setup.sh — installs brdfgen's build and run dependencies from Debian 12's archive.
+# chromium: the report page's browser test (tests/cli/report_browser_test.cpp) and README's screenshot.
 # Idempotent: when every package is already installed it only checks and returns (well under a second).
 set -euo pipefail
 packages=(cmake ninja-build g++ pkg-config clang-format
   glslang-dev glslang-tools spirv-tools libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
   libfmt-dev doctest-dev libcli11-dev nlohmann-json3-dev libmpfr-dev libgmp-dev libtinygltf-dev
-  libbenchmark-dev clang-14 libclang-rt-14-dev)
+  libbenchmark-dev clang-14 libclang-rt-14-dev chromium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

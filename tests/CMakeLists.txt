@@ -7,7 +7,8 @@ target_compile_definitions(brdfgen_tests PRIVATE
   BRDFGEN_BINARY_DIR="${PROJECT_BINARY_DIR}"
   BRDFGEN_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
   BRDFGEN_CLI_PATH="$<TARGET_FILE:brdfgen>"
-  BRDFGEN_VERSION_STRING="${PROJECT_VERSION}")
+  BRDFGEN_VERSION_STRING="${PROJECT_VERSION}"
+  BRDFGEN_SANITIZE_BUILD=$<BOOL:${BRDFGEN_SANITIZE}>)
 add_dependencies(brdfgen_tests brdfgen)
 target_include_directories(brdfgen_tests PRIVATE ${PROJECT_BINARY_DIR}/generated)
 include(doctest)
