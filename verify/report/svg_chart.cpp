@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 
 #include "verify/report/xml_escape.h"
 
@@ -27,7 +28,7 @@ LogAxis axis_over(double min, double max, double a, double b) {
 }
 
 std::string decade(int e) {
-  if (e >= 0 && e <= 6) return fmt::format("{}", static_cast<long long>(std::pow(10, e)));
+  if (e >= 0 && e <= 3) return fmt::format("{}", static_cast<long long>(std::pow(10, e)));
   if (e < 0 && e >= -3) return fmt::format("{}", std::pow(10, e));
   return fmt::format("1e{}", e);
 }
@@ -50,7 +51,8 @@ std::vector<size_t> pareto_front(const std::vector<ChartPoint>& points) {
 }
 
 std::string svg_chart(const std::vector<ChartPoint>& points, const ChartOptions& o) {
-  const double left = 70, right = o.width - 170.0, top = 40, bottom = o.height - 50.0;
+  // The bottom margin holds the floor (0), the tick labels and the axis label below them.
+  const double left = 70, right = o.width - 170.0, top = 40, bottom = o.height - 66.0;
   double cmin = 1, cmax = 10, emin = 1, emax = 10;
   bool first = true;
   for (const ChartPoint& p : points) {
@@ -105,14 +107,21 @@ std::string svg_chart(const std::vector<ChartPoint>& points, const ChartOptions&
         "stroke-dasharray=\"4 3\"/>\n",
         path.substr(1));
   }
-  // The points, each with its numbers on hover, and its label.
+  // The points, each with its numbers on hover, and its label: once for the points of one label that lie
+  // within 12 px of each other (a term's backends often coincide), so no label is drawn over itself.
+  std::vector<std::tuple<std::string, double, double>> labelled;
   for (const ChartPoint& p : points) {
     const double cx = x.at(p.cost), cy = y_of(p.error);
+    const bool drawn = std::any_of(labelled.begin(), labelled.end(), [&](const auto& l) {
+      return std::get<0>(l) == p.label && std::hypot(std::get<1>(l) - cx, std::get<2>(l) - cy) < 12;
+    });
+    if (!drawn) labelled.emplace_back(p.label, cx, cy);
     s += fmt::format(
         "<g class=\"point\"><circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"{}\"><title>{} ({}): cost "
-        "{:.4g}, error {:.4g} ULP{}</title></circle><text x=\"{:.1f}\" y=\"{:.1f}\">{}</text></g>\n",
+        "{:.4g}, error {:.4g} ULP{}</title></circle>{}</g>\n",
         cx, cy, colour[p.series], xml_escape(p.label), xml_escape(p.series), p.cost, p.error,
-        p.detail.empty() ? "" : "; " + xml_escape(p.detail), cx + 6, cy - 5, xml_escape(p.label));
+        p.detail.empty() ? "" : "; " + xml_escape(p.detail),
+        drawn ? "" : fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>", cx + 6, cy - 5, xml_escape(p.label)));
   }
   // Legend.
   double ly = top;

@@ -1,5 +1,6 @@
 // tests/verify/report/svg_chart_test.cpp — verify/report/svg_chart.h: the Pareto front of a hand-made set,
-// one circle and hover text per point, decade ticks on both log axes, 0 on the floor, XML escaping.
+// one circle and hover text per point, decade ticks on both log axes, 0 on the floor, XML escaping, one label
+// for coinciding points.
 #include "verify/report/svg_chart.h"
 
 #include <doctest/doctest.h>
@@ -47,4 +48,15 @@ TEST_CASE("svg_chart_test: points, hover text, log axes, legend and escaping") {
   CHECK(svg.find("max error (ULP, log)") != std::string::npos);
   CHECK(svg.find("a<b") == std::string::npos);
   CHECK(svg.substr(svg.size() - 7) == "</svg>\n");
+}
+
+TEST_CASE("svg_chart_test: a label is drawn once for its coinciding points; ticks past 1000 as 1eN") {
+  const std::string svg = verify::svg_chart(
+      {{"T", "glsl", 10, 1e6, ""}, {"T", "hlsl", 10, 1e6, ""}, {"T", "cpp", 100, 1, ""}, {"U", "cpp", 10, 1e6, ""}},
+      {.title = "t"});
+  CHECK(count(svg, "<g class=\"point\">") == 4);
+  CHECK(count(svg, ">T</text>") == 2);  // once at (10, 1e6), once at (100, 1)
+  CHECK(count(svg, ">U</text>") == 1);
+  CHECK(svg.find(">1e6</text>") != std::string::npos);
+  CHECK(svg.find(">1000000</text>") == std::string::npos);
 }
