@@ -83,9 +83,9 @@ TEST_CASE("report_browser_test: report.html in headless Chromium: every family's
   REQUIRE_MESSAGE(found.status == 0, "chromium is not installed: scripts/setup.sh installs Debian's chromium");
   test::TempDir dir;
   const std::filesystem::path out = dir.path / "r";
-  const verify::ProcessResult r = verify::run_process(
-      {BRDFGEN_CLI_PATH, "report", "--terms", "Diffuse_Lambert,D_GGX,Vis_Neumann,F_Schlick,EnvBRDFApproxNonmetal",
-       "--samples", "256", "--no-cpu-timing", "--out", out.string()});
+  const verify::ProcessResult r =
+      verify::run_process({BRDFGEN_CLI_PATH, "report", "--terms", "Diffuse_Lambert,D_GGX,Vis_Neumann,F_Schlick,EnvBRDF",
+                           "--samples", "256", "--no-cpu-timing", "--out", out.string()});
   CAPTURE(r.output);
   REQUIRE(r.status == 0);
   // The planted faults: the environment family's section cut out, and a script that throws.
@@ -100,6 +100,9 @@ TEST_CASE("report_browser_test: report.html in headless Chromium: every family's
   const std::vector<Page> pages = load({out / "report.html", bad}, dir.path);
   CAPTURE(pages[0].log);
   CHECK(page_faults(pages[0]) == std::vector<std::string>{});
+  // EnvBRDF reads its AB from a table: the page says why it has no model error.
+  CHECK(pages[0].dom.find("EnvBRDF(float3,float2): no model error: its input AB is read from a table") !=
+        std::string::npos);
   CHECK(page_faults(pages[1]) ==
         std::vector<std::string>{"family environment: no section",
                                  "console: \"Uncaught ReferenceError: report is not defined\""});

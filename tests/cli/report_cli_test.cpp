@@ -51,6 +51,14 @@ TEST_CASE("report_cli_test: D_GGX and Vis_Neumann: the page, the Markdown, the J
   CHECK(has(html, "<svg xmlns=\"http://www.w3.org/2000/svg\""));
   CHECK_FALSE(has(html, "<script src"));  // nothing fetched: one self-contained file
   CHECK_FALSE(has(html, "<link "));
+  // Each family in its own section; under its table, the per-term paragraph (verify/report/term_summary.h) and
+  // why a term has no model error.
+  CHECK(has(html, "<section class=\"family\" id=\"family-ndf\">\n<h2>ndf</h2>\n<svg"));
+  CHECK(has(html, "<h3>Where it breaks</h3>\n<p class=\"summary\">D_GGX(float,float) breaks in "));
+  CHECK(has(html,
+            "<p class=\"model-note\">No model error (\"-\"): D_GGX(float,float): no reference model "
+            "in the spec.</p>"));
+  CHECK(has(md, "\n### Where it breaks\n\nD_GGX(float,float) breaks in "));
   // --strict: D_GGX's underflow at roughness 2^-14 (inf where the exact value is 2.3e16) is unstable in domain.
   std::vector<std::string> strict = args;
   strict.push_back("--strict");

@@ -64,7 +64,7 @@ const std::vector<std::string> kHeader = {"term",
                                           "extreme bits",
                                           "cost (ALU ops)",
                                           "time (ns/eval; C++: -O2 / -O3 native)",
-                                          "model: max abs / mean rel"};
+                                          "model error: max abs / mean rel"};
 
 std::string md_row(const std::vector<std::string>& cells) {
   return "| " + fmt::format("{}", fmt::join(cells, " | ")) + " |\n";
@@ -117,7 +117,7 @@ std::vector<std::string> model_notes(const ReportData& r, const std::string& fam
   std::vector<std::string> out;
   for (const TermData& t : r.terms)
     if (family_of(t) == family && !t.model)
-      if (const std::string why = no_model_reason(*t.term); !why.empty()) out.push_back(t.key + ": " + why + ".");
+      if (const std::string why = no_model_reason(*t.term); !why.empty()) out.push_back(t.key + ": " + why);
   return out;
 }
 
@@ -186,7 +186,7 @@ std::string report_markdown(const ReportData& r) {
          md_row(std::vector<std::string>(kHeader.size(), "---"));
     for (const std::vector<std::string>& row : rows(r, fam)) s += md_row(row);
     const std::vector<std::string> notes = model_notes(r, fam), said = summaries(r, fam);
-    if (!notes.empty()) s += "\nModel: " + fmt::format("{}", fmt::join(notes, " ")) + "\n";
+    if (!notes.empty()) s += "\nNo model error (\"-\"): " + fmt::format("{}", fmt::join(notes, "; ")) + ".\n";
     if (!said.empty()) s += "\n### Where it breaks\n\n" + fmt::format("{}", fmt::join(said, "\n\n")) + "\n";
   }
   const std::vector<const Finding*> fs = in_domain_findings(r);
@@ -223,7 +223,9 @@ std::string report_html(const ReportData& r) {
       "body{font-family:sans-serif;margin:2em;max-width:1200px}table{border-collapse:collapse;font-size:12px;margin:"
       "1em 0}"
       "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}td:first-child,th:first-child{text-align:left}"
-      "tr:nth-child(even){background:#f6f6f6}svg .point:hover circle{r:6}</style></head><body>\n"
+      "tr:nth-child(even){background:#f6f6f6}svg .point:hover "
+      "circle{r:6}p.summary,p.model-note{font-size:14px;line-height:1.4}"
+      "</style></head><body>\n"
       "<h1>brdfgen report: error against run time</h1>\n<p>" +
       xml_escape(device_note(r)) +
       " Errors are in ULPs against the exact value of each term's own mathematics over in-domain random inputs; "
@@ -243,7 +245,8 @@ std::string report_html(const ReportData& r) {
     s += "<section class=\"family\" id=\"family-" + xml_escape(fam) + "\">\n<h2>" + xml_escape(fam) + "</h2>\n" +
          charts.at(fam) + table(kHeader, rows(r, fam));
     if (const std::vector<std::string> notes = model_notes(r, fam); !notes.empty())
-      s += "<p class=\"model-note\">Model: " + xml_escape(fmt::format("{}", fmt::join(notes, " "))) + "</p>\n";
+      s += "<p class=\"model-note\">No model error (\"-\"): " + xml_escape(fmt::format("{}", fmt::join(notes, "; "))) +
+           ".</p>\n";
     if (const std::vector<std::string> said = summaries(r, fam); !said.empty()) {
       s += "<h3>Where it breaks</h3>\n";
       for (const std::string& p : said) s += "<p class=\"summary\">" + xml_escape(p) + "</p>\n";

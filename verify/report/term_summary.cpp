@@ -32,6 +32,7 @@ std::string what(const Finding& f) {
 std::string how_badly(const Finding& f) {
   const std::string exact = std::isnan(f.exact) ? "the exact value is NaN too" : "exact value " + number(f.exact);
   if (f.ulp == std::numeric_limits<uint64_t>::max() || std::isnan(f.exact)) return exact;
+  if (f.ulp == 0) return "as is the exact value";
   const double bits = std::log2(1 + static_cast<double>(f.ulp));
   if (f.kind == FindingKind::Error) return fmt::format("{} ULP ({:.1f} bits) off", f.ulp, bits);
   return fmt::format("{}, {} ULP ({:.1f} bits) off", exact, f.ulp, bits);
@@ -61,10 +62,22 @@ std::string why(const Finding& f) {
   return std::string(to_string(f.classification));
 }
 
+// "Roughness=0.5 DiffuseColor=(0, 0.5, 1)": a vector's components ("DiffuseColor.x", ...) as one tuple.
 std::string worst_inputs(const Finding& f) {
   std::vector<std::string> in;
-  for (size_t i = 0; i < f.names.size() && i < f.inputs.size(); ++i)
-    in.push_back(fmt::format("{}={}", f.names[i], f.inputs[i]));
+  for (size_t i = 0; i < f.names.size() && i < f.inputs.size();) {
+    const size_t dot = f.names[i].find('.');
+    if (dot == std::string::npos) {
+      in.push_back(fmt::format("{}={}", f.names[i], f.inputs[i]));
+      ++i;
+      continue;
+    }
+    const std::string vector = f.names[i].substr(0, dot + 1);
+    std::vector<float> components;
+    for (; i < f.names.size() && i < f.inputs.size() && f.names[i].starts_with(vector); ++i)
+      components.push_back(f.inputs[i]);
+    in.push_back(fmt::format("{}=({})", vector.substr(0, dot), fmt::join(components, ", ")));
+  }
   return fmt::format("{}", fmt::join(in, " "));
 }
 

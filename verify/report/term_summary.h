@@ -18,6 +18,6 @@ std::string region_phrase(const Finding& f);
 // The paragraph for one term's findings (all of one term, most severe first, as sweep_term gives them); the
 // out-of-domain regions are left out (a renderer does not pass such inputs). At most |detailed| regions are
 // described, the rest counted. Empty when no region is in domain.
-std::string term_summary(const std::vector<Finding>& findings, size_t detailed = 3);
+std::string term_summary(const std::vector<Finding>& findings, size_t detailed = 2);
 
 }  // namespace brdf::verify
