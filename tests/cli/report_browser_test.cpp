@@ -101,7 +101,7 @@ TEST_CASE("report_browser_test: report.html in headless Chromium: every family's
   CAPTURE(pages[0].log);
   CHECK(page_faults(pages[0]) == std::vector<std::string>{});
   // EnvBRDF reads its AB from a table: the page says why it has no model error.
-  CHECK(pages[0].dom.find("EnvBRDF(float3,float2): no model error: its input AB is read from a table") !=
+  CHECK(pages[0].dom.find("No model error (\"-\"): EnvBRDF(float3,float2): its input AB is read from a table") !=
         std::string::npos);
   CHECK(page_faults(pages[1]) ==
         std::vector<std::string>{"family environment: no section",

@@ -148,8 +148,7 @@ std::optional<ModelValues> model_values(const spec::Term& term, const ShadingCon
 std::string no_model_reason(const spec::Term& term) {
   for (const spec::ParamInfo& p : term.info.params)
     if (p.semantic == spec::Semantic::Sampled)
-      return fmt::format("no model error: its input {} is read from a table, no function of the shading geometry",
-                         p.name);
+      return fmt::format("its input {} is read from a table, no function of the shading geometry", p.name);
   const std::string& ref = term.info.reference;
   if (ref.empty()) return "no reference model in the spec";
   if (ref == term.info.name) return "the term is its own model";

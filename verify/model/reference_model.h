@@ -47,8 +47,8 @@ struct ModelError {
                                                                 // where the model is not 0
 };
 
-// Why |term| has no model error, in words for the report ("no model error: its input AB is read from a
-// table, ..."); empty when it has one.
+// Why |term| has no model error, in words for the report ("its input AB is read from a table, ...", "no
+// reference model in the spec"); empty when it has one.
 std::string no_model_reason(const spec::Term& term);
 
 std::optional<ModelError> model_error(const spec::Term& term, size_t samples = 4096, uint64_t seed = 1);

@@ -127,8 +127,7 @@ std::string term_summary(const std::vector<Finding>& findings, size_t detailed) 
                      region_phrase(f), what(f), worst_inputs(f), how_badly(f), why(f));
   }
   if (in.size() > detailed)
-    s += fmt::format(" {} more region{} in the findings table.", in.size() - detailed,
-                     in.size() - detailed == 1 ? "" : "s");
+    s += fmt::format(" {} more region{} in report.json.", in.size() - detailed, in.size() - detailed == 1 ? "" : "s");
   s += variants.empty() ? " No stable variant in the spec."
                         : fmt::format(" Use {} instead there.", fmt::join(variants, " or "));
   return s;

@@ -81,7 +81,7 @@ TEST_CASE("reference_model_test: Diffuse_OrenNayar against the qualitative Oren-
   CHECK(verify::no_model_reason(on).empty());
 }
 
-TEST_CASE("reference_model_test: statistics over sampled configurations; terms without a model say so") {
+TEST_CASE("reference_model_test: statistics over sampled configurations, and terms without a model say why") {
   const std::optional<verify::ModelError> e =
       verify::model_error(term(spec::Profile::Ue5, "Vis_SmithJointApprox"), 512);
   REQUIRE(e);
@@ -103,7 +103,6 @@ TEST_CASE("reference_model_test: statistics over sampled configurations; terms w
   // EnvBRDF takes the table's AB: no function of the configuration, so no model error, and the page says why.
   const spec::Term& sampled = term(spec::Profile::Ue4, "EnvBRDF");
   CHECK_FALSE(verify::model_error(sampled, 16));
-  CHECK(verify::no_model_reason(sampled) ==
-        "no model error: its input AB is read from a table, no function of the shading geometry");
+  CHECK(verify::no_model_reason(sampled) == "its input AB is read from a table, no function of the shading geometry");
   CHECK(verify::no_model_reason(term(spec::Profile::Ue5, "D_GGX")) == "no reference model in the spec");
 }

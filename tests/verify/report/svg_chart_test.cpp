@@ -50,7 +50,7 @@ TEST_CASE("svg_chart_test: points, hover text, log axes, legend and escaping") {
   CHECK(svg.substr(svg.size() - 7) == "</svg>\n");
 }
 
-TEST_CASE("svg_chart_test: a label is drawn once for its coinciding points; ticks past 1000 as 1eN") {
+TEST_CASE("svg_chart_test: a label is drawn once for its coinciding points, ticks past 1000 as 1eN") {
   const std::string svg = verify::svg_chart(
       {{"T", "glsl", 10, 1e6, ""}, {"T", "hlsl", 10, 1e6, ""}, {"T", "cpp", 100, 1, ""}, {"U", "cpp", 10, 1e6, ""}},
       {.title = "t"});

@@ -28,7 +28,7 @@ Finding finding(FindingKind kind, Classification c, std::vector<float> inputs, s
 constexpr float kInf = std::numeric_limits<float>::infinity(), kNan = std::numeric_limits<float>::quiet_NaN();
 }  // namespace
 
-TEST_CASE("term_summary_test: an unstable inf and an ill-conditioned NaN; the out-of-domain region left out") {
+TEST_CASE("term_summary_test: an unstable inf and an ill-conditioned NaN, the out-of-domain region left out") {
   Finding inf = finding(FindingKind::Inf, Classification::Unstable, {0.0009765625f, 1}, {"low end", "high end"});
   inf.value = kInf, inf.exact = 2.3e16f, inf.ulp = 1000, inf.condition = 2, inf.samples = 12;
   Finding nan = finding(FindingKind::Nan, Classification::IllConditioned, {0, 0.5f}, {"low end", "inside"});
@@ -57,7 +57,7 @@ TEST_CASE("term_summary_test: an unstable inf and an ill-conditioned NaN; the ou
         "2.3e+16, 1000 ULP (10.0 bits) off; unstable: far above what its condition number κ = 2 explains, so the "
         "formula loses accuracy its mathematics does not (cancellation, or an intermediate that overflows or "
         "underflows). "
-        "1 more region in the findings table. No stable variant in the spec.");
+        "1 more region in report.json. No stable variant in the spec.");
   CHECK(verify::term_summary({outside}).empty());
   CHECK(verify::term_summary({}).empty());
 }
@@ -82,7 +82,7 @@ TEST_CASE("term_summary_test: a stable variant, a colour in two places, a finite
         "Worst, with SpecularColor with a component at its high end with VoH at its low end: 0.5 against the exact "
         "0.25 at SpecularColor=(1, 0.5, 0.25) VoH=0, 3 ULP (2.0 bits) off; ill-conditioned: the exact function is that "
         "sensitive (κ = 3.2e+03), so any float evaluation loses as much. "
-        "1 more region in the findings table. Use F_FresnelStable instead there.");
+        "1 more region in report.json. Use F_FresnelStable instead there.");
   CHECK(
       verify::term_summary({range}) ==
       "F_Fresnel(float3,float) breaks in 1 region of its domain (1 sample). With no parameter at an end of its domain: "
