@@ -108,20 +108,51 @@ std::string svg_chart(const std::vector<ChartPoint>& points, const ChartOptions&
         path.substr(1));
   }
   // The points, each with its numbers on hover, and its label: once for the points of one label that lie
-  // within 12 px of each other (a term's backends often coincide), so no label is drawn over itself.
+  // within 12 px of each other (a term's backends often coincide), so no label is drawn over itself; and
+  // where the label would cover one already drawn, below or left of its point instead (the first of the four
+  // places that is free; above right when none is).
   std::vector<std::tuple<std::string, double, double>> labelled;
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+  std::vector<Box> boxes;
   for (const ChartPoint& p : points) {
     const double cx = x.at(p.cost), cy = y_of(p.error);
     const bool drawn = std::any_of(labelled.begin(), labelled.end(), [&](const auto& l) {
       return std::get<0>(l) == p.label && std::hypot(std::get<1>(l) - cx, std::get<2>(l) - cy) < 12;
     });
-    if (!drawn) labelled.emplace_back(p.label, cx, cy);
+    std::string text;
+    if (!drawn) {
+      labelled.emplace_back(p.label, cx, cy);
+      const double w = 6.2 * static_cast<double>(p.label.size());  // 11 px sans-serif, about 6.2 px a character
+      struct Place {
+        double dx, dy;
+        bool end;
+      };
+      const Place places[] = {{6, -5, false}, {6, 14, false}, {-6, -5, true}, {-6, 14, true}};
+      auto box = [&](const Place& q) {
+        const double x0 = q.end ? cx + q.dx - w : cx + q.dx;
+        return Box{x0, cy + q.dy - 10, x0 + w, cy + q.dy + 2};
+      };
+      auto free = [&](const Box& b) {
+        return std::none_of(boxes.begin(), boxes.end(),
+                            [&](const Box& o) { return b.x0 < o.x1 && o.x0 < b.x1 && b.y0 < o.y1 && o.y0 < b.y1; });
+      };
+      const Place* at = &places[0];
+      for (const Place& q : places)
+        if (free(box(q))) {
+          at = &q;
+          break;
+        }
+      boxes.push_back(box(*at));
+      text = fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\"{}>{}</text>", cx + at->dx, cy + at->dy,
+                         at->end ? " text-anchor=\"end\"" : "", xml_escape(p.label));
+    }
     s += fmt::format(
         "<g class=\"point\"><circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"{}\"><title>{} ({}): cost "
         "{:.4g}, error {:.4g} ULP{}</title></circle>{}</g>\n",
         cx, cy, colour[p.series], xml_escape(p.label), xml_escape(p.series), p.cost, p.error,
-        p.detail.empty() ? "" : "; " + xml_escape(p.detail),
-        drawn ? "" : fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>", cx + 6, cy - 5, xml_escape(p.label)));
+        p.detail.empty() ? "" : "; " + xml_escape(p.detail), text);
   }
   // Legend.
   double ly = top;

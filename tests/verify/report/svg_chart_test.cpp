@@ -60,3 +60,14 @@ TEST_CASE("svg_chart_test: a label is drawn once for its coinciding points, tick
   CHECK(svg.find(">1e6</text>") != std::string::npos);
   CHECK(svg.find(">1000000</text>") == std::string::npos);
 }
+
+TEST_CASE("svg_chart_test: a label that would cover another goes below its point") {
+  // Two points at the same place with different labels: the second label moves 19 px down, below its point.
+  const std::string svg =
+      verify::svg_chart({{"First", "s", 10, 100, ""}, {"Second", "s", 10, 100, ""}}, {.title = "t"});
+  const size_t first = svg.find(">First</text>"), second = svg.find(">Second</text>");
+  REQUIRE(first != std::string::npos);
+  REQUIRE(second != std::string::npos);
+  auto y_of = [&](size_t at) { return std::stod(svg.substr(svg.rfind(" y=\"", at) + 4)); };
+  CHECK(y_of(second) - y_of(first) == doctest::Approx(19));
+}
