@@ -50,7 +50,8 @@ CLI::App* add_emit_command(CLI::App& app, EmitArgs& a) {
   cmd->add_flag("--precise", a.precise, "mark every arithmetic result precise (HLSL, GLSL)");
   cmd->add_flag("--exact-ops", a.exact_ops,
                 "replace pow, exp, exp2, log, log2 and rsqrt with software built from correctly rounded "
-                "operations, alike in every target (implies --precise)");
+                "operations, alike in every target (implies --precise); fp32 and fp16, each with its own, not "
+                "relaxed");
   cmd->add_option("--precision", a.precisions,
                   "fp32 (float), fp16 (HLSL half, GLSL float16_t, C++ brdf::half) or relaxed (HLSL min16float, GLSL "
                   "mediump; not C++), or a comma list of them")
@@ -74,9 +75,10 @@ int run_emit(const EmitArgs& a) {
   for (const std::string& p : a.precisions) precisions.push_back(*spec::parse_precision(p));
   for (spec::Precision p : precisions) {
     if (p == spec::Precision::Fp32) continue;
-    if (a.exact_ops)
+    if (a.exact_ops && p == spec::Precision::Relaxed)
       throw CliError{kBadInput,
-                     fmt::format("--exact-ops --precision {}: exact-op mode is fp32 only", spec::to_string(p))};
+                     "--exact-ops --precision relaxed: exact-op mode has no relaxed form (a device may compute "
+                     "each relaxed operation in fp16 or fp32: there are no bits to agree on)"};
     for (emit::Target t : targets)
       if (p == spec::Precision::Relaxed && t == emit::Target::Cpp)
         throw CliError{kBadInput,

@@ -39,35 +39,37 @@ void own_common_helpers(ir::Module& m, const std::string& prefix) {
 }  // namespace
 
 spec::TracedModule prepare_terms(const std::vector<const spec::Term*>& terms, const EmitOptions& options) {
-  if (options.exact_ops && options.precision != spec::Precision::Fp32)
+  if (options.exact_ops && options.precision == spec::Precision::Relaxed)
     throw std::invalid_argument(
-        fmt::format("exact-op mode has no {} form (fp32 only)", spec::to_string(options.precision)));
-  if (options.precision != spec::Precision::Fp32) {
-    // const-fold folds literal arithmetic in float: exact for fp32, but 0.1 * 0.3 folded in float and
-    // then rounded to half is not the half product of half(0.1) and half(0.3). In another precision the
-    // literals stay, the printer keeps any chain of them apart (locals), and each target computes them.
-    spec::TracedModule tm = spec::trace_terms(terms);
-    passes::PassManager pm;
-    for (const char* n : {"cse", "dce"}) pm.add(passes::make_pass(n));
-    if (pm.run(tm.module) == passes::Status::Failure) throw std::runtime_error("a pass failed");
-    own_common_helpers(tm.module, "");
-    return tm;
+        "exact-op mode has no relaxed form (fp32 and fp16 only): relaxed lets a device compute each operation "
+        "in fp16 or fp32, so there are no bits to agree on");
+  // const-fold folds literal arithmetic in float: exact for fp32, but 0.1 * 0.3 folded in float and then
+  // rounded to half is not the half product of half(0.1) and half(0.3). In another precision the literals
+  // stay, the printer keeps any chain of them apart (locals), and each target computes them.
+  passes::PassManager pipeline;
+  if (options.precision == spec::Precision::Fp32) {
+    pipeline = passes::default_pipeline();
+  } else {
+    for (const char* n : {"cse", "dce"}) pipeline.add(passes::make_pass(n));
   }
   if (!options.exact_ops) {
     spec::TracedModule tm = spec::trace_terms(terms);
-    if (passes::default_pipeline().run(tm.module) == passes::Status::Failure) throw std::runtime_error("a pass failed");
+    if (pipeline.run(tm.module) == passes::Status::Failure) throw std::runtime_error("a pass failed");
+    // Unreal's Common.ush helpers are float: code of another precision defines its own.
+    if (options.precision != spec::Precision::Fp32) own_common_helpers(tm.module, "");
     return tm;
   }
-  // The helpers first: module order is the dependency order the emitters print in.
+  // The helpers first (the precision's own: spec/exact_ops.h): module order is the dependency order the
+  // emitters print in.
   spec::TracedModule tm;
-  passes::ExactOpPass exact(spec::add_exact_op_helpers(tm.module));
+  passes::ExactOpPass exact(spec::add_exact_op_helpers(tm.module, options.precision));
   for (const spec::Term* t : terms) tm.term_functions.push_back(t->trace(tm.module));
-  if (passes::default_pipeline().run(tm.module) == passes::Status::Failure ||
-      exact.run(tm.module) == passes::Status::Failure ||
-      passes::default_pipeline().run(tm.module) == passes::Status::Failure)
+  if (pipeline.run(tm.module) == passes::Status::Failure || exact.run(tm.module) == passes::Status::Failure ||
+      pipeline.run(tm.module) == passes::Status::Failure)
     throw std::runtime_error("the exact-op rewrite failed");
   // Unreal's Common.ush helpers are neither the software implementations (its ClampedPow calls the native
-  // pow) nor precise: in exact-op mode the file defines its own, renamed so as not to clash with them.
+  // pow) nor precise: in exact-op mode the file defines its own, renamed so as not to clash with them (nor,
+  // in fp16, with the plain fp16 file's half Pow5).
   own_common_helpers(tm.module, "Exact");
   return tm;
 }

@@ -18,8 +18,9 @@ std::unique_ptr<CLikeEmitter> make_emitter(Target t);
 // (spec/exact_ops.h), rewrites every term and helper with passes::ExactOpPass and runs the default
 // passes again. In another precision than fp32 the passes are cse and dce only (const-fold folds literal
 // arithmetic in float, which is not half arithmetic), and Unreal's (float) Common.ush helpers become the
-// file's own (Origin::LocalHelper); exact-op mode is fp32 only (std::invalid_argument otherwise). The
-// module emit_terms prints, for evaluators that must agree with it (ir::evaluate_half_streams in fp16).
+// file's own (Origin::LocalHelper). Exact-op mode takes fp32 and fp16, each with its own helpers; relaxed
+// has none (std::invalid_argument). The module emit_terms prints, for evaluators that must agree with it
+// (ir::evaluate_half_streams in fp16).
 spec::TracedModule prepare_terms(const std::vector<const spec::Term*>& terms, const EmitOptions& options);
 
 // The parameters |info|'s function has in the file emit_terms prints for |options| (emit/table_sample.h):

@@ -17,7 +17,7 @@ verify::ProcessResult brdfgen(std::vector<std::string> args) {
 }
 }  // namespace
 
-TEST_CASE("precision_cli_test: a bad --precision, relaxed C++ and fp16 exact ops are one line with status 2") {
+TEST_CASE("precision_cli_test: a bad --precision, relaxed C++ and relaxed exact ops are one line with status 2") {
   auto bad = brdfgen({"emit", "--precision", "fp8"});
   CHECK(bad.status == 2);
   CHECK(bad.output ==
@@ -26,9 +26,11 @@ TEST_CASE("precision_cli_test: a bad --precision, relaxed C++ and fp16 exact ops
   CHECK(cpp.status == 2);
   CHECK(cpp.output ==
         "brdfgen: error: --precision relaxed --target cpp: C++ has no relaxed type (emit C++ in fp32 or fp16)\n");
-  auto exact = brdfgen({"emit", "--target", "glsl", "--precision", "fp32,fp16", "--exact-ops"});
+  auto exact = brdfgen({"emit", "--target", "glsl", "--precision", "fp16,relaxed", "--exact-ops"});
   CHECK(exact.status == 2);
-  CHECK(exact.output == "brdfgen: error: --exact-ops --precision fp16: exact-op mode is fp32 only\n");
+  CHECK(exact.output ==
+        "brdfgen: error: --exact-ops --precision relaxed: exact-op mode has no relaxed form (a device may compute "
+        "each relaxed operation in fp16 or fp32: there are no bits to agree on)\n");
   auto several = brdfgen({"emit", "--target", "glsl", "--precision", "fp32,fp16"});
   CHECK(several.status == 2);
   CHECK(several.output == "brdfgen: error: several --precision values need -o DIRECTORY\n");

@@ -117,6 +117,22 @@ TEST_CASE("precision_emit_test: every fp16 GLSL and HLSL term compiles to Float1
   }
 }
 
+TEST_CASE("precision_emit_test: every fp16 exact-op GLSL and HLSL term compiles to Float16 SPIR-V that validates") {
+  // The half helpers (spec/exact_ops.h) in every file, through glslang 12's fp16 HLSL front end too.
+  using emit::Frame;
+  using emit::Target;
+  for (auto p : spec::kProfiles) {
+    for (auto v : {options(Target::Glsl, p, Frame::Standalone, Precision::Fp16),
+                   options(Target::Hlsl, p, Frame::Standalone, Precision::Fp16),
+                   options(Target::Hlsl, p, Frame::Unreal, Precision::Fp16)}) {
+      v.exact_ops = true;
+      const std::string library = emit::emit_terms(spec::terms_in_profile(p), v);
+      CHECK(library.find(" ExactPow(") != std::string::npos);
+      for (auto& [name, spirv] : compile_all(v)) CHECK_MESSAGE(has_float16(spirv), name);
+    }
+  }
+}
+
 TEST_CASE("precision_emit_test: relaxed GLSL and HLSL put RelaxedPrecision on every float operation") {
   using emit::Frame;
   using emit::Target;
@@ -221,13 +237,16 @@ TEST_CASE("precision_emit_test: the unreal frame spells EnvBRDFApprox and EnvBRD
   }
 }
 
-TEST_CASE("precision_emit_test: C++ has no relaxed precision, and exact-op mode is fp32 only") {
+TEST_CASE("precision_emit_test: C++ has no relaxed precision, and exact-op mode no relaxed form") {
   auto terms = spec::find_terms(spec::Profile::Ue4, "D_GGX");
   CHECK_THROWS_WITH_AS(emit::emit_terms(terms, options(emit::Target::Cpp, spec::Profile::Ue4, emit::Frame::Standalone,
                                                        Precision::Relaxed)),
                        "this target has no relaxed precision", std::invalid_argument);
-  emit::EmitOptions exact = options(emit::Target::Glsl, spec::Profile::Ue4, emit::Frame::Standalone, Precision::Fp16);
+  emit::EmitOptions exact =
+      options(emit::Target::Glsl, spec::Profile::Ue4, emit::Frame::Standalone, Precision::Relaxed);
   exact.exact_ops = true;
-  CHECK_THROWS_WITH_AS(emit::emit_terms(terms, exact), "exact-op mode has no fp16 form (fp32 only)",
+  CHECK_THROWS_WITH_AS(emit::emit_terms(terms, exact),
+                       "exact-op mode has no relaxed form (fp32 and fp16 only): relaxed lets a device compute each "
+                       "operation in fp16 or fp32, so there are no bits to agree on",
                        std::invalid_argument);
 }

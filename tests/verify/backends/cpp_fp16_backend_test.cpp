@@ -1,7 +1,9 @@
 // tests/verify/backends/cpp_fp16_backend_test.cpp — the emitted fp16 C++ (brdf::half), compiled as the C++
 // backend compiles it, equals the IR's fp16 evaluator bit for bit: on 10^5 random inputs per term of every
 // profile, and on all 65,536 half values for each term of one scalar parameter; the passes emit --precision
-// fp16 runs change no fp16 result; and a fault that only fp16 shows (constants folded in float) is caught.
+// fp16 runs change no fp16 result; a fault that only fp16 shows (constants folded in float) is caught; and
+// the fp16 exact-op C++ (--exact-ops --precision fp16) equals the IR's fp16 evaluation of the rewritten
+// ue4 and ue5 terms and of the software helpers, on every half.
 #include <doctest/doctest.h>
 
 #include <fmt/format.h>
@@ -12,6 +14,7 @@
 #include "gen/ir/half_evaluator.h"
 #include "gen/passes/pass.h"
 #include "spec/dsl.h"
+#include "spec/exact_ops.h"
 #include "spec/registry.h"
 #include "tests/support/test_support.h"
 #include "verify/backends/cpp_backend.h"
@@ -127,4 +130,74 @@ TEST_CASE("cpp_fp16_backend_test: constants folded in float, a fault only fp16 s
   verify::CppBackend cpp({{header, &tm.module, tm.term_functions, "", spec::Precision::Fp16}});
   CHECK(mismatches(cpp.run(0, all, 65536), ir::evaluate_half_streams(raw.module, raw.term_functions[0], all, 65536),
                    "emitted") == 0);
+}
+
+namespace {
+// Calls of the helper named by the function being traced (CallExactExp2 calls ExactExp2, which the module
+// already has: call_helper finds it by name and never traces the body given here).
+dsl::Float unused(dsl::Float x) { return x; }
+dsl::Float unused2(dsl::Float x, dsl::Float) { return x; }
+dsl::Float call_unary(dsl::Float x) {
+  const std::string name = dsl::current_tracer().function->name.substr(4);
+  return dsl::call_helper(ir::Origin::LocalHelper, name.c_str(), {"x"}, &unused, x);
+}
+dsl::Float call_pow(dsl::Float x, dsl::Float y) {
+  return dsl::call_helper(ir::Origin::LocalHelper, "ExactPow", {"x", "y"}, &unused2, x, y);
+}
+}  // namespace
+
+TEST_CASE("cpp_fp16_backend_test: the fp16 exact-op C++ equals the IR's fp16 evaluation of the rewritten terms") {
+  // ue4 and ue5 in one driver, and the software helpers themselves in a unit of their own: on every half
+  // (the unary ones) and on 65,536 pairs of halves (ExactPow).
+  std::vector<std::vector<const spec::Term*>> terms;
+  std::vector<spec::TracedModule> prepared;
+  prepared.reserve(2);  // (the units point into it)
+  std::vector<verify::CppUnit> units;
+  for (auto profile : {spec::Profile::Ue4, spec::Profile::Ue5}) {
+    terms.push_back(spec::terms_in_profile(profile));
+    emit::EmitOptions o = fp16_cpp(profile);
+    o.exact_ops = true;
+    prepared.push_back(emit::prepare_terms(terms.back(), o));
+    units.push_back({emit::emit_terms(terms.back(), o), &prepared.back().module, prepared.back().term_functions,
+                     units.empty() ? "" : "p1", spec::Precision::Fp16});
+  }
+  // The helpers, each called by a function of its own (the file prints them as its dependencies).
+  ir::Module hm;
+  spec::add_exact_op_helpers(hm, spec::Precision::Fp16);
+  std::vector<uint32_t> helpers;
+  for (const char* name : {"ExactExp2", "ExactExp", "ExactLog2", "ExactLog", "ExactRsqrt"})
+    helpers.push_back(dsl::trace_function(hm, fmt::format("Call{}", name), {"x"}, &call_unary, ir::Origin::Term));
+  const uint32_t pow = dsl::trace_function(hm, "CallExactPow", {"x", "y"}, &call_pow, ir::Origin::Term);
+  helpers.push_back(pow);
+  CHECK(hm.size() == 8 + 6);  // the six helpers, their two double-half kernels, the six calls: none traced anew
+  const std::string helper_text =
+      emit::make_emitter(emit::Target::Cpp)
+          ->emit_file({&hm, helpers, std::vector<const spec::TermInfo*>(6, nullptr)}, fp16_cpp(spec::Profile::Ue4));
+  units.push_back({helper_text, &hm, helpers, "helpers", spec::Precision::Fp16});
+  verify::CppBackend cpp(units);
+  size_t index = 0, calling = 0;
+  for (size_t p = 0; p < terms.size(); ++p) {
+    const ir::Module& m = prepared[p].module;
+    for (size_t k = 0; k < terms[p].size(); ++k, ++index) {
+      const spec::TermInfo& info = terms[p][k]->info;
+      const uint32_t fn = prepared[p].term_functions[k];
+      CAPTURE(info.key());
+      calling += spec::calls_exact_op_helpers(m, fn);
+      const size_t n = info.params.empty() ? 1 : 4096;
+      auto inputs = test::random_streams(info, n, 99 + k);
+      CHECK(mismatches(cpp.run(index, inputs, n), ir::evaluate_half_streams(m, fn, inputs, n), info.key()) == 0);
+    }
+  }
+  CHECK(calling >= 10);  // the pow, exp and log terms
+  const auto all = every_half();
+  std::vector<std::vector<float>> pairs(2);
+  for (uint32_t b = 0; b < 65536; ++b) {
+    pairs[0].push_back(half_to_float(static_cast<uint16_t>((b * 40503u) & 0xffffu)));
+    pairs[1].push_back(half_to_float(static_cast<uint16_t>(b)));
+  }
+  for (size_t h = 0; h < helpers.size(); ++h, ++index) {
+    const std::string name = hm.at(helpers[h]).name;
+    const auto& in = helpers[h] == pow ? pairs : all;
+    CHECK(mismatches(cpp.run(index, in, 65536), ir::evaluate_half_streams(hm, helpers[h], in, 65536), name) == 0);
+  }
 }
