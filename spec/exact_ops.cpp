@@ -215,9 +215,11 @@ Float2 log2_split_body(Float x) {
   DD sd = two_prod(s, den.hi, kHalf);
   Float s_lo = (((num - sd.hi) - sd.lo) - s * den.lo) / den.hi;
   Float z = (s * s) * (1.0f / (kScale * kScale));  // s^2 unscaled: the series' tail needs no more
-  Float p = 2.0f / 9.0f * z + 2.0f / 7.0f;         // truncation below 2^-26 relative
-  p = p * z + 2.0f / 5.0f;
-  p = p * z + 2.0f / 3.0f;
+  // 2/3 + 2/5 z + 2/7 z^2 + 2/9 z^3, the coefficients rounded to halves (truncation below 2^-26 relative).
+  auto c = [](float k) { return round_to_half(2.0f / k); };
+  Float p = c(9) * z + c(7);
+  p = p * z + c(5);
+  p = p * z + c(3);
   DD ln = fast_two_sum(s * 2.0f, s_lo * 2.0f + s * z * p);
   DD q = two_prod(ln.hi, kLog2e.hi, kHalf);
   Float q_lo = q.lo + (ln.hi * kLog2e.lo + ln.lo * kLog2e.hi);

@@ -178,3 +178,19 @@ TEST_CASE("exact_ops_half_test: the edge cases are C's, in half") {
   CHECK(same(h(*h.f.rsqrt, 0.0f), inf));
   CHECK(same(h(*h.f.rsqrt, 4.0f), 0.5f));
 }
+
+TEST_CASE("exact_ops_half_test: every literal of the half helpers is a half value") {
+  // (A float literal would be rounded where it is read, and its comment would say so: not the value meant.)
+  HalfHelpers h;
+  size_t constants = 0;
+  for (uint32_t f = 0; f < h.m.size(); ++f) {
+    const ir::Graph& g = h.m.at(f).graph;
+    for (ir::NodeId id = 0; id < g.size(); ++id) {
+      const ir::Node& n = g.node(id);
+      if (n.op != ir::Op::Const || !n.type.is_float()) continue;
+      ++constants;
+      CHECK_MESSAGE(round_to_half(n.value) == n.value, h.m.at(f).name << ": " << n.value);
+    }
+  }
+  CHECK(constants > 40);
+}
