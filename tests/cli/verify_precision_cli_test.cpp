@@ -28,7 +28,9 @@ TEST_CASE("verify_precision_cli_test: verify --precision fp32,relaxed runs both,
   CHECK(has(r.output, "brdfgen verify: profile ue4, device llvmpipe"));
   CHECK(has(r.output, "brdfgen verify: profile ue4, precision relaxed, device llvmpipe"));
   CHECK(has(r.output, "\nfp16: shaderFloat16 yes; 16-bit storage buffers yes,"));
-  CHECK(has(r.output, "\nexact ops: exact-op mode in relaxed is not built yet; the exact-op backends are skipped\n"));
+  CHECK(has(r.output,
+            "\nexact ops: exact-op mode has no relaxed form (each operation may be fp16 or fp32: no bits to agree on); "
+            "the exact-op backends are skipped\n"));
   const nlohmann::json j = nlohmann::json::parse(test::read_file(json));
   REQUIRE(j["runs"].size() == 2);
   CHECK_FALSE(j["runs"][0].contains("precision"));  // fp32: the JSON it always had

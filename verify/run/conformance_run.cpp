@@ -141,10 +141,13 @@ RunResult run_conformance_chunk(const VerifyOptions& o) {
   run.deviations = waivers.entries();
 
   PhaseTimer setup_time(run.times.compile);
-  if (o.exact_ops && o.precision == spec::Precision::Fp32)
-    run.op_probe = probe_basic_ops(ctx);
+  if (o.exact_ops && !has_exact_ops(o.precision))
+    run.op_probe.summary =
+        "exact-op mode has no relaxed form (each operation may be fp16 or fp32: no bits to agree on)";
+  else if (o.exact_ops && run.gpu_skipped)
+    run.op_probe.summary = "the device has no shaderFloat16: the fp16 probe cannot run";
   else if (o.exact_ops)
-    run.op_probe.summary = fmt::format("exact-op mode in {} is not built yet", spec::to_string(o.precision));
+    run.op_probe = probe_basic_ops(ctx, o.precision);
   else
     run.op_probe.summary = "exact-op mode not requested";
   if (!run.op_probe.correctly_rounded) say(0, "exact-op backends skipped: " + run.op_probe.summary);

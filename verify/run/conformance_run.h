@@ -66,8 +66,9 @@ struct VerifyOptions {
 };
 
 // One backend of one term: a GPU variant ("glsl/pinned/emitted", "glsl/exact-op"), "cpp", or "cpp/exact-op"
-// (the C++ of the exact-op emission, held to the IR's float evaluation of the rewritten term on every 64th
-// sample and on every sample where an exact-op GPU result differs from it).
+// (the C++ of the exact-op emission, held to the IR's evaluation of the rewritten term in the run's
+// precision, IEEE float or fp16's half, on every 64th sample and on every sample where an exact-op GPU
+// result differs from it).
 struct BackendResult {
   std::string backend;
   std::string check;   // "interval" (pinned), "budget" (as shipped), "ieee" (C++), "exact" (exact-op GPU)

@@ -6,7 +6,9 @@
 #include <stdexcept>
 
 #include "emit/emit.h"
+#include "gen/ir/float_evaluator.h"
 #include "gen/ir/half.h"
+#include "gen/ir/half_evaluator.h"
 #include "spec/registry.h"
 #include "spec/term.h"
 #include "verify/numbers/vulkan_interval.h"
@@ -51,6 +53,20 @@ inline spec::Precision cpp_precision(spec::Precision p) {
   if (p == spec::Precision::Relaxed || (p == spec::Precision::Fp16 && !cpp_emits_fp16())) return spec::Precision::Fp32;
   return p;
 }
+// The IR's evaluation that compiled C++ of precision |cpp| (cpp_precision) is held to bit for bit: IEEE
+// float, or the C++ target's half semantics in fp16 (ir::evaluate_half_streams).
+inline std::vector<std::vector<float>> ieee_streams(const ir::Module& m, uint32_t fn,
+                                                    const std::vector<std::vector<float>>& inputs, size_t n,
+                                                    spec::Precision cpp) {
+  if (cpp == spec::Precision::Fp16) return ir::evaluate_half_streams(m, fn, inputs, n);
+  ir::FloatEvaluator e(m);
+  return ir::evaluate_float_streams(e, fn, inputs, n);
+}
+
+// Whether exact-op mode has a form in |p|: fp32 and fp16 (each with its software helpers, spec/exact_ops.h),
+// not relaxed, whose operations a device may compute in fp16 or fp32 as it likes (no bits to agree on).
+inline bool has_exact_ops(spec::Precision p) { return p != spec::Precision::Relaxed; }
+
 // The float C++ stands in for the fp16 C++ (see cpp_precision): the cpp backend is skipped, not passed.
 inline bool cpp_stands_in(spec::Precision p) { return cpp_precision(p) != p && p == spec::Precision::Fp16; }
 

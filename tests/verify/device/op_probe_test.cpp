@@ -22,7 +22,7 @@ TEST_CASE("op_probe_test: lavapipe's basic operations are correctly rounded; a r
         "+ - * / sqrt < <= == give the C++ float results bit for bit on " + std::to_string(ok.inputs) + " hard inputs");
 
   int rewritten = 0;
-  const verify::OpProbe bad = verify::probe_basic_ops(ctx, [&](std::string glsl) {
+  const verify::OpProbe bad = verify::probe_basic_ops(ctx, spec::Precision::Fp32, [&](std::string glsl) {
     const std::regex div(R"(a / b)");
     if (std::regex_search(glsl, div)) ++rewritten;
     return std::regex_replace(glsl, div, "a * (1.0 / b)");

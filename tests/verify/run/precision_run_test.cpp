@@ -53,9 +53,12 @@ void check_all_pass(const std::vector<verify::RunResult>& runs, spec::Precision 
       REQUIRE(t.backends.size() == 12);
       for (const verify::BackendResult& b : t.backends) {
         CAPTURE(b.backend);
-        // The exact-op backends are skipped in fp16 and relaxed (not built yet), and the C++ in fp16 while
-        // the float C++ stands in for brdf::half; every other one ran.
-        CHECK(b.skipped == (b.check == "exact" || (b.backend == "cpp" && verify::cpp_stands_in(precision))));
+        // The exact-op backends are skipped in relaxed (no bits to agree on) and run in fp16 (lavapipe's
+        // half operations are correctly rounded), and the C++ is skipped in fp16 while the float C++ would
+        // stand in for brdf::half; every other one ran.
+        const bool exact_op = b.backend.find("exact-op") != std::string::npos;
+        CHECK(b.skipped == ((exact_op && precision == spec::Precision::Relaxed) ||
+                            (b.backend == "cpp" && verify::cpp_stands_in(precision))));
         CHECK(b.pass);
       }
     }

@@ -12,9 +12,11 @@ CompiledCpp::CompiledCpp(const RunPlan& plan, const VerifyOptions& o) : fresh_(p
   emitted.precision = cpp_precision(o.precision);
   std::vector<CppUnit> units{
       {emit::emit_terms(plan.fresh, emitted), &plan.traced.module, plan.fresh_functions, "", emitted.precision}};
-  if (plan.exact_ops)
-    units.push_back({emit::emit_terms(plan.fresh, exact_cpp_options(o.profile)), &plan.exact.module,
-                     plan.fresh_exact_functions, "exact_op"});
+  if (plan.exact_ops) {
+    const emit::EmitOptions exact = exact_cpp_options(o.profile, o.precision);
+    units.push_back({emit::emit_terms(plan.fresh, exact), &plan.exact.module, plan.fresh_exact_functions, "exact_op",
+                     exact.precision});
+  }
   CppBackendOptions cpp_options;
   cpp_options.work_dir = o.cpp_work_dir;
   backend_ = std::make_unique<CppBackend>(std::move(units), cpp_options);

@@ -1,9 +1,11 @@
 // verify/run/stages/judge_exact_op.cpp — the judge stage for exact-op mode (see judge.h): each exact-op GPU
-// variant held to the exact-op C++ bit for bit, and that C++ held to the IR's float evaluation of the
-// rewritten term. A reproducer line shows, per result component, both exact-op GPU results, the exact-op
-// C++, the IR's value and the exact value, each computed again for that input.
+// variant held to the exact-op C++ bit for bit, and that C++ held to the IR's evaluation of the rewritten
+// term in the run's precision (IEEE float, or half in fp16: precision_rules.h, ieee_streams). A reproducer line shows,
+// per result component, both exact-op GPU results, the exact-op C++, the IR's value and the exact value, each computed
+// again for that input.
 #include <fmt/format.h>
 
+#include "verify/run/precision_rules.h"
 #include "verify/run/reproducer.h"
 #include "verify/run/stages/judge.h"
 #include "verify/run/stages/reproducer_lines.h"
@@ -31,7 +33,7 @@ bool differs(const TermState& s, size_t v, size_t i) {
 }
 
 BackendResult judge_exact_variant(TermState& s, const TermScans& t, CompiledCpp& cpp, ReproducerLines& lines,
-                                  ir::FloatEvaluator& exact_ir, size_t v) {
+                                  size_t v) {
   BackendResult b;
   b.backend = gpu_variants()[v].name();
   b.check = std::string(to_string(Check::Exact));
@@ -51,11 +53,9 @@ BackendResult judge_exact_variant(TermState& s, const TermScans& t, CompiledCpp&
   stream_domains(s.term().info, lo, hi);
   for (size_t i : scan.failing) {
     const std::vector<float> inputs = row(s.inputs.streams, i);
-    b.reproducers.push_back(
-        lines.exact_op(b.backend, fmt::format("sample {}", s.options.first_sample + i), inputs, exact_ir));
+    b.reproducers.push_back(lines.exact_op(b.backend, fmt::format("sample {}", s.options.first_sample + i), inputs));
     if (s.options.shrink)
-      b.reproducers.push_back("  shrunk: " +
-                              lines.exact_op(b.backend, "shrunk", shrink(inputs, lo, hi, differs_here), exact_ir));
+      b.reproducers.push_back("  shrunk: " + lines.exact_op(b.backend, "shrunk", shrink(inputs, lo, hi, differs_here)));
   }
   b.brief_reproducers = b.reproducers;  // (they name the exact-op backends only)
   return b;
@@ -74,7 +74,7 @@ std::vector<size_t> picked_samples(const TermState& s, const TermScans& t) {
   return picked;
 }
 
-BackendResult judge_exact_cpp(TermState& s, const TermScans& t, ReproducerLines& lines, ir::FloatEvaluator& exact_ir) {
+BackendResult judge_exact_cpp(TermState& s, const TermScans& t, ReproducerLines& lines) {
   BackendResult xb;
   xb.backend = "cpp/exact-op";
   xb.check = std::string(to_string(Check::Ieee));
@@ -82,7 +82,7 @@ BackendResult judge_exact_cpp(TermState& s, const TermScans& t, ReproducerLines&
   Streams sub(s.inputs.streams.size());
   for (size_t q = 0; q < sub.size(); ++q)
     for (size_t i : picked) sub[q].push_back(s.inputs.streams[q][i]);
-  const Streams ir_out = ir::evaluate_float_streams(exact_ir, s.planned.exact_fn, sub, picked.size());
+  const Streams ir_out = ieee_streams(s.plan.exact.module, s.planned.exact_fn, sub, picked.size(), s.options.precision);
   for (size_t j = 0; j < picked.size(); ++j) {
     bool fails = false;
     for (int c = 0; c < s.width(); ++c) fails = fails || !same_or_both_nan(s.cpp_exact_op[c][picked[j]], ir_out[c][j]);
@@ -90,7 +90,7 @@ BackendResult judge_exact_cpp(TermState& s, const TermScans& t, ReproducerLines&
     ++of(xb.failures_by_class, s.inputs.classes[picked[j]]);
     if (xb.failures++ < s.options.max_failures)
       xb.reproducers.push_back(lines.exact_op(xb.backend, fmt::format("sample {}", s.options.first_sample + picked[j]),
-                                              row(s.inputs.streams, picked[j]), exact_ir));
+                                              row(s.inputs.streams, picked[j])));
   }
   const ScanResult& own = t.exact_op_cpp();
   xb.samples = s.n();
@@ -111,14 +111,13 @@ void judge_exact_ops(TermState& s, const TermScans& t, CompiledCpp& cpp, TermRes
     tr.backends.push_back(skipped("cpp/exact-op"));
     return;
   }
-  ir::FloatEvaluator exact_ir(s.plan.exact.module);
   ReproducerLines lines(s, cpp);
   for (size_t v : exact_op_variants()) {
-    BackendResult b = judge_exact_variant(s, t, cpp, lines, exact_ir, v);
+    BackendResult b = judge_exact_variant(s, t, cpp, lines, v);
     tr.pass = tr.pass && b.pass;
     tr.backends.push_back(std::move(b));
   }
-  BackendResult xb = judge_exact_cpp(s, t, lines, exact_ir);
+  BackendResult xb = judge_exact_cpp(s, t, lines);
   tr.pass = tr.pass && xb.pass;
   tr.backends.push_back(std::move(xb));
 }

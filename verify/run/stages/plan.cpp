@@ -49,7 +49,7 @@ RunPlan make_plan(const VerifyOptions& o, const std::string& device, bool exact_
   plan.caching = o.cache && !o.mutate_source;
   const std::vector<const spec::Term*> terms = shard_terms(o);
   plan.traced = spec::trace_terms(terms);
-  if (exact_ops) plan.exact = emit::prepare_terms(terms, exact_cpp_options(o.profile));
+  if (exact_ops) plan.exact = emit::prepare_terms(terms, exact_cpp_options(o.profile, o.precision));
   for (size_t k = 0; k < terms.size(); ++k) {
     PlannedTerm t;
     t.term = terms[k];
@@ -77,9 +77,10 @@ size_t next_fresh(const RunPlan& plan, size_t k) {
   return j;
 }
 
-emit::EmitOptions exact_cpp_options(spec::Profile profile) {
+emit::EmitOptions exact_cpp_options(spec::Profile profile, spec::Precision precision) {
   emit::EmitOptions options{emit::Target::Cpp, profile, emit::Frame::Standalone, false};
   options.exact_ops = true;
+  options.precision = precision;
   return options;
 }
 

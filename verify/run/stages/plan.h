@@ -48,8 +48,9 @@ std::vector<const spec::Term*> shard_terms(const VerifyOptions& options);
 // whether the GPU backends do (without them no shader program is compiled).
 RunPlan make_plan(const VerifyOptions& options, const std::string& device, bool exact_ops, bool gpu = true);
 
-// The C++ emission of exact-op mode: the compiled exact-op C++, and the plan's exact module.
-emit::EmitOptions exact_cpp_options(spec::Profile profile);
+// The C++ emission of exact-op mode in |precision| (fp32 or fp16): the compiled exact-op C++, and the
+// plan's exact module.
+emit::EmitOptions exact_cpp_options(spec::Profile profile, spec::Precision precision = spec::Precision::Fp32);
 
 // The next term after |k| that runs (not reused), or plan.terms.size().
 size_t next_fresh(const RunPlan& plan, size_t k);

@@ -96,21 +96,21 @@ Line ReproducerLines::shrunk(const std::string& backend, const std::vector<float
 }
 
 std::string ReproducerLines::exact_op(const std::string& backend, const std::string& label,
-                                      const std::vector<float>& inputs, ir::FloatEvaluator& exact_ir) {
+                                      const std::vector<float>& inputs) {
   std::string line = head(backend, label, inputs);
   const Streams one = streams_of({inputs});
   std::vector<Streams> gpu_out;
   const std::vector<size_t>& exact_variants = exact_op_variants();
   for (size_t v : exact_variants) gpu_out.push_back(s_.kernels.kernel(v).run(one, 1));
   const Streams cpp_out = cpp_.run_exact_op(s_.planned.slot, one, 1);
-  const std::vector<float> ir_out = ir::evaluate_float(exact_ir, s_.planned.exact_fn, inputs);
+  const Streams ir_out = ieee_streams(s_.plan.exact.module, s_.planned.exact_fn, one, 1, s_.options.precision);
   const Streams exact_out = ExactReference(s_.module()).evaluate_streams(s_.fn(), one, 1);
   for (int c = 0; c < s_.width(); ++c) {
     line += component(s_.width(), c);
     for (size_t q = 0; q < exact_variants.size(); ++q)
       line += fmt::format(" {}={}", gpu_variants()[exact_variants[q]].name(), hex_and_decimal(gpu_out[q][c][0]));
     line += fmt::format(" cpp/exact-op={} ir/exact-op={} exact={}", hex_and_decimal(cpp_out[c][0]),
-                        hex_and_decimal(ir_out[c]), hex_and_decimal(exact_out[c][0]));
+                        hex_and_decimal(ir_out[c][0]), hex_and_decimal(exact_out[c][0]));
   }
   return line;
 }

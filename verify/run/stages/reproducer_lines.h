@@ -24,10 +24,10 @@ class ReproducerLines {
   // Every checked backend, the C++, the exact value and the interval computed again at |inputs| (a shrunk
   // sample).
   Line shrunk(const std::string& backend, const std::vector<float>& inputs);
-  // Exact-op mode: at |inputs|, both exact-op GPU results, the exact-op C++, the IR's float evaluation of
-  // the rewritten term (|exact_ir|) and the exact value, each computed again.
-  std::string exact_op(const std::string& backend, const std::string& label, const std::vector<float>& inputs,
-                       ir::FloatEvaluator& exact_ir);
+  // Exact-op mode: at |inputs|, both exact-op GPU results, the exact-op C++, the IR's evaluation of the
+  // rewritten term in the run's precision (precision_rules.h, ieee_streams) and the exact value, each
+  // computed again.
+  std::string exact_op(const std::string& backend, const std::string& label, const std::vector<float>& inputs);
 
  private:
   std::string head(const std::string& backend, const std::string& label, const std::vector<float>& inputs) const;
