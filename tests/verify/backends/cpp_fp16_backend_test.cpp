@@ -3,7 +3,7 @@
 // profile, and on all 65,536 half values for each term of one scalar parameter; the passes emit --precision
 // fp16 runs change no fp16 result; a fault that only fp16 shows (constants folded in float) is caught; and
 // the fp16 exact-op C++ (--exact-ops --precision fp16) equals the IR's fp16 evaluation of the rewritten
-// ue4 and ue5 terms and of the software helpers, on every half.
+// ue4 terms and of the software helpers, on every half.
 #include <doctest/doctest.h>
 
 #include <fmt/format.h>
@@ -147,13 +147,14 @@ dsl::Float call_pow(dsl::Float x, dsl::Float y) {
 }  // namespace
 
 TEST_CASE("cpp_fp16_backend_test: the fp16 exact-op C++ equals the IR's fp16 evaluation of the rewritten terms") {
-  // ue4 and ue5 in one driver, and the software helpers themselves in a unit of their own: on every half
-  // (the unary ones) and on 65,536 pairs of halves (ExactPow).
+  // ue4's terms (ue5's run in precision_run_test, whose cpp/exact-op holds them to the same evaluation),
+  // and the software helpers themselves in a unit of their own: on every half (the unary ones) and on
+  // 65,536 pairs of halves (ExactPow).
   std::vector<std::vector<const spec::Term*>> terms;
   std::vector<spec::TracedModule> prepared;
-  prepared.reserve(2);  // (the units point into it)
+  prepared.reserve(1);  // (the units point into it)
   std::vector<verify::CppUnit> units;
-  for (auto profile : {spec::Profile::Ue4, spec::Profile::Ue5}) {
+  for (auto profile : {spec::Profile::Ue4}) {
     terms.push_back(spec::terms_in_profile(profile));
     emit::EmitOptions o = fp16_cpp(profile);
     o.exact_ops = true;
@@ -188,7 +189,7 @@ TEST_CASE("cpp_fp16_backend_test: the fp16 exact-op C++ equals the IR's fp16 eva
       CHECK(mismatches(cpp.run(index, inputs, n), ir::evaluate_half_streams(m, fn, inputs, n), info.key()) == 0);
     }
   }
-  CHECK(calling >= 10);  // the pow, exp and log terms
+  CHECK(calling >= 5);  // the pow, exp and log terms
   const auto all = every_half();
   std::vector<std::vector<float>> pairs(2);
   for (uint32_t b = 0; b < 65536; ++b) {
