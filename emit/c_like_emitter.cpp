@@ -355,6 +355,9 @@ std::string CLikeEmitter::emit_function(const ir::Module& m, uint32_t fn, const 
                                         const EmitOptions& o) {
   const ir::Function& f = m.at(fn);
   std::string s;
+  if (info && info->variant != spec::Variant::Shipped)
+    s += "// The " + std::string(spec::to_string(info->variant)) + " variant of " + info->variant_of +
+         " (the same mathematics, evaluated otherwise): " + info->variant_reason + "\n";
   if (info && !info->citation.empty()) s += "// " + info->citation + "\n";
   if (info) s += sampled_input_notes(*info, o);
   const spec::Precision sig = signature_precision_impl(info, o);

@@ -18,26 +18,26 @@ bool in_api(const spec::TermInfo& t, std::string_view api) {
 
 TermResolution resolve_term(std::string_view api, std::string_view name) {
   TermResolution r;
-  for (const spec::Term& t : spec::all_terms())
-    if (t.info.name == name && in_api(t.info, api)) r.terms.push_back(&t);
+  for (const spec::Term* t : spec::all_terms(spec::Variant::Shipped))
+    if (t->info.name == name && in_api(t->info, api)) r.terms.push_back(t);
   if (r.found()) {
     r.profile = api;
     return r;
   }
-  for (const spec::Term& t : spec::all_terms()) {
-    if (t.info.name != name || t.info.profiles.empty()) continue;
-    const std::string_view other = spec::to_string(t.info.profiles.front());
+  for (const spec::Term* t : spec::all_terms(spec::Variant::Shipped)) {
+    if (t->info.name != name || t->info.profiles.empty()) continue;
+    const std::string_view other = spec::to_string(t->info.profiles.front());
     if (r.profile.empty()) r.profile = other;
-    if (in_api(t.info, r.profile)) r.terms.push_back(&t);
+    if (in_api(t->info, r.profile)) r.terms.push_back(t);
   }
   return r;
 }
 
 std::vector<std::string> term_names_in(std::string_view api) {
   std::vector<std::string> names;
-  for (const spec::Term& t : spec::all_terms())
-    if (in_api(t.info, api) && std::find(names.begin(), names.end(), t.info.name) == names.end())
-      names.push_back(t.info.name);
+  for (const spec::Term* t : spec::all_terms(spec::Variant::Shipped))
+    if (in_api(t->info, api) && std::find(names.begin(), names.end(), t->info.name) == names.end())
+      names.push_back(t->info.name);
   return names;
 }
 

@@ -43,3 +43,16 @@ void check_samples(TermInfo& info) {
 }
 
 }  // namespace brdf::spec
+
+namespace brdf::spec {
+
+TermInfo stable_variant(const TermInfo& original, const char* reason) {
+  TermInfo v = original;
+  v.name = original.name + "_Stable";
+  v.variant = Variant::Stable;
+  v.variant_of = original.name;
+  v.variant_reason = reason;
+  return v;
+}
+
+}  // namespace brdf::spec

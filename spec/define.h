@@ -58,6 +58,12 @@ struct TermFamily {
   }
 };
 
+// The metadata of the stable variant of |original| (spec/term.h's Variant): the original's, named
+// original + "_Stable" (a name no Unreal or glTF symbol has, so both fit in one file), with |reason| (what it
+// computes differently, and why that is stable) as its citation's first line. Its definition must take the
+// original's parameters (define_term checks the count and types against the metadata).
+TermInfo stable_variant(const TermInfo& original, const char* reason);
+
 // Declares a term from |info| (name, family, profiles, citation, parameters, reference) and |body|.
 template <class R, class... A>
 Term define_term(TermInfo info, R (*body)(A...)) {

@@ -20,18 +20,39 @@ const std::vector<Term>& all_terms() {
   return terms;
 }
 
-std::vector<const Term*> terms_in_profile(Profile profile) {
+std::vector<const Term*> all_terms(Variant v) {
   std::vector<const Term*> out;
   for (const Term& t : all_terms())
-    if (t.info.in_profile(profile)) out.push_back(&t);
+    if (t.info.variant == v) out.push_back(&t);
+  return out;
+}
+
+std::vector<const Term*> terms_in_profile(Profile profile, Variant v) {
+  std::vector<const Term*> out;
+  for (const Term* t : all_terms(v))
+    if (t->info.in_profile(profile)) out.push_back(t);
   return out;
 }
 
 std::vector<const Term*> find_terms(Profile profile, const std::string& name) {
   std::vector<const Term*> out;
-  for (const Term* t : terms_in_profile(profile))
-    if (t->info.name == name) out.push_back(t);
+  for (const Term& t : all_terms())
+    if (t.info.in_profile(profile) && t.info.name == name) out.push_back(&t);
   return out;
+}
+
+const Term* variant_of(const Term& original, Variant v) {
+  if (v == Variant::Shipped) return &original;
+  auto types = [](const TermInfo& i) {
+    std::vector<ir::Type> out;
+    for (const ParamInfo& p : i.params) out.push_back(p.type);
+    return out;
+  };
+  for (const Term& t : all_terms())
+    if (t.info.variant == v && t.info.variant_of == original.info.name && t.info.profiles == original.info.profiles &&
+        types(t.info) == types(original.info))
+      return &t;
+  return nullptr;
 }
 
 namespace {

@@ -16,6 +16,20 @@ std::string_view to_string(Family f) {
   return "?";
 }
 
+std::string_view to_string(Variant v) {
+  switch (v) {
+    case Variant::Shipped: return "shipped";
+    case Variant::Stable: return "stable";
+  }
+  return "?";
+}
+
+std::optional<Variant> parse_variant(std::string_view s) {
+  for (Variant v : kVariants)
+    if (to_string(v) == s) return v;
+  return std::nullopt;
+}
+
 std::string_view to_string(Profile p) {
   switch (p) {
     case Profile::Ue4: return "ue4";

@@ -25,7 +25,17 @@ enum class Precision { Fp32, Fp16, Relaxed };
 // Every precision, in the order outputs list them.
 inline constexpr Precision kPrecisions[] = {Precision::Fp32, Precision::Fp16, Precision::Relaxed};
 
+// Which evaluation of its mathematics a term is: the one its profile ships (Unreal's, glTF's: the default
+// output, which promises their results), or a stable variant of such a term: the same signature and the same
+// mathematics evaluated another way, stable where the shipped one is not (issue 13 item 5). Variants are
+// emitted, listed, verified and reported only where asked for (`--variant stable`).
+enum class Variant { Shipped, Stable };
+// Every variant, in the order outputs list them.
+inline constexpr Variant kVariants[] = {Variant::Shipped, Variant::Stable};
+
 std::string_view to_string(Family f);
+std::string_view to_string(Variant v);  // "shipped", "stable"
+std::optional<Variant> parse_variant(std::string_view s);
 std::string_view to_string(Profile p);
 std::string_view to_string(Precision p);  // "fp32", "fp16", "relaxed"
 std::optional<Precision> parse_precision(std::string_view s);
@@ -114,6 +124,11 @@ struct TermInfo {
   uint32_t ulp_budget = 16;
   // The parameters the shader reads from tables (EnvBRDF's AB); most terms have none.
   std::vector<TableSample> samples{};
+  // A variant's kind, the name of the term it is a variant of (the same profiles, parameters and result;
+  // empty for a shipped term) and why it is stable where that term is not (emitted above the function).
+  Variant variant = Variant::Shipped;
+  std::string variant_of{};
+  std::string variant_reason{};
 
   bool in_profile(Profile p) const;
   std::string key() const;        // "D_GGX(float,float)"

@@ -28,6 +28,9 @@ Float3 diffuse_oren_nayar(Float3 DiffuseColor, Float Roughness, Float NoV, Float
   return DiffuseColor / PI * (C1 + C2) * (1 + Roughness * 0.5f);
 }
 
+// No stable variant (issue 13 item 5): the report's unstable regions lie at NoL → 0 (2^-24, 2^-126), where
+// 1 − pow(1 − NoL, e) cancels; its stable form is −expm1(e·log1p(−NoL)), and the DSL has neither expm1
+// nor log1p. The result there is below 1e-8 in absolute terms.
 Float3 diffuse_gotanda(Float3 DiffuseColor, Float Roughness, Float NoV, Float NoL, Float VoH) {
   Float a = let("a", Roughness * Roughness);
   Float a2 = let("a2", a * a);

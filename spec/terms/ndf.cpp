@@ -22,6 +22,22 @@ Float d_ggx(Float a2, Float NoH) {
 }
 Float d_ggx_ue4(Float Roughness, Float NoH) { return d_ggx(a2_from_roughness(Roughness, "a", "a2"), NoH); }
 
+// D_GGX's stable variant: d = 1 − NoH²·(1 − a2) with 1 − NoH² as (1 − NoH)(1 + NoH) (exact 1 − NoH for
+// NoH ≥ 0.5), as Filament does from N × H. Unreal's (NoH·a2 − NoH)·NoH + 1 rounds NoH·a2 − NoH to −NoH at
+// NoH → 1 with a small a2, so d cancels to 0 and the result is +inf where the exact value is 1/(π·a2).
+// Then (a2/d)/(π·d), not a2/(π·d·d): d·d underflows where d = a2 < 2^-63 (Roughness < 2^-16 at NoH = 1).
+Float d_ggx_stable(Float a2, Float NoH) {
+  Float d = let("d", (1 - NoH) * (1 + NoH) + NoH * NoH * a2);
+  return a2 / d / (PI * d);
+}
+Float d_ggx_stable_ue4(Float Roughness, Float NoH) {
+  return d_ggx_stable(a2_from_roughness(Roughness, "a", "a2"), NoH);
+}
+
+// No stable variant of D_GGX at a subnormal roughness: a2 = r⁴ underflows to 0 in any evaluation from r,
+// and a2/(π·d²) is 0/0 where the exact value overflows. Nor of D_Blinn, D_Beckmann, D_GGXaniso, the inverted
+// distributions and D_Charlie (issue 13 item 5): their unstable regions lie at subnormal roughness or NoH,
+// where a product underflows (n = 2/a2 − 2 → inf, then inf·0), not at a cancellation.
 Float d_blinn(Float a2, Float NoH) {
   Float n = let("n", 2 / a2 - 2);
   return (n + 2) / (2 * PI) * PhongShadingPow(NoH, n);  // 1 mad, 1 exp, 1 mul, 1 log
@@ -98,6 +114,11 @@ void add_ndf_terms(std::vector<Term>& terms) {
     bool ue4 = p == Profile::Ue4;
     ParamInfo r = ue4 ? roughness("Roughness") : alpha2("a2");
     terms.push_back(define_term(ndf("D_GGX", {p}, {r, kNoH}, walter), ue4 ? &d_ggx_ue4 : &d_ggx));
+    terms.push_back(define_term(stable_variant(terms.back().info,
+                                               "1 - NoH^2 as (1 - NoH)(1 + NoH): d keeps a2 where "
+                                               "Unreal's d cancels to 0 (NoH -> 1, small a2); (a2 / d) / (PI * d): "
+                                               "d * d would underflow"),
+                                ue4 ? &d_ggx_stable_ue4 : &d_ggx_stable));
     terms.push_back(define_term(ndf("D_Blinn", {p}, {r, kNoH}, blinn, "D_Beckmann"), ue4 ? &d_blinn_ue4 : &d_blinn));
     terms.push_back(define_term(ndf("D_Beckmann", {p}, {r, kNoH}, beckmann), ue4 ? &d_beckmann_ue4 : &d_beckmann));
     if (ue4) {

@@ -26,6 +26,9 @@ Float vis_schlick_ue4(Float Roughness, Float NoV, Float NoL) {
 }
 Float vis_schlick_ue5(Float a2, Float NoV, Float NoL) { return vis_schlick_k(let("k", sqrt(a2) * 0.5f), NoV, NoL); }
 
+// No stable variants of Vis_Smith, Vis_SmithJoint, Vis_SmithJointApprox (issue 13 item 5): their unstable
+// regions lie at a cosine ≤ 2^-126 (NoL·NoL or SV + SL underflows), not at a cancellation; a fix would
+// rescale the evaluation, not regroup it.
 Float vis_smith(Float a2, Float NoV, Float NoL) {
   Float Vis_SmithV = let("Vis_SmithV", NoV + sqrt(NoV * (NoV - NoV * a2) + a2));
   Float Vis_SmithL = let("Vis_SmithL", NoL + sqrt(NoL * (NoL - NoL * a2) + a2));
