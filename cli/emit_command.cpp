@@ -33,10 +33,17 @@ CLI::App* add_emit_command(CLI::App& app, EmitArgs& a) {
   CLI::Option* terms =
       cmd->add_option("--terms", a.terms, "comma list of term names (default: every term of the profile)")
           ->delimiter(',');
+  CLI::Option* variant =
+      cmd->add_option("--variant", a.variants,
+                      "shipped (the profile's own evaluation), stable (each term's stable variant, where the spec "
+                      "has one: D_GGX_Stable, ...), or a comma list of them")
+          ->delimiter(',')
+          ->check(one_of(spec::parse_variant, variant_choices()))
+          ->capture_default_str();
   CLI::Option* scene = cmd->add_option("--scene", a.scene,
                                        "glTF 2.0 scene (.gltf, .glb): emit only the terms its materials need, and "
                                        "manifest.json beside the output (needs -o)");
-  scene->excludes(terms)->excludes(api);
+  scene->excludes(terms)->excludes(api)->excludes(variant);
   cmd->add_option("--profile", a.profile, "scene profile: unreal, gltf, filament, or a profile file")
       ->needs(scene)
       ->capture_default_str();
@@ -95,7 +102,7 @@ int run_emit(const EmitArgs& a) {
       terms = specialized->pointers();
     }
   } else {
-    terms = select_terms(profile, a.terms);
+    terms = select_terms(profile, a.terms, parse_variants(a.variants));
   }
 
   namespace fs = std::filesystem;

@@ -11,7 +11,8 @@ struct EmitArgs {
   std::string api = "ue4";
   std::string frame;  // empty: the profile's default (emit::default_frame)
   std::vector<std::string> terms;
-  std::string output;  // empty: stdout (one target only)
+  std::vector<std::string> variants{"shipped"};  // --variant: a comma list of spec::Variant names
+  std::string output;                            // empty: stdout (one target only)
   bool precise = false;
   bool exact_ops = false;
   std::vector<std::string> precisions{"fp32"};  // --precision: a comma list

@@ -2,11 +2,13 @@
 #include "cli/list_command.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
 #include "cli/choices.h"
 #include "cli/exit_status.h"
+#include "cli/term_selection.h"
 #include "emit/emit_options.h"
 #include "spec/half_constants.h"
 #include "spec/registry.h"
@@ -21,6 +23,12 @@ CLI::App* add_list_command(CLI::App& app, ListArgs& a) {
                   "fp16: instead of the table, the constants that change when rounded to half (the value each "
                   "becomes, and whether it is subnormal, 0 or inf there)")
       ->check(CLI::IsMember({"fp16"}));
+  cmd->add_option("--variant", a.variants,
+                  "shipped (the profiles' own terms), stable (the stable variants: D_GGX_Stable, ...), or a comma "
+                  "list of them")
+      ->delimiter(',')
+      ->check(one_of(spec::parse_variant, variant_choices()))
+      ->capture_default_str();
   return cmd;
 }
 
@@ -33,11 +41,12 @@ std::string profiles_of(const spec::TermInfo& info) {
 }
 
 // One line per constant of each term that changes in half; the count at the end.
-void print_half_constants(const std::optional<spec::Profile>& only) {
+void print_half_constants(const std::optional<spec::Profile>& only, const std::vector<spec::Variant>& variants) {
   fmt::print("{:<52} {:<20} {:>16} {:>16} {:>10}  {}\n", "term", "in", "constant", "in half", "change", "kind");
   size_t count = 0;
   for (const spec::Term& t : spec::all_terms()) {
     if (only && !t.info.in_profile(*only)) continue;
+    if (std::find(variants.begin(), variants.end(), t.info.variant) == variants.end()) continue;
     for (const spec::HalfConstant& c : spec::constants_changed_in_half(t)) {
       const std::string shown = c.name.empty() ? fmt::format("{}", c.value) : fmt::format("{} {}", c.name, c.value);
       const std::string change =
@@ -58,14 +67,19 @@ int run_list(const ListArgs& a) {
     only = emit::parse_profile(a.api);  // (checked by the option's validator)
   }
   if (a.precision == "fp16") {
-    print_half_constants(only);
+    print_half_constants(only, parse_variants(a.variants));
     return kOk;
   }
   fmt::print("{:<12} {:<8} {:<96} {}\n", "family", "profile", "signature", "citation");
+  const std::vector<spec::Variant> variants = parse_variants(a.variants);
   for (const spec::Term& t : spec::all_terms()) {
     if (only && !t.info.in_profile(*only)) continue;
+    if (std::find(variants.begin(), variants.end(), t.info.variant) == variants.end()) continue;
     fmt::print("{:<12} {:<8} {:<96} {}\n", spec::to_string(t.info.family), profiles_of(t.info), t.info.signature(),
-               t.info.citation);
+               t.info.variant == spec::Variant::Shipped
+                   ? t.info.citation
+                   : fmt::format("{} variant of {}: {}", spec::to_string(t.info.variant), t.info.variant_of,
+                                 t.info.variant_reason));
   }
   return kOk;
 }

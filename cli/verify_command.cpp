@@ -80,6 +80,14 @@ CLI::App* add_verify_command(CLI::App& app, VerifyArgs& a) {
       "glTF 2.0 scene (.gltf, .glb): verify only the terms its materials need (--terms narrows "
       "them further), with the roughness and colour inputs drawn over the ranges its materials give them");
   scene->excludes(api);
+  CLI::Option* variant =
+      cmd->add_option("--variant", a.variants,
+                      "shipped (the profile's own evaluation), stable (each term's stable variant, where the spec "
+                      "has one: D_GGX_Stable, ...), or a comma list of them")
+          ->delimiter(',')
+          ->check(one_of(spec::parse_variant, variant_choices()))
+          ->capture_default_str();
+  variant->excludes(scene);
   cmd->add_option("--profile", a.profile, "scene profile: unreal, gltf, filament, or a profile file")
       ->needs(scene)
       ->capture_default_str();
@@ -207,7 +215,7 @@ Selection select(const VerifyArgs& a, verify::VerifyOptions& o) {
   Selection sel;
   if (a.scene.empty()) {
     sel.profiles = parse_profiles(a.api);
-    for (spec::Profile p : sel.profiles) sel.terms.push_back(select_terms(p, a.terms));
+    for (spec::Profile p : sel.profiles) sel.terms.push_back(select_terms(p, a.terms, parse_variants(a.variants)));
     return sel;
   }
   sel.scene = select_scene(a.scene, a.profile);

@@ -8,6 +8,7 @@ namespace brdf::cli {
 
 struct VerifyArgs {
   std::vector<std::string> terms;
+  std::vector<std::string> variants{"shipped"};  // --variant: a comma list of spec::Variant names
   std::vector<std::string> api{"ue4"};
   std::vector<std::string> precision{"fp32"};  // one run per profile and precision
   size_t samples = size_t{1} << 16;

@@ -1,5 +1,5 @@
-// tests/emit/golden_test.cpp — the default set (every term of ue4, ue5 and gltf) in each target and frame,
-// compared byte for byte with tests/golden/. Refresh after an intended change with
+// tests/emit/golden_test.cpp — the default set (every term of ue4, ue5 and gltf) in each target and frame, and the
+// stable variants, compared byte for byte with tests/golden/. Refresh after an intended change with
 //   BRDFGEN_GOLDEN=collect build/tests/brdfgen_tests -tc='golden_test*'
 // and review the diff. Emitting twice gives identical bytes. The fp32 files do not change with --precision's
 // arrival except where Unreal's frame spells EnvBRDFApprox(Nonmetal) in half, as Unreal does.
@@ -70,5 +70,27 @@ TEST_CASE("golden_test: emitting twice gives identical bytes") {
   for (const Golden& g : kGoldens) {
     auto terms = spec::terms_in_profile(g.options.profile);
     CHECK(emit::emit_terms(terms, g.options) == emit::emit_terms(terms, g.options));
+  }
+}
+
+TEST_CASE("golden_test: the stable variants (emit --variant stable) match tests/golden byte for byte") {
+  const Golden variants[] = {
+      {"ue4_stable_unreal.ush", {emit::Target::Hlsl, spec::Profile::Ue4, emit::Frame::Unreal, false}},
+      {"ue5_stable.glsl", {emit::Target::Glsl, spec::Profile::Ue5, emit::Frame::Unreal, false}},
+      {"ue4_stable.h", {emit::Target::Cpp, spec::Profile::Ue4, emit::Frame::Unreal, false}},
+  };
+  const char* mode = std::getenv("BRDFGEN_GOLDEN");
+  bool collect = mode && std::string(mode) == "collect";
+  for (const Golden& g : variants) {
+    CAPTURE(g.file);
+    std::string text = emit::emit_terms(spec::terms_in_profile(g.options.profile, spec::Variant::Stable), g.options);
+    std::string path = test::source_path(std::string("tests/golden/") + g.file);
+    if (collect) {
+      std::ofstream(path, std::ios::binary) << text;
+      continue;
+    }
+    std::string expected = test::read_file(path);
+    REQUIRE_MESSAGE(!expected.empty(), "missing golden file " << path << " (run with BRDFGEN_GOLDEN=collect)");
+    CHECK(text == expected);
   }
 }

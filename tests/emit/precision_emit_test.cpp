@@ -42,6 +42,7 @@ std::vector<uint32_t> compile(test::Language lang, const std::string& src, const
 // Compiles every term of |profile| in |o|'s target, frame and precision; returns each term's SPIR-V.
 std::map<std::string, std::vector<uint32_t>> compile_all(const emit::EmitOptions& o, bool legalize = true) {
   auto terms = spec::terms_in_profile(o.profile);
+  for (const spec::Term* t : spec::terms_in_profile(o.profile, spec::Variant::Stable)) terms.push_back(t);
   std::string library = emit::emit_terms(terms, o);
   if (o.target == emit::Target::Hlsl && o.frame == emit::Frame::Unreal)
     library = test::read_file(test::source_path("tests/fixtures/unreal_common.ush")) + library;

@@ -22,6 +22,7 @@ struct Variant {
 
 void compile_all(spec::Profile profile, Variant v) {
   auto terms = spec::terms_in_profile(profile);
+  for (const spec::Term* t : spec::terms_in_profile(profile, spec::Variant::Stable)) terms.push_back(t);  // beside
   emit::EmitOptions o{v.target, profile, v.frame, v.precise};
   std::string library = emit::emit_terms(terms, o);
   if (v.target == emit::Target::Hlsl && v.frame == emit::Frame::Unreal)

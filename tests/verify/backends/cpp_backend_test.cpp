@@ -32,6 +32,7 @@ size_t mismatches(const std::vector<std::vector<float>>& a, const std::vector<st
 TEST_CASE("cpp_backend_test: emitted C++ is bit-exact with the IR float evaluator, and passes change nothing") {
   for (auto profile : spec::kProfiles) {
     auto terms = spec::terms_in_profile(profile);
+    for (const spec::Term* t : spec::terms_in_profile(profile, spec::Variant::Stable)) terms.push_back(t);
     std::string header = emit::emit_terms(terms, {emit::Target::Cpp, profile, emit::Frame::Standalone, false});
     spec::TracedModule raw = spec::trace_terms(terms);
     spec::TracedModule optimized = spec::trace_terms(terms);
