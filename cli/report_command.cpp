@@ -32,6 +32,14 @@ CLI::App* add_report_command(CLI::App& app, ReportArgs& a) {
                                        "glTF 2.0 scene (.gltf, .glb): only the terms its materials need (--terms "
                                        "narrows them further), over the parameter ranges its materials give them");
   scene->excludes(api);
+  CLI::Option* variant =
+      cmd->add_option("--variant", a.variants,
+                      "shipped (the profile's own evaluation), stable (each term's stable variant, where the spec "
+                      "has one: D_GGX_Stable, ...), or a comma list of them; with --scene, the scene's terms only")
+          ->delimiter(',')
+          ->check(one_of(spec::parse_variant, variant_choices()))
+          ->capture_default_str();
+  (void)variant;
   cmd->add_option("--profile", a.profile, "scene profile: unreal, gltf, filament, or a profile file")
       ->needs(scene)
       ->capture_default_str();
@@ -65,7 +73,7 @@ int run_report(const ReportArgs& a) {
     if (std::find(o.profiles.begin(), o.profiles.end(), p) != o.profiles.end())
       throw CliError{kBadInput, fmt::format("--api names '{}' twice", name)};
     o.profiles.push_back(p);
-    o.terms.push_back(select_terms(p, a.terms));
+    o.terms.push_back(select_terms(p, a.terms, parse_variants(a.variants)));
   }
   o.samples = a.samples;
   o.seed = a.seed;

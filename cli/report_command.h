@@ -9,6 +9,7 @@ namespace brdf::cli {
 
 struct ReportArgs {
   std::vector<std::string> terms;
+  std::vector<std::string> variants{"shipped", "stable"};  // --variant: each stable variant beside its original
   std::vector<std::string> api{"ue4"};
   std::vector<std::string> precision{"fp32"};
   std::string device;  // empty: lavapipe

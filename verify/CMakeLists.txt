@@ -51,6 +51,6 @@ target_sources(brdfgen_verify PRIVATE report/report.cpp report/svg_chart.cpp rep
   report/report_data.cpp report/report_render.cpp)
 # Numerical stability: condition numbers from the dual-number gradient, the classifier, singular points.
 target_sources(brdfgen_verify PRIVATE stability/condition.cpp stability/classify.cpp stability/singular_points.cpp
-  stability/sweep.cpp)
+  stability/sweep.cpp stability/stable_variant.cpp)
 # Reference models of TERMS.md's last table that are not terms of the spec (numerical integration).
 target_sources(brdfgen_verify PRIVATE model/split_sum.cpp model/reference_model.cpp)

@@ -19,7 +19,7 @@ verify::ProcessResult brdfgen(std::vector<std::string> args) {
 bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 }  // namespace
 
-TEST_CASE("report_cli_test: D_GGX and Vis_Neumann: the page, the Markdown, the JSON and a chart per family") {
+TEST_CASE("report_cli_test: D_GGX (with D_GGX_Stable beside it) and Vis_Neumann: page, Markdown, JSON, charts") {
   test::TempDir dir;
   const std::string out = (dir.path / "r").string();
   const std::vector<std::string> args = {
@@ -27,24 +27,32 @@ TEST_CASE("report_cli_test: D_GGX and Vis_Neumann: the page, the Markdown, the J
   auto r = brdfgen(args);
   CAPTURE(r.output);
   REQUIRE(r.status == 0);
-  CHECK(has(r.output, "report: 2 terms on llvmpipe"));
+  CHECK(has(r.output, "report: 3 terms on llvmpipe"));  // D_GGX, its stable variant, Vis_Neumann
   CHECK(has(r.output, "wrote " + out + "/report.html\n"));
   for (const char* f : {"report.html", "report.md", "report.json", "ndf.svg", "visibility.svg"})
     CHECK_MESSAGE(std::filesystem::exists(out + "/" + f), f);
   const auto j = nlohmann::json::parse(test::read_file(out + "/report.json"));
-  REQUIRE(j["terms"].size() == 2);
+  REQUIRE(j["terms"].size() == 3);
   CHECK(j["terms"][0]["term"] == "D_GGX(float,float)");
+  CHECK(j["terms"][1]["term"] == "D_GGX_Stable(float,float)");
   CHECK(j["terms"][0]["cost"]["glsl"] == 11);  // tests/verify/device/spirv_cost_test.cpp works it out
   CHECK(j["terms"][0]["device_time_ns"]["timestamps"] == true);
-  CHECK(j["terms"][1]["model"]["model"] == "Vis_SmithJoint");
-  bool zero_over_zero = false;
-  for (const auto& f : j["findings"])
+  CHECK(j["terms"][2]["model"]["model"] == "Vis_SmithJoint");
+  bool zero_over_zero = false, fixed = false;
+  for (const auto& f : j["findings"]) {
     zero_over_zero = zero_over_zero || (f["term"] == "D_GGX(float,float)" && f["kind"] == "nan" &&
                                         f["classification"] == "ill-conditioned" && f["inputs"]["Roughness"] == 0.0);
+    // The overflow at roughness 2^-14, NoH = 1: D_GGX_Stable's sweep over the region finds it stable.
+    if (f["term"] == "D_GGX(float,float)" && f["kind"] == "inf" && f["classification"] == "unstable")
+      fixed = f["stable_variant"] == "D_GGX_Stable";
+  }
   CHECK(zero_over_zero);
+  CHECK(fixed);
   const std::string md = test::read_file(out + "/report.md");
   CHECK(has(md, "| term | api | backend | max ULP | p99.9 ULP | mean ULP | bits | extreme bits |"));
   CHECK(has(md, "| D_GGX(float,float) | ue4 | glsl/shipped/optimized | "));
+  CHECK(has(md, "| D_GGX_Stable(float,float) (stable variant of D_GGX) | ue4 | glsl/shipped/optimized | "));
+  CHECK(has(md, "| samples | stable variant |"));
   CHECK(has(md, "lavapipe runs on this machine's CPU"));
   const std::string html = test::read_file(out + "/report.html");
   CHECK(html.rfind("<!DOCTYPE html>", 0) == 0);

@@ -8,6 +8,7 @@
 #include "verify/device/shader_compiler.h"
 #include "verify/run/conformance_run.h"
 #include "verify/run/input_generator.h"
+#include "verify/stability/stable_variant.h"
 
 namespace brdf::verify {
 namespace {
@@ -92,6 +93,7 @@ ReportData gather_report(const ReportOptions& o) {
   for (TermData& d : r.terms) {
     d.model = model_error(*d.term, o.model_samples, o.seed);
     d.findings = sweep_term(*d.term);
+    if (const spec::Term* v = spec::variant_of(*d.term, spec::Variant::Stable)) name_stable_variant(d.findings, *v);
   }
   return r;
 }

@@ -44,7 +44,7 @@ struct TermData {
   KernelTime device_time;              // the as-shipped GLSL kernel, optimized
   std::vector<CpuTime> cpu;            // -O2, then -O3 -march=native (empty without cpu_timing)
   std::optional<ModelError> model;
-  std::vector<Finding> findings;  // the C++ semantics' (the sweep)
+  std::vector<Finding> findings;  // the C++ semantics' (the sweep), each naming the stable variant that fixes it
 };
 
 struct ReportData {

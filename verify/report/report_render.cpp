@@ -19,6 +19,14 @@ const BackendError* backend(const TermData& t, std::string_view name) {
   return nullptr;
 }
 
+// A term's row label: its key, and for a variant which term it is a variant of.
+std::string term_label(const TermData& t) {
+  const spec::TermInfo& i = t.term->info;
+  return i.variant == spec::Variant::Shipped
+             ? t.key
+             : fmt::format("{} ({} variant of {})", t.key, spec::to_string(i.variant), i.variant_of);
+}
+
 std::string family_of(const TermData& t) { return std::string(spec::to_string(t.term->info.family)); }
 
 std::vector<std::string> families(const ReportData& r) {
@@ -42,7 +50,7 @@ std::vector<std::vector<std::string>> rows(const ReportData& r, const std::strin
       if (!b) continue;
       const bool cpp = std::string_view(name) == "cpp";
       const double cost = std::string_view(name).starts_with("hlsl") ? t.hlsl_cost.weighted : t.glsl_cost.weighted;
-      out.push_back({t.key, std::string(spec::to_string(t.profile)), name, std::to_string(b->in_domain.max),
+      out.push_back({term_label(t), std::string(spec::to_string(t.profile)), name, std::to_string(b->in_domain.max),
                      std::to_string(b->in_domain.p999), fmt::format("{:.3f}", b->in_domain.mean),
                      fmt::format("{:.1f}", b->in_domain.max_bits), fmt::format("{:.1f}", b->extreme.max_bits),
                      fmt::format("{:g}", cost),
@@ -96,10 +104,11 @@ std::vector<std::string> finding_cells(const Finding& f) {
           fmt::format("{}", f.value),
           fmt::format("{}", f.exact),
           f.ulp == UINT64_MAX ? "-" : std::to_string(f.ulp),
-          std::to_string(f.samples)};
+          std::to_string(f.samples),
+          f.stable_variant.empty() ? "-" : f.stable_variant};
 }
-const std::vector<std::string> kFindingHeader = {"term",  "kind",  "class", "region", "worst inputs",
-                                                 "value", "exact", "ULP",   "samples"};
+const std::vector<std::string> kFindingHeader = {"term",  "kind",  "class", "region",  "worst inputs",
+                                                 "value", "exact", "ULP",   "samples", "stable variant"};
 
 std::string device_note(const ReportData& r) {
   return r.device_is_cpu ? fmt::format(
@@ -185,8 +194,8 @@ std::map<std::string, std::string> family_charts(const ReportData& r) {
         if (const BackendError* b = backend(t, name)) {
           const double cost = std::string_view(name).starts_with("hlsl") ? t.hlsl_cost.weighted : t.glsl_cost.weighted;
           points.push_back({t.term->info.name, name, std::max(cost, 1.0), static_cast<double>(b->in_domain.max),
-                            fmt::format("{} ({}), p99.9 {} ULP, mean {:.3f} ULP", t.key, spec::to_string(t.profile),
-                                        b->in_domain.p999, b->in_domain.mean)});
+                            fmt::format("{} ({}), p99.9 {} ULP, mean {:.3f} ULP", term_label(t),
+                                        spec::to_string(t.profile), b->in_domain.p999, b->in_domain.mean)});
         }
     }
     out[fam] = svg_chart(points, {.title = fam + ": in-domain error against static cost"});

@@ -126,10 +126,6 @@ std::string_view to_string(FindingKind k) {
 
 std::vector<Finding> sweep_term(const spec::Term& term, const SweepOptions& options) {
   const spec::TermInfo& info = term.info;
-  ir::Module m;
-  const uint32_t fn = term.trace(m);
-  const std::vector<Axis> ax = axes(info);
-  const std::vector<std::string> names = stream_names(info);
   InputOptions io;
   io.random = 0;
   io.max_extremes = options.max_extremes;
@@ -142,7 +138,16 @@ std::vector<Finding> sweep_term(const spec::Term& term, const SweepOptions& opti
   }
   for (const std::vector<float>& b : bases(info))
     for (SingularPoint& p : singular_points(term, b)) rows.push_back(std::move(p.args));
+  return sweep_samples(term, rows, options);
+}
 
+std::vector<Finding> sweep_samples(const spec::Term& term, const std::vector<std::vector<float>>& rows,
+                                   const SweepOptions& options) {
+  const spec::TermInfo& info = term.info;
+  ir::Module m;
+  const uint32_t fn = term.trace(m);
+  const std::vector<Axis> ax = axes(info);
+  const std::vector<std::string> names = stream_names(info);
   ir::FloatEvaluator fe(m);
   ir::DualEvaluator de(m);
   ExactReference exact(m);
@@ -176,7 +181,8 @@ std::vector<Finding> sweep_term(const spec::Term& term, const SweepOptions& opti
         for (size_t i = 0; i < args.size(); ++i)
           f.lo[i] = std::min(f.lo[i], args[i]), f.hi[i] = std::max(f.hi[i], args[i]);
       }
-      ++f.samples;
+      ++f.samples;  // (per hazardous component: a colour's three count three)
+      if (f.members.empty() || f.members.back() != args) f.members.push_back(args);
       if (fresh || ulp > f.ulp) {
         f.inputs = args, f.component = c, f.value = got[c], f.exact = want.value[c], f.ulp = ulp;
         f.condition = cond[c].renderer;
@@ -199,10 +205,11 @@ std::string describe(const Finding& f) {
   for (size_t i = 0; i < region.size() && i < f.params.size(); ++i) region[i] = f.params[i] + " " + region[i];
   if (region.empty()) region.push_back("inputs outside the declared domain");
   const std::string condition = std::isnan(f.condition) ? "none" : fmt::format("{:.3g}", f.condition);
-  return fmt::format("{}: {}, {}, {} sample{}: {}; worst {}: value {} exact {} ({} ulp, condition {})", f.term,
+  return fmt::format("{}: {}, {}, {} sample{}: {}; worst {}: value {} exact {} ({} ulp, condition {}){}", f.term,
                      to_string(f.kind), to_string(f.classification), f.samples, f.samples == 1 ? "" : "s",
                      fmt::join(region, ", "), fmt::join(worst, " "), f.value, f.exact,
-                     f.ulp == UINT64_MAX ? std::string("max") : std::to_string(f.ulp), condition);
+                     f.ulp == UINT64_MAX ? std::string("max") : std::to_string(f.ulp), condition,
+                     f.stable_variant.empty() ? std::string() : "; stable there: " + f.stable_variant);
 }
 
 }  // namespace brdf::verify

@@ -36,8 +36,12 @@ struct Finding {
   int component = 0;                // the result component of the worst sample
   float value = 0, exact = 0;
   uint64_t ulp = 0;
-  double condition = 0;  // κ with the renderer's input errors (condition.h)
-  size_t samples = 0;    // in the region
+  double condition = 0;                       // κ with the renderer's input errors (condition.h)
+  size_t samples = 0;                         // in the region
+  std::vector<std::vector<float>> members{};  // the region's samples (flattened inputs), in sweep order
+  // The stable variant of the term (spec/term.h) that is stable over this region: name_stable_variant
+  // (stable_variant.h) sets it on an unstable in-domain finding; empty where there is none.
+  std::string stable_variant{};
 };
 
 struct SweepOptions {
@@ -48,6 +52,11 @@ struct SweepOptions {
 // Every region of hazards of |term| (a traced spec term), most severe first: unstable, ill-conditioned,
 // out-of-domain; then by samples.
 std::vector<Finding> sweep_term(const spec::Term& term, const SweepOptions& options = {});
+
+// The regions of hazards of |term| over |samples| (flattened inputs, as Finding::inputs) alone, grouped and
+// ordered as sweep_term's.
+std::vector<Finding> sweep_samples(const spec::Term& term, const std::vector<std::vector<float>>& samples,
+                                   const SweepOptions& options = {});
 
 // One line for people: "D_GGX(float,float): nan, ill-conditioned, 12 samples: Roughness lo, NoH hi; worst
 // Roughness=0 NoH=1: value nan, exact nan".

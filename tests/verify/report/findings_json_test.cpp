@@ -33,4 +33,7 @@ TEST_CASE("findings_json_test: D_GGX's 0/0 at roughness 0, NoH 1 as a record") {
   CHECK(j["condition"].is_null());  // no value, no condition
   CHECK(j["stable_variant"].is_null());
   CHECK(j["region"] == nlohmann::ordered_json::parse(R"({"Roughness": "low end", "NoH": "high end"})"));
+  verify::Finding named = *it;
+  named.stable_variant = "D_GGX_Stable";
+  CHECK(verify::finding_json(named, "ue4", "fp32", "cpp")["stable_variant"] == "D_GGX_Stable");
 }
