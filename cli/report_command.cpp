@@ -33,13 +33,14 @@ CLI::App* add_report_command(CLI::App& app, ReportArgs& a) {
                                        "narrows them further), over the parameter ranges its materials give them");
   scene->excludes(api);
   CLI::Option* variant =
-      cmd->add_option("--variant", a.variants,
-                      "shipped (the profile's own evaluation), stable (each term's stable variant, where the spec "
-                      "has one: D_GGX_Stable, ...), or a comma list of them; with --scene, the scene's terms only")
+      cmd->add_option(
+             "--variant", a.variants,
+             "shipped (the profile's own evaluation), stable (each term's stable variant, where the spec "
+             "has one: D_GGX_Stable, ...), or a comma list of them (default: each term and its stable variant)")
           ->delimiter(',')
           ->check(one_of(spec::parse_variant, variant_choices()))
           ->capture_default_str();
-  (void)variant;
+  variant->excludes(scene);  // a scene's terms are the profile's own
   cmd->add_option("--profile", a.profile, "scene profile: unreal, gltf, filament, or a profile file")
       ->needs(scene)
       ->capture_default_str();
