@@ -117,8 +117,8 @@ std::string term_summary(const std::vector<Finding>& findings, size_t detailed) 
   std::vector<std::string> variants;
   for (size_t k = 0; k < in.size(); ++k) {
     const Finding& f = *in[k];
-    if (f.stable_variant && std::find(variants.begin(), variants.end(), *f.stable_variant) == variants.end())
-      variants.push_back(*f.stable_variant);
+    if (!f.stable_variant.empty() && std::find(variants.begin(), variants.end(), f.stable_variant) == variants.end())
+      variants.push_back(f.stable_variant);
     if (k >= detailed) continue;
     s += fmt::format(" {} {}: {} at {}, {}; {}.",
                      in.size() == 1 ? "With"

@@ -74,7 +74,7 @@ TEST_CASE("term_summary_test: a stable variant, a colour in two places, a finite
   Finding range = err;
   range.kind = FindingKind::Range, range.classification = Classification::Model, range.value = 1.5f;
   range.where = {"inside", "inside"};
-  range.stable_variant.reset();
+  range.stable_variant.clear();
   CHECK(verify::region_phrase(err) == "SpecularColor with a component at its high end with VoH at its low end");
   CHECK(verify::region_phrase(range) == "no parameter at an end of its domain");
   CHECK(verify::term_summary({err, range}, 1) ==
