@@ -59,7 +59,7 @@ TEST_CASE("report_cli_test: D_GGX (with D_GGX_Stable beside it) and Vis_Neumann:
   CHECK(has(html, "<h3>Where it breaks</h3>\n<p class=\"summary\">D_GGX(float,float) breaks in "));
   CHECK(has(html,
             "<p class=\"model-note\">No model error (\"-\"): D_GGX(float,float): no reference model "
-            "in the spec.</p>"));
+            "in the spec; D_GGX_Stable(float,float): no reference model in the spec.</p>"));
   CHECK(has(md, "\n### Where it breaks\n\nD_GGX(float,float) breaks in "));
   // --strict: D_GGX's underflow at roughness 2^-14 (inf where the exact value is 2.3e16) is unstable in domain.
   std::vector<std::string> strict = args;

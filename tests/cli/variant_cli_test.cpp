@@ -4,17 +4,11 @@
 
 #include <algorithm>
 
-#include "verify/backends/process.h"
+#include "tests/support/cli_process.h"
 
 using namespace brdf;
-
-namespace {
-verify::ProcessResult brdfgen(std::vector<std::string> args) {
-  args.insert(args.begin(), BRDFGEN_CLI_PATH);
-  return verify::run_process(args);
-}
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-}  // namespace
+using test::brdfgen;
+using test::has;
 
 TEST_CASE("variant_cli_test: emit --variant stable prints the variants, each naming its original; default has none") {
   const auto shipped = brdfgen({"emit", "--target", "hlsl"});
