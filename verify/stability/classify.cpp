@@ -20,14 +20,15 @@ std::string_view to_string(Classification c) {
 }
 
 StabilityVerdict classify(float computed, float exact, const Condition& c, uint64_t rounding_ops, bool in_domain,
-                          const StabilityLimits& limits) {
+                          const StabilityLimits& limits, bool half) {
   StabilityVerdict v;
-  v.error_ulps = ulp_distance(computed, exact);
+  v.error_ulps = ulp_distance(computed, exact, half);
   // NaN κ (the value is NaN in double) counts as no bound; the +1 is the final rounding.
   const double kappa_rel = std::isnan(c.relative) ? 0 : c.relative;
   v.explained_ulps = static_cast<double>(rounding_ops) * std::max(1.0, kappa_rel) + 1;
   v.unstable = static_cast<double>(v.error_ulps) > v.explained_ulps;
-  v.ill_conditioned = std::isnan(exact) || !(c.renderer <= limits.ill_conditioned);  // NaN κ: no finite bound
+  v.ill_conditioned = std::isnan(exact) || !(c.renderer <= limits.ill_conditioned) ||  // NaN κ: no finite bound
+                      c.renderer * limits.unit_roundoff > limits.few_bits;
   if (!in_domain && (v.unstable || v.ill_conditioned))
     v.classification = Classification::OutOfDomain;
   else if (v.unstable)

@@ -21,6 +21,11 @@ std::string_view to_string(Classification c);
 struct StabilityLimits {
   // κ (renderer) above 2^10: one rounding of the inputs costs the result more than 10 bits.
   double ill_conditioned = 1024;
+  // The evaluation's unit roundoff: 2^-24 (fp32) or 2^-11 (fp16). κ · u above |few_bits| (2^-4) is also
+  // ill-conditioned: the inputs' rounding leaves the result fewer than 4 correct bits. In fp32 that needs
+  // κ > 2^20, past the first limit already; in fp16 it is κ > 2^7, where 10 lost bits would leave one.
+  double unit_roundoff = 0x1p-24;
+  double few_bits = 0x1p-4;
 };
 
 struct StabilityVerdict {
@@ -33,7 +38,8 @@ struct StabilityVerdict {
 
 // One result component: |computed| (a backend's float), |exact| (the correctly rounded exact value),
 // |c| its condition numbers, |rounding_ops| the evaluation's rounding operations (rounding_operations()).
+// |half|: |computed| and |exact| are halves and the error is counted in half ULPs (an fp16 evaluation).
 StabilityVerdict classify(float computed, float exact, const Condition& c, uint64_t rounding_ops, bool in_domain,
-                          const StabilityLimits& limits = {});
+                          const StabilityLimits& limits = {}, bool half = false);
 
 }  // namespace brdf::verify

@@ -9,6 +9,8 @@
 #include <tuple>
 
 #include "gen/ir/float_evaluator.h"
+#include "gen/ir/half.h"
+#include "gen/ir/half_evaluator.h"
 #include "verify/numbers/exact_reference.h"
 #include "verify/numbers/ulp.h"
 #include "verify/run/input_generator.h"
@@ -55,15 +57,16 @@ std::vector<std::string> places(const spec::TermInfo& info, const std::vector<st
 }
 
 // The three base points singular points are searched from: the middle of every domain, every low end,
-// every high end (a unit vector stays (0, 0, 1)).
-std::vector<std::vector<float>> bases(const spec::TermInfo& info) {
+// every high end (a unit vector stays (0, 0, 1)); each on the half grid when |half|.
+std::vector<std::vector<float>> bases(const spec::TermInfo& info, bool half) {
   std::vector<std::vector<float>> out(3);
+  auto put = [&](size_t k, float x) { out[k].push_back(half ? round_to_half(x) : x); };
   for (const spec::ParamInfo& p : info.params)
     for (int c = 0; c < p.type.width; ++c) {
       const bool unit = p.domain.kind == spec::Domain::UnitVector;
-      out[0].push_back(unit ? (c == 2 ? 1.0f : 0.0f) : (p.domain.lo + p.domain.hi) / 2);
-      out[1].push_back(unit ? (c == 2 ? 1.0f : 0.0f) : p.domain.lo);
-      out[2].push_back(unit ? (c == 2 ? 1.0f : 0.0f) : p.domain.hi);
+      put(0, unit ? (c == 2 ? 1.0f : 0.0f) : (p.domain.lo + p.domain.hi) / 2);
+      put(1, unit ? (c == 2 ? 1.0f : 0.0f) : p.domain.lo);
+      put(2, unit ? (c == 2 ? 1.0f : 0.0f) : p.domain.hi);
     }
   return out;
 }
@@ -111,6 +114,12 @@ int severity(Classification c) {
   return 5;
 }
 
+// fp32's unit roundoff 2^-24, or half's 2^-11 (fp16; relaxed swept as fp16).
+StabilityLimits limits_for(spec::Precision p, StabilityLimits limits) {
+  limits.unit_roundoff = p == spec::Precision::Fp32 ? std::ldexp(1.0, -24) : std::ldexp(1.0, -11);
+  return limits;
+}
+
 }  // namespace
 
 std::string_view to_string(FindingKind k) {
@@ -130,9 +139,12 @@ std::vector<Finding> sweep_term(const spec::Term& term, const SweepOptions& opti
   const uint32_t fn = term.trace(m);
   const std::vector<Axis> ax = axes(info);
   const std::vector<std::string> names = stream_names(info);
+  const bool half = options.precision != spec::Precision::Fp32;
+  const StabilityLimits limits = limits_for(options.precision, options.limits);
   InputOptions io;
   io.random = 0;
   io.max_extremes = options.max_extremes;
+  io.half = half;
   const InputSet set = generate_inputs(info, io);
   std::vector<std::vector<float>> rows;
   for (size_t i = 0; i < set.n; ++i) {
@@ -140,26 +152,47 @@ std::vector<Finding> sweep_term(const spec::Term& term, const SweepOptions& opti
     for (const std::vector<float>& s : set.streams) r.push_back(s[i]);
     rows.push_back(std::move(r));
   }
-  for (const std::vector<float>& b : bases(info))
-    for (SingularPoint& p : singular_points(term, b)) rows.push_back(std::move(p.args));
+  for (const std::vector<float>& b : bases(info, half))
+    for (SingularPoint& p : singular_points(term, b)) {
+      if (half)
+        for (float& x : p.args) x = round_to_half(x);
+      rows.push_back(std::move(p.args));
+    }
 
+  // The computed values: the C++ target's float semantics, or its brdf::half ones (every row at once).
+  std::vector<std::vector<float>> half_values;
+  if (half) {
+    std::vector<std::vector<float>> streams(ax.size(), std::vector<float>(rows.size()));
+    for (size_t i = 0; i < rows.size(); ++i)
+      for (size_t k = 0; k < ax.size(); ++k) streams[k][i] = rows[i][k];
+    half_values = ir::evaluate_half_streams(m, fn, streams, rows.size());
+  }
   ir::FloatEvaluator fe(m);
   ir::DualEvaluator de(m);
   ExactReference exact(m);
   const uint64_t ops = rounding_operations(m, fn);
   std::map<std::tuple<int, int, std::vector<std::string>>, Finding> regions;
-  for (const std::vector<float>& args : rows) {
-    const std::vector<float> got = ir::evaluate_float(fe, fn, args);
-    const ExactResult want = exact.evaluate(fn, args);
+  for (size_t row = 0; row < rows.size(); ++row) {
+    const std::vector<float>& args = rows[row];
+    std::vector<float> got;
+    if (half)
+      for (const std::vector<float>& c : half_values) got.push_back(c[row]);
+    else
+      got = ir::evaluate_float(fe, fn, args);
+    ExactResult want = exact.evaluate(fn, args);
+    // On the half grid the exact value is the nearest half to its correctly rounded float (as the conformance
+    // run counts half ULPs: verify/numbers/ulp.h).
+    if (half)
+      for (float& v : want.value) v = round_to_half(v);
     const std::vector<Condition> cond = condition_numbers(de, fn, info, args);
     bool in_domain = true;
     for (size_t k = 0, a = 0; k < info.params.size(); a += info.params[k].type.width, ++k)
       in_domain = in_domain && verify::in_domain(info.params[k], &args[a]);
     for (int c = 0; c < static_cast<int>(got.size()); ++c) {
-      const uint64_t ulp = ulp_distance(got[c], want.value[c]);
+      const uint64_t ulp = ulp_distance(got[c], want.value[c], half);
       const std::optional<FindingKind> k = hazard(got[c], info.output, ulp, info.ulp_budget);
       if (!k) continue;
-      const StabilityVerdict v = classify(got[c], want.value[c], cond[c], ops, in_domain, options.limits);
+      const StabilityVerdict v = classify(got[c], want.value[c], cond[c], ops, in_domain, limits, half);
       const Classification cls = classify_hazard(*k, got[c], want.value[c], v, in_domain, info.output);
       // Out of domain, one region per kind; in domain, by where each input lies.
       std::vector<std::string> at;

@@ -8,6 +8,14 @@
 // is a hazard, classified by classify.h. Hazards of the same kind and classification whose inputs sit in the
 // same places of their domains (within 2^-10 of the domain's width from its low or high end, inside) form one
 // region: one finding, with its worst sample; those with an input outside its domain form one region per kind.
+//
+// In fp16 (SweepOptions::precision; relaxed is swept as fp16, its narrowest legal evaluation) every input is a
+// half: the extreme set is drawn on the half grid (the halves at the domain's ends and one half ULP beside
+// them, the half subnormals down to 2^-24, 2^-14, 65504, signed zeros, NaN, ±inf), the singular points and
+// base points are rounded to the nearest half, the term is evaluated with the emitted C++'s brdf::half
+// semantics (gen/ir/half_evaluator.h), errors are half ULPs from the exact value, and the classifier takes
+// the unit roundoff 2^-11 (StabilityLimits::unit_roundoff). The condition numbers come from the same dual
+// evaluator at the same (half) inputs: κ is the mathematics', whatever the precision.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -42,7 +50,8 @@ struct Finding {
 
 struct SweepOptions {
   size_t max_extremes = 4096;
-  StabilityLimits limits;
+  spec::Precision precision = spec::Precision::Fp32;
+  StabilityLimits limits;  // its unit_roundoff is the precision's (sweep_term sets it)
 };
 
 // Every region of hazards of |term| (a traced spec term), most severe first: unstable, ill-conditioned,

@@ -100,3 +100,17 @@ TEST_CASE("classify_test: a term's guarded operands: Vis_Neumann's divisor and D
   REQUIRE(at_zero.size() == 1);
   CHECK(at_zero[0].args == std::vector<float>{0.0f, 1.0f});
 }
+
+TEST_CASE("classify_test: in fp16 (unit roundoff 2^-11) κ = 200 leaves under 4 bits: ill-conditioned; in fp32 not") {
+  // 1/NoV at NoV = 1/200: the renderer's κ is 200 (an absolute error of one rounding of 1 in NoV).
+  verify::Condition c;
+  c.value = 200, c.relative = 1, c.renderer = 200;
+  verify::StabilityLimits fp16;
+  fp16.unit_roundoff = 0x1p-11;
+  const verify::StabilityVerdict half = verify::classify(200, 200, c, 1, true, fp16, true);
+  CHECK(half.classification == verify::Classification::IllConditioned);
+  CHECK(verify::classify(200, 200, c, 1, true).classification == verify::Classification::None);  // fp32's 2^-24
+  // Halves in [128, 256) are 0.125 apart, floats 2^-16: 200.125 is one half ULP from 200, and 8192 float ULPs.
+  CHECK(verify::classify(200.125f, 200, c, 1, true, fp16, true).error_ulps == 1);
+  CHECK(verify::classify(200.125f, 200, c, 1, true).error_ulps == 8192);
+}

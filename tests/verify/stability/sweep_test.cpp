@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "gen/ir/half.h"
 #include "spec/registry.h"
 
 using namespace brdf;
@@ -97,4 +98,30 @@ TEST_CASE("sweep_test: inputs outside the declared domain make one region per ki
   for (const verify::Finding& f : fs) kinds.push_back(f.kind);
   std::sort(kinds.begin(), kinds.end());
   CHECK(kinds == std::vector<FindingKind>{FindingKind::Nan, FindingKind::Inf, FindingKind::Negative});
+}
+
+TEST_CASE("sweep_test: D_GGX in fp16: a2 underflows to 0 at roughness 2^-14, 0/0 where the exact value is inf") {
+  const spec::Term& t = *spec::find_terms(spec::Profile::Ue4, "D_GGX").at(0);
+  verify::SweepOptions half;
+  half.precision = spec::Precision::Fp16;
+  const std::vector<verify::Finding> fs = verify::sweep_term(t, half);
+  // Roughness 2^-14 (a half limit) at NoH = 1: a = 2^-28 is 0 in half, so a2 = 0 and d = (0 - 1) + 1 = 0: the half
+  // result is 0/0, where the exact 1 / (PI 2^-56) is far past 65504 (inf on the half grid).
+  const verify::Finding* nan = find(fs, FindingKind::Nan, Classification::Unstable);
+  REQUIRE(nan);
+  CHECK(nan->hi[0] == 0x1p-14f);
+  CHECK(nan->lo[0] > 0);
+  CHECK(std::isinf(nan->exact));
+  // Every input is a half.
+  for (const verify::Finding& f : fs)
+    for (float x : f.inputs) CHECK((std::isnan(x) || x == round_to_half(x)));
+  // In fp32, a2 = 2^-56 at roughness 2^-14 is not 0: the result there is inf (a2 / 0), not NaN; fp32's NaN needs a
+  // roughness whose fourth power underflows float (a subnormal roughness).
+  const std::vector<verify::Finding> single = verify::sweep_term(t);
+  const verify::Finding* fp32_nan = find(single, FindingKind::Nan, Classification::Unstable);
+  REQUIRE(fp32_nan);
+  CHECK(fp32_nan->hi[0] < 0x1p-30f);
+  const verify::Finding* fp32_inf = find(single, FindingKind::Inf, Classification::Unstable);
+  REQUIRE(fp32_inf);
+  CHECK(fp32_inf->inputs[0] == 0x1p-14f);
 }
