@@ -6,6 +6,7 @@
 #include <random>
 
 #include "gen/ir/dual_evaluator.h"
+#include "gen/ir/half_evaluator.h"
 #include "spec/registry.h"
 #include "verify/model/split_sum.h"
 
@@ -53,11 +54,18 @@ std::vector<float> arguments(const spec::TermInfo& info, const ShadingConfigurat
   return a;
 }
 
-std::vector<double> evaluate(const spec::Term& t, const ShadingConfiguration& c) {
+// In double, or (|half|) with brdf::half semantics at the arguments rounded to half.
+std::vector<double> evaluate(const spec::Term& t, const ShadingConfiguration& c, bool half = false) {
   ir::Module m;
   const uint32_t fn = t.trace(m);
-  ir::DualEvaluator e(m);
   std::vector<double> out;
+  if (half) {
+    std::vector<std::vector<float>> streams;
+    for (float a : arguments(t.info, c)) streams.push_back({a});
+    for (const std::vector<float>& r : ir::evaluate_half_streams(m, fn, streams, 1)) out.push_back(r[0]);
+    return out;
+  }
+  ir::DualEvaluator e(m);
   for (const ir::Dual& d : ir::evaluate_dual(e, fn, arguments(t.info, c))) out.push_back(d.v);
   return out;
 }
@@ -101,13 +109,14 @@ std::vector<ShadingConfiguration> shading_configurations(size_t n, uint64_t seed
   return out;
 }
 
-std::optional<ModelValues> model_values(const spec::Term& term, const ShadingConfiguration& c) {
+std::optional<ModelValues> model_values(const spec::Term& term, const ShadingConfiguration& c,
+                                        spec::Precision precision) {
   const std::string& ref = term.info.reference;
   if (ref == term.info.name) return std::nullopt;
   // A value read from a table (EnvBRDF's AB) is no function of the configuration.
   for (const spec::ParamInfo& p : term.info.params)
     if (p.semantic == spec::Semantic::Sampled) return std::nullopt;
-  ModelValues v{evaluate(term, c), {}};
+  ModelValues v{evaluate(term, c, precision != spec::Precision::Fp32), {}};
   if (ref == "F_Fresnel without the 0.99 clamp") {
     for (double f0 : c.colour) v.model.push_back(exact_fresnel(f0, c.voh));
   } else if (ref == "split-sum pre-integrated GGX Smith Schlick") {
@@ -123,11 +132,12 @@ std::optional<ModelValues> model_values(const spec::Term& term, const ShadingCon
   return v;
 }
 
-std::optional<ModelError> model_error(const spec::Term& term, size_t samples, uint64_t seed) {
+std::optional<ModelError> model_error(const spec::Term& term, size_t samples, uint64_t seed,
+                                      spec::Precision precision) {
   ModelError e{term.info.reference};
   size_t values = 0, rels = 0;
   for (const ShadingConfiguration& c : shading_configurations(samples, seed)) {
-    const std::optional<ModelValues> v = model_values(term, c);
+    const std::optional<ModelValues> v = model_values(term, c, precision);
     if (!v) return std::nullopt;
     bool finite = true;
     for (size_t k = 0; k < v->model.size(); ++k)

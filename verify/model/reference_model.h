@@ -8,6 +8,11 @@
 //   - a term of the spec named by the reference (Vis_SmithJoint, D_Beckmann, V_Sheen), in any profile;
 //   - "F_Fresnel without the 0.99 clamp": the exact dielectric Fresnel of n = (1 + √F0) / (1 − √F0);
 //   - "split-sum pre-integrated GGX Smith Schlick": verify/model/split_sum.h.
+// In fp16 the approximation is what the emitted fp16 code computes: its arguments rounded to half and the
+// term evaluated with brdf::half semantics (gen/ir/half_evaluator.h); the model stays in double. Relaxed
+// has no one semantics (each operation may run in fp16 or fp32): it is evaluated as fp16, the narrowest
+// evaluation a device may choose (lavapipe runs it in fp32, where the fp32 row holds). fp32 keeps the
+// double evaluation: float's rounding (2^-24) is far below any model error, half's (2^-11) is not.
 // Other references (Oren–Nayar's qualitative model), and terms with a sampled input (EnvBRDF, whose AB is the
 // table's), are not computed yet: model_error says none.
 #pragma once
@@ -35,8 +40,9 @@ struct ModelValues {
   std::vector<double> approximation, model;  // per result component
 };
 
-// |term| and its model at |c|; none when the term has no model this build computes, or is its own.
-std::optional<ModelValues> model_values(const spec::Term& term, const ShadingConfiguration& c);
+// |term| (in |precision|) and its model at |c|; none when the term has no model this build computes, or is its own.
+std::optional<ModelValues> model_values(const spec::Term& term, const ShadingConfiguration& c,
+                                        spec::Precision precision = spec::Precision::Fp32);
 
 struct ModelError {
   std::string model;                                            // the reference
@@ -45,6 +51,7 @@ struct ModelError {
                                                                 // where the model is not 0
 };
 
-std::optional<ModelError> model_error(const spec::Term& term, size_t samples = 4096, uint64_t seed = 1);
+std::optional<ModelError> model_error(const spec::Term& term, size_t samples = 4096, uint64_t seed = 1,
+                                      spec::Precision precision = spec::Precision::Fp32);
 
 }  // namespace brdf::verify

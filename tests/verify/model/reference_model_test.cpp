@@ -66,3 +66,22 @@ TEST_CASE("reference_model_test: statistics over sampled configurations; terms w
   CHECK(env->model == "split-sum pre-integrated GGX Smith Schlick");
   CHECK(env->mean_abs > 0.002);
 }
+
+TEST_CASE("reference_model_test: in fp16 the approximation is brdf::half's, at half inputs; the model stays exact") {
+  // F_Schlick at F0 = 0.04, VoH = 0.5, each operation rounded to half: Fc = Pow5(0.5) = 0.03125 (exact);
+  // saturate(50 F0) = 1; F0 is the half 0.040008544921875; (1 - Fc) F0 = 0.96875 F0 rounds to 0.03875732421875;
+  // 0.03125 + that = 0.07000732421875 (a half; fp32 gives 0.07).
+  const auto v = verify::model_values(term(spec::Profile::Ue4, "F_Schlick"), config(0.5, 0.5, 0.5, 0.5, 0.04),
+                                      spec::Precision::Fp16);
+  REQUIRE(v);
+  CHECK(v->approximation[0] == 0.07000732421875);
+  CHECK(v->model[0] == doctest::Approx(0.089185).epsilon(1e-5));  // the exact Fresnel, as in fp32
+  // Over sampled configurations the half rounding adds to the model error's mean.
+  const auto fp32 = verify::model_error(term(spec::Profile::Ue4, "F_Schlick"), 256);
+  const auto fp16 = verify::model_error(term(spec::Profile::Ue4, "F_Schlick"), 256, 1, spec::Precision::Fp16);
+  REQUIRE(fp32);
+  REQUIRE(fp16);
+  CHECK(fp16->samples == fp32->samples);
+  CHECK(fp16->mean_abs != fp32->mean_abs);
+  CHECK(fp16->mean_abs == doctest::Approx(fp32->mean_abs).epsilon(0.05));
+}
