@@ -7,8 +7,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <random>
 
+#include "emit/emit.h"
 #include "verify/backends/cpp_backend.h"
 #include "verify/backends/process.h"
 
@@ -20,28 +22,32 @@ namespace {
 // "median min max" in ns per evaluation per function. The result components are summed into a volatile so
 // the loops are not optimized away.
 std::string program(const std::vector<TimedFunction>& fns) {
+  const std::unique_ptr<emit::CLikeEmitter> cpp = emit::make_emitter(emit::Target::Cpp);
   std::string loops;
   size_t first = 0;
   for (const TimedFunction& t : fns) {
     const ir::Function& f = *t.function;
+    const bool half = t.precision == spec::Precision::Fp16;
+    auto in = [&](size_t s) { return half ? fmt::format("brdf::half(in[{}][i])", s) : fmt::format("in[{}][i]", s); };
     std::string args;
     size_t s = first;
     for (size_t p = 0; p < f.params.size(); ++p) {
       const int w = f.params[p].type.width;
-      std::string a = w == 1 ? fmt::format("in[{}][i]", s) : fmt::format("brdf::float{}(", w);
-      for (int c = 0; w > 1 && c < w; ++c) a += fmt::format("{}in[{}][i]", c ? ", " : "", s + c);
+      std::string a = w == 1 ? in(s) : fmt::format("brdf::{}{}(", half ? "half" : "float", w);
+      for (int c = 0; w > 1 && c < w; ++c) a += (c ? ", " : "") + in(s + c);
       if (w > 1) a += ")";
       s += w;
       args += (p ? ", " : "") + a;
     }
     first = s;
     const int rw = f.result_type.width;
-    std::string sum = rw == 1 ? "r" : "r.x";
-    for (int c = 1; c < rw; ++c) sum += fmt::format(" + r.{}", "xyzw"[c]);
+    auto component = [&](const std::string& r) { return half ? "float(" + r + ")" : r; };
+    std::string sum = component(rw == 1 ? "r" : "r.x");
+    for (int c = 1; c < rw; ++c) sum += " + " + component(fmt::format("r.{}", "xyzw"[c]));
     loops += fmt::format(
         "  time([&] {{\n    float acc = 0;\n    for (size_t i = 0; i < n; ++i) {{\n      const auto r = "
         "brdf::{}({});\n      acc += {};\n    }}\n    return acc;\n  }});\n",
-        f.name, args, sum);
+        cpp->emitted_name(f, t.precision), args, sum);
   }
   return fmt::format(R"(#include "brdf.h"
 #include <algorithm>

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gen/ir/module.h"
+#include "spec/term.h"
 
 namespace brdf::verify {
 
@@ -24,10 +25,14 @@ CpuTime time_cpp(const std::string& header_text, const ir::Function& f, const st
                  size_t n, const std::vector<std::string>& flags, int runs = 7);
 
 // Several functions of one header in one program (one compile): |inputs[k]| holds |n| elements of each
-// stream of |functions[k]|. One CpuTime per function, in order.
+// stream of |functions[k]|. One CpuTime per function, in order. A function of an fp16 header is called by its
+// fp16 name, each input converted to brdf::half and the result back to float inside the timed loop (as a
+// caller with float data does). brdf::half is a software type (every operation rounds through float): its
+// time is that of the software half, not of a CPU's fp16 arithmetic.
 struct TimedFunction {
   const ir::Function* function = nullptr;
   std::vector<std::vector<float>> inputs;
+  spec::Precision precision = spec::Precision::Fp32;  // of the header's emission: fp32 or fp16
 };
 std::vector<CpuTime> time_cpp_all(const std::string& header_text, const std::vector<TimedFunction>& functions, size_t n,
                                   const std::vector<std::string>& flags, int runs = 7);

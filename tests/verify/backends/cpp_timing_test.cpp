@@ -61,3 +61,19 @@ TEST_CASE("cpp_timing_test: a timing program that does not build is one line nam
   CHECK_THROWS_WITH_AS(time_term("D_GGX", {"-fno-such-flag-brdfgen"}),
                        doctest::Contains("timing program for D_GGX does not compile: "), verify::CppBackendError);
 }
+
+TEST_CASE("cpp_timing_test: an fp16 header's function is timed through brdf::half (a software type, so slower)") {
+  const spec::Term* t = spec::find_terms(spec::Profile::Ue4, "D_GGX").at(0);
+  emit::EmitOptions o{emit::Target::Cpp, spec::Profile::Ue4, emit::Frame::Standalone, false};
+  o.precision = spec::Precision::Fp16;
+  const std::string fp16 = emit::emit_terms({t}, o);
+  const Timed fp32 = timed({"D_GGX"});
+  std::vector<verify::TimedFunction> fns = fp32.functions;
+  fns[0].precision = spec::Precision::Fp16;
+  const verify::CpuTime half = verify::time_cpp_all(fp16, fns, 1 << 16, {"-O2"}, 5).at(0);
+  const verify::CpuTime single = verify::time_cpp_all(fp32.header, fp32.functions, 1 << 16, {"-O2"}, 5).at(0);
+  CAPTURE(half.median_ns);
+  CAPTURE(single.median_ns);
+  CHECK(half.median_ns > 0);
+  CHECK(half.median_ns > single.median_ns);  // each half operation converts to float and rounds back
+}
