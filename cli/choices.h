@@ -1,11 +1,15 @@
 // cli/choices.h — a CLI11 validator for an option that takes one of a fixed set of names, and the API
-// profiles' names for its messages; on a comma list (->delimiter(',')) CLI11 applies it to each element.
-// A bad value is a CLI::ValidationError, which main() reports as a one-line usage error (exit status 2).
+// profiles' and precisions' names for its messages, and --precision's list; on a comma list (->delimiter(',')) CLI11
+// applies it to each element. A bad value is a CLI::ValidationError, which main() reports as a one-line usage error
+// (exit status 2).
 #pragma once
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <string>
+#include <vector>
 
+#include "cli/exit_status.h"
 #include "spec/term.h"
 
 namespace brdf::cli {
@@ -37,6 +41,19 @@ inline std::string precision_choices() {
   for (size_t i = 0; i < n; ++i)
     s += (i == 0 ? "" : i + 1 == n ? " or " : ", ") + std::string(to_string(spec::kPrecisions[i]));
   return s;
+}
+
+// --precision's comma list (each name already checked by one_of(spec::parse_precision, ...)), in order; a
+// precision named twice is bad input (exit status 2).
+inline std::vector<spec::Precision> parse_precisions(const std::vector<std::string>& names) {
+  std::vector<spec::Precision> out;
+  for (const std::string& name : names) {
+    const spec::Precision p = *spec::parse_precision(name);
+    if (std::find(out.begin(), out.end(), p) != out.end())
+      throw CliError{kBadInput, fmt::format("--precision names '{}' twice", name)};
+    out.push_back(p);
+  }
+  return out;
 }
 
 }  // namespace brdf::cli

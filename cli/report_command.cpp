@@ -3,6 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <fmt/ranges.h>
+
+#include <chrono>
 #include <filesystem>
 #include <optional>
 
@@ -15,6 +18,7 @@
 #include "verify/backends/cpp_backend.h"
 #include "verify/device/shader_compiler.h"
 #include "verify/report/report_render.h"
+#include "verify/run/parallel.h"
 
 namespace brdf::cli {
 
@@ -36,9 +40,11 @@ CLI::App* add_report_command(CLI::App& app, ReportArgs& a) {
       ->needs(scene)
       ->capture_default_str();
   cmd->add_option("--precision", a.precision,
-                  "fp32 (fp16 and relaxed are not in the report yet: `brdfgen verify --precision` checks them)")
+                  "precision: " + precision_choices() +
+                      ", or a comma list (fp32,fp16): every term measured in each; fp16 and relaxed draw half "
+                      "inputs and count half ULPs")
       ->delimiter(',')
-      ->check(CLI::IsMember({"fp32"}))
+      ->check(one_of(spec::parse_precision, precision_choices()))
       ->capture_default_str();
   cmd->add_option("--device", a.device, "Vulkan device by name (or unique substring) or index; default: lavapipe");
   cmd->add_option("--out", a.out, "directory to write into (created if missing)")->capture_default_str();
@@ -67,6 +73,7 @@ int run_report(const ReportArgs& a) {
     o.profiles.push_back(p);
     o.terms.push_back(select_terms(p, a.terms));
   }
+  o.precisions = parse_precisions(a.precision);
   o.samples = a.samples;
   o.seed = a.seed;
   o.device = verify::DeviceSelector::parse(a.device);
@@ -87,20 +94,26 @@ int run_report(const ReportArgs& a) {
   } catch (const verify::CppBackendError& e) {
     throw CliError{kEnvironment, e.what()};
   }
+  const auto t0 = std::chrono::steady_clock::now();
   const std::filesystem::path dir(a.out);
   std::vector<OutputFile> files{{(dir / "report.html").string(), verify::report_html(r)},
                                 {(dir / "report.md").string(), verify::report_markdown(r)},
                                 {(dir / "report.json").string(), verify::report_json(r).dump(2) + "\n"}};
   for (const auto& [family, svg] : verify::family_charts(r)) files.push_back({(dir / (family + ".svg")).string(), svg});
   write_files_atomically(files);
+  const double render = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   size_t in_domain = 0, unstable = 0;
   for (const verify::TermData& t : r.terms)
     for (const verify::Finding& f : t.findings) {
       in_domain += f.classification != verify::Classification::OutOfDomain;
       unstable += f.classification == verify::Classification::Unstable;
     }
-  fmt::print("report: {} terms on {}; {} in-domain finding regions, {} of them unstable\n", r.terms.size(), r.device,
-             in_domain, unstable);
+  std::vector<std::string> precisions;
+  for (spec::Precision p : r.precisions) precisions.emplace_back(spec::to_string(p));
+  fmt::print("report: {} terms on {} in {}; {} in-domain finding regions, {} of them unstable\n", r.terms.size(),
+             r.device, fmt::join(precisions, ", "), in_domain, unstable);
+  fmt::print("time: {}, render {:.1f} s; total {:.1f} s (model and sweep: thread-seconds over {} workers)\n",
+             verify::describe(r.times), render, r.times.total + render, verify::worker_count());
   for (const OutputFile& f : files) fmt::print("wrote {}\n", f.path);
   return a.strict && verify::has_unstable_finding(r) ? kCheckFailed : kOk;
 }

@@ -162,17 +162,6 @@ std::vector<spec::Profile> parse_profiles(const std::vector<std::string>& names)
   return profiles;
 }
 
-std::vector<spec::Precision> parse_precisions(const std::vector<std::string>& names) {
-  std::vector<spec::Precision> out;
-  for (const std::string& name : names) {  // (each name was checked by the option's validator)
-    const spec::Precision p = *spec::parse_precision(name);
-    if (std::find(out.begin(), out.end(), p) != out.end())
-      throw CliError{kBadInput, fmt::format("--precision names '{}' twice", name)};
-    out.push_back(p);
-  }
-  return out;
-}
-
 // Everything of the run but its profile and terms.
 verify::VerifyOptions run_options(const VerifyArgs& a) {
   verify::VerifyOptions o;

@@ -1,5 +1,6 @@
 // tests/cli/report_cli_test.cpp — `brdfgen report` end to end on lavapipe: the files it writes and what is in
-// them, --strict on a term with an unstable in-domain finding, and its usage and output errors.
+// them, --strict on a term with an unstable in-domain finding, --precision fp32,fp16,relaxed, every term of both
+// profiles in fp32 and fp16 (release only: about SECONDS s), and its usage and output errors.
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -43,8 +44,8 @@ TEST_CASE("report_cli_test: D_GGX and Vis_Neumann: the page, the Markdown, the J
                                         f["classification"] == "ill-conditioned" && f["inputs"]["Roughness"] == 0.0);
   CHECK(zero_over_zero);
   const std::string md = test::read_file(out + "/report.md");
-  CHECK(has(md, "| term | api | backend | max ULP | p99.9 ULP | mean ULP | bits | extreme bits |"));
-  CHECK(has(md, "| D_GGX(float,float) | ue4 | glsl/shipped/optimized | "));
+  CHECK(has(md, "| term | api | precision | backend | max ULP | p99.9 ULP | mean ULP | bits | extreme bits |"));
+  CHECK(has(md, "| D_GGX(float,float) | ue4 | fp32 | glsl/shipped/optimized | "));
   CHECK(has(md, "lavapipe runs on this machine's CPU"));
   const std::string html = test::read_file(out + "/report.html");
   CHECK(html.rfind("<!DOCTYPE html>", 0) == 0);
@@ -57,10 +58,13 @@ TEST_CASE("report_cli_test: D_GGX and Vis_Neumann: the page, the Markdown, the J
   CHECK(brdfgen(strict).status == 1);
 }
 
-TEST_CASE("report_cli_test: a precision the report does not have yet, and an output it cannot write") {
-  auto r = brdfgen({"report", "--precision", "fp16", "--terms", "D_GGX"});
+TEST_CASE("report_cli_test: an unknown or repeated precision, and an output it cannot write") {
+  auto r = brdfgen({"report", "--precision", "fp64", "--terms", "D_GGX"});
   CHECK(r.status == 2);
-  CHECK(has(r.output, "--precision"));
+  CHECK(has(r.output, "--precision: unknown value 'fp64' (expected fp32, fp16 or relaxed)"));
+  auto twice = brdfgen({"report", "--precision", "fp16,fp32,fp16", "--terms", "D_GGX"});
+  CHECK(twice.status == 2);
+  CHECK(has(twice.output, "--precision names 'fp16' twice"));
   test::TempDir dir;
   const std::string file = (dir.path / "plain").string();
   { std::ofstream(file) << "x"; }
@@ -90,4 +94,57 @@ TEST_CASE("report_cli_test: --scene reports only the terms the scene needs, in i
       brdfgen({"report", "--scene", test::source_path("tests/fixtures/scenes/CompareRoughness.gltf"), "--api", "ue4"});
   CHECK(bad.status == 2);
   CHECK(has(bad.output, "--api excludes --scene"));
+}
+
+TEST_CASE("report_cli_test: --precision fp32,fp16,relaxed: a row per precision, half ULPs, the time split") {
+  test::TempDir dir;
+  const std::string out = (dir.path / "r").string();
+  auto r = brdfgen({"report", "--terms", "D_GGX", "--precision", "fp32,fp16,relaxed", "--samples", "1024",
+                    "--no-cpu-timing", "--out", out});
+  CAPTURE(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(has(r.output, "report: 3 terms on llvmpipe"));
+  CHECK(has(r.output, " in fp32, fp16, relaxed;"));
+  CHECK(has(r.output, "\ntime: conformance "));
+  CHECK(has(r.output, " s, render "));
+  CHECK(has(r.output, " s (model and sweep: thread-seconds"));
+  const auto j = nlohmann::json::parse(test::read_file(out + "/report.json"));
+  REQUIRE(j["terms"].size() == 3);
+  std::vector<std::string> precisions, units;
+  for (const auto& t : j["terms"]) precisions.push_back(t["precision"]), units.push_back(t["ulp"]);
+  CHECK(precisions == std::vector<std::string>{"fp32", "fp16", "relaxed"});
+  CHECK(units == std::vector<std::string>{"float", "half", "half"});
+  // The fp16 kernel is another program than the fp32 one: 16-bit arithmetic has its own static cost.
+  CHECK(j["terms"][1]["cost"]["glsl"] != nullptr);
+  CHECK(j["terms"][1]["device_time_ns"]["timestamps"] == true);
+  bool fp16_finding = false;
+  for (const auto& f : j["findings"]) fp16_finding = fp16_finding || f["precision"] == "fp16";
+  CHECK(fp16_finding);
+  const std::string md = test::read_file(out + "/report.md");
+  CHECK(has(md, "| D_GGX(float,float) | ue4 | fp16 | glsl/shipped/optimized | "));
+  CHECK(has(md, "| D_GGX(float,float) | ue4 | relaxed | cpp | "));
+  const std::string svg = test::read_file(out + "/ndf.svg");
+  CHECK(has(svg, ">D_GGX fp16</text>"));
+  CHECK(has(svg, ">D_GGX relaxed</text>"));
+}
+
+// The suite's run of the whole report (issue 13): every term of both profiles in fp32 and fp16, few samples, no C++
+// timing. It takes tens of seconds on lavapipe: [release only] (the asan test preset leaves it out).
+TEST_CASE("report_cli_test: every term of both profiles in fp32 and fp16 [release only]") {
+  test::TempDir dir;
+  const std::string out = (dir.path / "r").string();
+  auto r = brdfgen(
+      {"report", "--api", "ue4,ue5", "--precision", "fp32,fp16", "--samples", "256", "--no-cpu-timing", "--out", out});
+  CAPTURE(r.output);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(test::read_file(out + "/report.json"));
+  size_t fp32 = 0, fp16 = 0;
+  for (const auto& t : j["terms"]) {
+    (t["precision"] == "fp32" ? fp32 : fp16) += 1;
+    CHECK_MESSAGE(t["backends"].size() > 0, t["term"]);
+  }
+  CHECK(fp32 == fp16);
+  CHECK(fp32 > 40);  // ue4's and ue5's terms
+  for (const char* family : {"diffuse", "ndf", "visibility", "fresnel", "environment"})
+    CHECK_MESSAGE(std::filesystem::exists(out + "/" + family + ".svg"), family);
 }

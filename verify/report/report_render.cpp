@@ -9,6 +9,7 @@
 #include "verify/report/findings_json.h"
 #include "verify/report/svg_chart.h"
 #include "verify/report/xml_escape.h"
+#include "verify/run/precision_rules.h"
 
 namespace brdf::verify {
 namespace {
@@ -32,22 +33,57 @@ std::string ns(const std::vector<CpuTime>& cpu, size_t k) {
   return k < cpu.size() ? fmt::format("{:.2f}", cpu[k].median_ns) : "-";
 }
 
-// One row per term and chart backend: the cells every table form shares.
+std::string precision_of(const TermData& t) { return std::string(spec::to_string(t.precision)); }
+bool half_ulps(const TermData& t) { return on_half_grid(t.precision); }
+
+// The C++ a row's time is of: fp16's is brdf::half (software), relaxed's the float C++ (C++ has no relaxed type).
+std::string cpp_note(const TermData& t) {
+  return t.precision == spec::Precision::Fp16      ? " (software half)"
+         : t.precision == spec::Precision::Relaxed ? " (float C++)"
+                                                   : "";
+}
+
+// The terms of |family|, each term's precisions beside each other, in the order of their first appearance.
+std::vector<const TermData*> family_terms(const ReportData& r, const std::string& family) {
+  std::vector<const TermData*> out;
+  for (const TermData& t : r.terms)
+    if (family_of(t) == family) out.push_back(&t);
+  auto first = [&](const TermData* t) {
+    for (size_t i = 0; i < r.terms.size(); ++i)
+      if (r.terms[i].term == t->term && r.terms[i].profile == t->profile) return i;
+    return r.terms.size();
+  };
+  std::stable_sort(out.begin(), out.end(), [&](const TermData* a, const TermData* b) { return first(a) < first(b); });
+  return out;
+}
+
+double cost_of(const TermData& t, std::string_view backend) {
+  return backend.starts_with("hlsl") ? t.hlsl_cost.weighted : t.glsl_cost.weighted;
+}
+
+// One row per term, precision and chart backend: the cells every table form shares.
 std::vector<std::vector<std::string>> rows(const ReportData& r, const std::string& family) {
   std::vector<std::vector<std::string>> out;
-  for (const TermData& t : r.terms) {
-    if (family_of(t) != family) continue;
+  for (const TermData* tp : family_terms(r, family)) {
+    const TermData& t = *tp;
     for (const char* name : kChartBackends) {
       const BackendError* b = backend(t, name);
       if (!b) continue;
       const bool cpp = std::string_view(name) == "cpp";
-      const double cost = std::string_view(name).starts_with("hlsl") ? t.hlsl_cost.weighted : t.glsl_cost.weighted;
-      out.push_back({t.key, std::string(spec::to_string(t.profile)), name, std::to_string(b->in_domain.max),
-                     std::to_string(b->in_domain.p999), fmt::format("{:.3f}", b->in_domain.mean),
-                     fmt::format("{:.1f}", b->in_domain.max_bits), fmt::format("{:.1f}", b->extreme.max_bits),
-                     fmt::format("{:g}", cost),
-                     cpp ? ns(t.cpu, 0) + " / " + ns(t.cpu, 1) : fmt::format("{:.2f}", t.device_time.median_ns),
-                     t.model ? fmt::format("{:.3g} / {:.3g}", t.model->max_abs, t.model->mean_rel) : "-"});
+      const std::string model = t.model ? fmt::format("{:.3g} / {:.3g}", t.model->max_abs, t.model->mean_rel) : "-";
+      const std::string time =
+          cpp ? ns(t.cpu, 0) + " / " + ns(t.cpu, 1) + cpp_note(t)
+              : (t.device_skipped.empty() ? fmt::format("{:.2f}", t.device_time.median_ns) : "skipped");
+      std::vector<std::string> row{t.key, std::string(spec::to_string(t.profile)), precision_of(t), name};
+      if (!b->skipped.empty()) {
+        for (int k = 0; k < 5; ++k) row.push_back(k ? "-" : "skipped: " + b->skipped);
+      } else {
+        row.insert(row.end(), {std::to_string(b->in_domain.max), std::to_string(b->in_domain.p999),
+                               fmt::format("{:.3f}", b->in_domain.mean), fmt::format("{:.1f}", b->in_domain.max_bits),
+                               fmt::format("{:.1f}", b->extreme.max_bits)});
+      }
+      row.insert(row.end(), {fmt::format("{:g}", cost_of(t, name)), time, model});
+      out.push_back(std::move(row));
     }
   }
   return out;
@@ -55,6 +91,7 @@ std::vector<std::vector<std::string>> rows(const ReportData& r, const std::strin
 
 const std::vector<std::string> kHeader = {"term",
                                           "api",
+                                          "precision",
                                           "backend",
                                           "max ULP",
                                           "p99.9 ULP",
@@ -69,26 +106,33 @@ std::string md_row(const std::vector<std::string>& cells) {
   return "| " + fmt::format("{}", fmt::join(cells, " | ")) + " |\n";
 }
 
-std::vector<const Finding*> in_domain_findings(const ReportData& r) {
-  std::vector<const Finding*> out;
+struct RowFinding {
+  const TermData* term;
+  const Finding* finding;
+};
+
+std::vector<RowFinding> in_domain_findings(const ReportData& r) {
+  std::vector<RowFinding> out;
   for (const TermData& t : r.terms)
     for (const Finding& f : t.findings)
-      if (f.classification != Classification::OutOfDomain) out.push_back(&f);
-  auto rank = [](const Finding* f) {
-    return f->classification == Classification::Unstable         ? 0
-           : f->classification == Classification::IllConditioned ? 1
-                                                                 : 2;
+      if (f.classification != Classification::OutOfDomain) out.push_back({&t, &f});
+  auto rank = [](const RowFinding& f) {
+    return f.finding->classification == Classification::Unstable         ? 0
+           : f.finding->classification == Classification::IllConditioned ? 1
+                                                                         : 2;
   };
-  std::stable_sort(out.begin(), out.end(), [&](const Finding* a, const Finding* b) { return rank(a) < rank(b); });
+  std::stable_sort(out.begin(), out.end(), [&](const RowFinding& a, const RowFinding& b) { return rank(a) < rank(b); });
   return out;
 }
 
-std::vector<std::string> finding_cells(const Finding& f) {
+std::vector<std::string> finding_cells(const RowFinding& rf) {
+  const Finding& f = *rf.finding;
   std::vector<std::string> region;
   for (size_t i = 0; i < f.params.size(); ++i) region.push_back(f.params[i] + " " + f.where[i]);
   std::vector<std::string> worst;
   for (size_t i = 0; i < f.names.size(); ++i) worst.push_back(fmt::format("{}={}", f.names[i], f.inputs[i]));
   return {f.term,
+          precision_of(*rf.term),
           std::string(to_string(f.kind)),
           std::string(to_string(f.classification)),
           fmt::format("{}", fmt::join(region, ", ")),
@@ -98,8 +142,8 @@ std::vector<std::string> finding_cells(const Finding& f) {
           f.ulp == UINT64_MAX ? "-" : std::to_string(f.ulp),
           std::to_string(f.samples)};
 }
-const std::vector<std::string> kFindingHeader = {"term",  "kind",  "class", "region", "worst inputs",
-                                                 "value", "exact", "ULP",   "samples"};
+const std::vector<std::string> kFindingHeader = {"term",         "precision", "kind",  "class", "region",
+                                                 "worst inputs", "value",     "exact", "ULP",   "samples"};
 
 std::string device_note(const ReportData& r) {
   return r.device_is_cpu ? fmt::format(
@@ -109,13 +153,40 @@ std::string device_note(const ReportData& r) {
                          : fmt::format("Device: {}.", r.device);
 }
 
+// What the ULP columns count, and what each precision's C++ time is.
+std::string units_note(const ReportData& r) {
+  std::string s =
+      " Errors are in ULPs against the exact value of each term's own mathematics, over in-domain random "
+      "inputs (the extreme set apart); bits = log2(1 + ULPs).";
+  bool half = false, fp16 = false, relaxed = false;
+  for (spec::Precision p : r.precisions)
+    half = half || on_half_grid(p), fp16 = fp16 || p == spec::Precision::Fp16,
+    relaxed = relaxed || p == spec::Precision::Relaxed;
+  if (half)
+    s += " fp16 and relaxed rows count half ULPs (inputs and results on the half grid; one half ULP is 2^13 float "
+         "ULPs), fp32 rows float ULPs; the charts draw every error in float ULPs.";
+  if (fp16)
+    s += " The fp16 C++ is brdf::half, a software type (each operation rounds through float): its time is not a "
+         "CPU's fp16 arithmetic. fp16 model errors and findings evaluate the term with half semantics.";
+  if (relaxed)
+    s += " Relaxed rows: the GPU kernels are mediump / min16float (the device may run each operation in fp16 or "
+         "fp32); C++ has no relaxed type, so the relaxed C++ is the float C++ (fp32's times); the model error and "
+         "the findings are fp16's, the narrowest evaluation relaxed allows.";
+  return s;
+}
+
+// A chart's error: float ULPs, a half ULP counted as 2^13 of them (the two grids on one axis).
+double chart_ulps(const TermData& t, uint64_t ulps) {
+  return static_cast<double>(ulps) * (half_ulps(t) ? 8192.0 : 1.0);
+}
+
 constexpr size_t kTopFindings = 40;
 
 }  // namespace
 
 bool has_unstable_finding(const ReportData& r) {
-  for (const Finding* f : in_domain_findings(r))
-    if (f->classification == Classification::Unstable) return true;
+  for (const RowFinding& f : in_domain_findings(r))
+    if (f.finding->classification == Classification::Unstable) return true;
   return false;
 }
 
@@ -128,7 +199,10 @@ nlohmann::ordered_json report_json(const ReportData& r) {
   for (const TermData& t : r.terms) {
     nlohmann::ordered_json backends = nlohmann::ordered_json::array();
     for (const BackendError& b : t.backends)
-      backends.push_back({{"backend", b.backend}, {"in_domain", ulps(b.in_domain)}, {"extreme", ulps(b.extreme)}});
+      backends.push_back(b.skipped.empty() ? nlohmann::ordered_json{{"backend", b.backend},
+                                                                    {"in_domain", ulps(b.in_domain)},
+                                                                    {"extreme", ulps(b.extreme)}}
+                                           : nlohmann::ordered_json{{"backend", b.backend}, {"skipped", b.skipped}});
     nlohmann::ordered_json cpu = nlohmann::ordered_json::object();
     for (const CpuTime& c : t.cpu)
       cpu[c.flags] = {{"median_ns", c.median_ns}, {"min_ns", c.min_ns}, {"max_ns", c.max_ns}};
@@ -136,42 +210,61 @@ nlohmann::ordered_json report_json(const ReportData& r) {
     j["term"] = t.key;
     j["api"] = spec::to_string(t.profile);
     j["family"] = spec::to_string(t.term->info.family);
-    j["precision"] = "fp32";
+    j["precision"] = spec::to_string(t.precision);
+    j["ulp"] = half_ulps(t) ? "half" : "float";
     j["backends"] = backends;
     j["cost"] = {{"glsl", t.glsl_cost.weighted},
                  {"hlsl", t.hlsl_cost.weighted},
                  {"glsl_operations", t.glsl_cost.operations},
                  {"glsl_transcendental", t.glsl_cost.transcendental}};
-    j["device_time_ns"] = {{"median", t.device_time.median_ns},
-                           {"min", t.device_time.min_ns},
-                           {"max", t.device_time.max_ns},
-                           {"runs", t.device_time.runs},
-                           {"timestamps", t.device_time.device_timing}};
+    j["device_time_ns"] = t.device_skipped.empty() ? nlohmann::ordered_json{{"median", t.device_time.median_ns},
+                                                                            {"min", t.device_time.min_ns},
+                                                                            {"max", t.device_time.max_ns},
+                                                                            {"runs", t.device_time.runs},
+                                                                            {"timestamps", t.device_time.device_timing}}
+                                                   : nlohmann::ordered_json{{"skipped", t.device_skipped}};
     j["cpu_time_ns"] = cpu;
+    j["cpu_code"] = t.precision == spec::Precision::Fp16      ? "brdf::half (software)"
+                    : t.precision == spec::Precision::Relaxed ? "float (C++ has no relaxed type)"
+                                                              : "float";
     j["model"] = t.model ? nlohmann::ordered_json{{"model", t.model->model},     {"samples", t.model->samples},
                                                   {"max_abs", t.model->max_abs}, {"mean_abs", t.model->mean_abs},
                                                   {"max_rel", t.model->max_rel}, {"mean_rel", t.model->mean_rel}}
                          : nlohmann::ordered_json();
     terms.push_back(j);
-    for (const Finding& f : t.findings) findings.push_back(finding_json(f, spec::to_string(t.profile), "fp32", "cpp"));
+    for (const Finding& f : t.findings)
+      findings.push_back(finding_json(f, spec::to_string(t.profile), spec::to_string(t.precision), "cpp"));
   }
-  return {{"device", r.device}, {"device_is_cpu", r.device_is_cpu}, {"terms", terms}, {"findings", findings}};
+  nlohmann::ordered_json precisions = nlohmann::ordered_json::array();
+  for (spec::Precision p : r.precisions) precisions.push_back(spec::to_string(p));
+  const ReportTimes& tm = r.times;
+  return {{"device", r.device},
+          {"device_is_cpu", r.device_is_cpu},
+          {"precisions", precisions},
+          {"seconds",
+           {{"conformance", tm.conformance},
+            {"compile", tm.compile},
+            {"device_timing", tm.device},
+            {"cpu_timing", tm.cpu},
+            {"model", tm.model},
+            {"sweep", tm.sweep},
+            {"total", tm.total}}},
+          {"terms", terms},
+          {"findings", findings}};
 }
 
 std::string report_markdown(const ReportData& r) {
-  std::string s = "# brdfgen report: error against run time\n\n" + device_note(r) +
-                  " Errors are in ULPs against the exact value of each term's own mathematics, over in-domain "
-                  "random inputs (the extreme set apart); bits = log2(1 + ULPs).\n";
+  std::string s = "# brdfgen report: error against run time\n\n" + device_note(r) + units_note(r) + "\n";
   for (const std::string& fam : families(r)) {
     s += fmt::format("\n## {}\n\n![{} chart]({}.svg)\n\n", fam, fam, fam) + md_row(kHeader) +
          md_row(std::vector<std::string>(kHeader.size(), "---"));
     for (const std::vector<std::string>& row : rows(r, fam)) s += md_row(row);
   }
-  const std::vector<const Finding*> fs = in_domain_findings(r);
+  const std::vector<RowFinding> fs = in_domain_findings(r);
   s += fmt::format("\n## Stability findings (in domain: {}; the first {} shown)\n\n", fs.size(),
                    std::min(fs.size(), kTopFindings)) +
        md_row(kFindingHeader) + md_row(std::vector<std::string>(kFindingHeader.size(), "---"));
-  for (size_t i = 0; i < fs.size() && i < kTopFindings; ++i) s += md_row(finding_cells(*fs[i]));
+  for (size_t i = 0; i < fs.size() && i < kTopFindings; ++i) s += md_row(finding_cells(fs[i]));
   return s;
 }
 
@@ -179,17 +272,22 @@ std::map<std::string, std::string> family_charts(const ReportData& r) {
   std::map<std::string, std::string> out;
   for (const std::string& fam : families(r)) {
     std::vector<ChartPoint> points;
-    for (const TermData& t : r.terms) {
-      if (family_of(t) != fam) continue;
+    for (const TermData* tp : family_terms(r, fam)) {
+      const TermData& t = *tp;
       for (const char* name : kChartBackends)
-        if (const BackendError* b = backend(t, name)) {
-          const double cost = std::string_view(name).starts_with("hlsl") ? t.hlsl_cost.weighted : t.glsl_cost.weighted;
-          points.push_back({t.term->info.name, name, std::max(cost, 1.0), static_cast<double>(b->in_domain.max),
-                            fmt::format("{} ({}), p99.9 {} ULP, mean {:.3f} ULP", t.key, spec::to_string(t.profile),
-                                        b->in_domain.p999, b->in_domain.mean)});
+        if (const BackendError* b = backend(t, name); b && b->skipped.empty()) {
+          const std::string unit = half_ulps(t) ? "half ULP" : "ULP";
+          points.push_back(
+              {t.term->info.name + " " + precision_of(t), precision_of(t) + " " + name, std::max(cost_of(t, name), 1.0),
+               chart_ulps(t, b->in_domain.max),
+               fmt::format("{} ({}, {}), max {} {}, p99.9 {} {}, mean {:.3f} {}", t.key, spec::to_string(t.profile),
+                           precision_of(t), b->in_domain.max, unit, b->in_domain.p999, unit, b->in_domain.mean, unit)});
         }
     }
-    out[fam] = svg_chart(points, {.title = fam + ": in-domain error against static cost"});
+    ChartOptions co{.title = fam + ": in-domain error against static cost"};
+    if (std::any_of(r.precisions.begin(), r.precisions.end(), on_half_grid))
+      co.y_label = "max error (float ULP, log; a half ULP is 2^13)";
+    out[fam] = svg_chart(points, co);
   }
   return out;
 }
@@ -203,9 +301,7 @@ std::string report_html(const ReportData& r) {
       "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}td:first-child,th:first-child{text-align:left}"
       "tr:nth-child(even){background:#f6f6f6}svg .point:hover circle{r:6}</style></head><body>\n"
       "<h1>brdfgen report: error against run time</h1>\n<p>" +
-      xml_escape(device_note(r)) +
-      " Errors are in ULPs against the exact value of each term's own mathematics over in-domain random inputs; "
-      "point at a chart's point for its numbers.</p>\n";
+      xml_escape(device_note(r) + units_note(r)) + " Point at a chart's point for its numbers.</p>\n";
   auto table = [](const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& body) {
     std::string t = "<table><tr>";
     for (const std::string& h : header) t += "<th>" + xml_escape(h) + "</th>";
@@ -219,9 +315,9 @@ std::string report_html(const ReportData& r) {
   };
   for (const std::string& fam : families(r))
     s += "<h2>" + xml_escape(fam) + "</h2>\n" + charts.at(fam) + table(kHeader, rows(r, fam));
-  const std::vector<const Finding*> fs = in_domain_findings(r);
+  const std::vector<RowFinding> fs = in_domain_findings(r);
   std::vector<std::vector<std::string>> body;
-  for (size_t i = 0; i < fs.size() && i < kTopFindings; ++i) body.push_back(finding_cells(*fs[i]));
+  for (size_t i = 0; i < fs.size() && i < kTopFindings; ++i) body.push_back(finding_cells(fs[i]));
   s += fmt::format("<h2>Stability findings</h2>\n<p>{} in-domain regions; the first {} by severity.</p>\n", fs.size(),
                    body.size()) +
        table(kFindingHeader, body) + "</body></html>\n";

@@ -57,8 +57,7 @@ TEST_CASE("report_data_test: model error in fp32 (double) and fp16 (half semanti
   REQUIRE(r.terms[2].model);
   CHECK(r.terms[0].model->max_abs != r.terms[1].model->max_abs);
   CHECK(r.terms[2].model->max_abs == r.terms[1].model->max_abs);
-  CHECK(r.terms[1].model->max_abs ==
-        model_error(*r.terms[1].term, 256, 1, spec::Precision::Fp16)->max_abs);
+  CHECK(r.terms[1].model->max_abs == model_error(*r.terms[1].term, 256, 1, spec::Precision::Fp16)->max_abs);
   CHECK(r.times.conformance > 0);
   CHECK(r.times.total >= r.times.conformance);
 }

@@ -32,7 +32,8 @@ std::string xml_problem(const std::string& s) {
     if (s[i] == '&') {
       const size_t semi = s.find(';', i);
       const std::string e = semi == std::string::npos ? "" : s.substr(i, semi - i + 1);
-      if (e != "&lt;" && e != "&gt;" && e != "&amp;" && e != "&quot;" && e != "&apos;") return "bad entity at " + s.substr(i, 10);
+      if (e != "&lt;" && e != "&gt;" && e != "&amp;" && e != "&quot;" && e != "&apos;")
+        return "bad entity at " + s.substr(i, 10);
       i = semi + 1;
       continue;
     }
@@ -121,12 +122,11 @@ TEST_CASE("report_render_test: report.json, report.md, report.html and the SVG c
       const uint64_t max = in["max_ulp"];
       const double mean = in["mean_ulp"], bits = in["max_bits"], xbits = b["extreme"]["max_bits"];
       const double cost = t["cost"][backend.starts_with("hlsl") ? "hlsl" : "glsl"];
-      const std::string time =
-          backend == "cpp"
-              ? fmt::format("{:.2f} / {:.2f}{}", double(t["cpu_time_ns"]["-O2"]["median_ns"]),
-                            double(t["cpu_time_ns"]["-O3 -march=native"]["median_ns"]),
-                            precision == "fp16" ? " (software half)" : "")
-              : fmt::format("{:.2f}", double(t["device_time_ns"]["median"]));
+      const std::string time = backend == "cpp"
+                                   ? fmt::format("{:.2f} / {:.2f}{}", double(t["cpu_time_ns"]["-O2"]["median_ns"]),
+                                                 double(t["cpu_time_ns"]["-O3 -march=native"]["median_ns"]),
+                                                 precision == "fp16" ? " (software half)" : "")
+                                   : fmt::format("{:.2f}", double(t["device_time_ns"]["median"]));
       const std::vector<std::string> cells = {std::to_string(max),
                                               std::to_string(uint64_t(in["p999_ulp"])),
                                               fmt::format("{:.3f}", mean),
@@ -170,8 +170,21 @@ TEST_CASE("report_render_test: report.json, report.md, report.html and the SVG c
 
 TEST_CASE("report_render_test: findings carry their precision in report.json and in the tables") {
   ReportData r = report();
-  Finding f{"D_GGX(float,float)", FindingKind::Inf, Classification::Unstable, {"Roughness", "NoH"}, {0.001f, 1},
-            {0.001f, 1}, {0.001f, 1}, {"low end", "high end"}, {"Roughness", "NoH"}, 0, INFINITY, 1e6f, 99, 1e3, 4};
+  Finding f{"D_GGX(float,float)",
+            FindingKind::Inf,
+            Classification::Unstable,
+            {"Roughness", "NoH"},
+            {0.001f, 1},
+            {0.001f, 1},
+            {0.001f, 1},
+            {"low end", "high end"},
+            {"Roughness", "NoH"},
+            0,
+            INFINITY,
+            1e6f,
+            99,
+            1e3,
+            4};
   r.terms[2].findings = {f};
   const nlohmann::ordered_json j = report_json(r);
   REQUIRE(j["findings"].size() == 1);
