@@ -4,6 +4,7 @@
 // the C++ backend builds) and -O3 -march=native (what an engine's release build of a CPU path may use).
 // -ffp-contract=off always: the results are the ones brdfgen verifies.
 #pragma once
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,8 @@ namespace brdf::verify {
 struct CpuTime {
   double median_ns = 0, min_ns = 0, max_ns = 0;  // per evaluation
   int runs = 0;
-  std::string flags;  // "-O2", "-O3 -march=native"
+  std::string flags;           // "-O2", "-O3 -march=native"
+  double compile_seconds = 0;  // wall time of the timing program's compile (one for all its functions)
 };
 
 // Times |f| (a function of |header_text|'s, called by name through brdf::) over |n| elements of |inputs|
@@ -33,8 +35,34 @@ struct TimedFunction {
   const ir::Function* function = nullptr;
   std::vector<std::vector<float>> inputs;
   spec::Precision precision = spec::Precision::Fp32;  // of the header's emission: fp32 or fp16
+  size_t header = 0;  // TimingProgram: which of its headers the function is in (time_cpp_all's one: 0)
 };
 std::vector<CpuTime> time_cpp_all(const std::string& header_text, const std::vector<TimedFunction>& functions, size_t n,
                                   const std::vector<std::string>& flags, int runs = 7);
+
+// time_cpp_all in two steps, so that a caller can compile while it does other work and run when the machine is
+// quiet: the constructor writes and compiles the program (|functions|' inputs are not needed yet) and throws
+// CppBackendError when it does not compile; run() times it over |inputs[k]| (the streams of function k, at least
+// |n| elements each). Several |headers| (emissions of different profiles, of one precision) share one program
+// and so one compile: header k > 0 is included inside a namespace of its own (TimedFunction::header says
+// whose a function is). The program lives in a temporary directory, removed with the object.
+class TimingProgram {
+ public:
+  TimingProgram(const std::vector<std::string>& headers, const std::vector<TimedFunction>& functions,
+                const std::vector<std::string>& flags);
+  ~TimingProgram();
+  TimingProgram(const TimingProgram&) = delete;
+  TimingProgram& operator=(const TimingProgram&) = delete;
+
+  std::vector<CpuTime> run(const std::vector<std::vector<std::vector<float>>>& inputs, size_t n, int runs) const;
+  double compile_seconds() const { return compile_seconds_; }
+
+ private:
+  void remove();
+  std::filesystem::path dir_;
+  std::string names_, flags_;
+  std::vector<size_t> streams_;  // per function
+  double compile_seconds_ = 0;
+};
 
 }  // namespace brdf::verify

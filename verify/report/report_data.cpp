@@ -3,8 +3,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
+#include <memory>
+#include <set>
+#include <thread>
 
 #include "emit/emit.h"
 #include "gen/ir/diagnostics.h"
@@ -128,38 +132,72 @@ struct Gatherer {
     }
   }
 
-  // One timing program per profile, C++ precision and flag set (a compile takes seconds), holding only the terms
-  // no earlier program timed: a term defined alike in two profiles is timed once.
-  void measure_cpu() {
+  // One timing program per C++ precision and flag set (a compile takes seconds) with every profile's header in it,
+  // each term once: a term defined alike in two profiles is timed once. Planned first, compiled on a thread of its
+  // own while the conformance runs (plan_cpu, compile_cpu), run after it (run_cpu), when nothing else of the
+  // report's runs beside the timing.
+  struct CpuProgram {
+    spec::Precision precision;                                       // of the C++: fp32 or fp16
+    std::vector<std::pair<spec::Profile, const spec::Term*>> terms;  // in the order of |functions|
+    std::shared_ptr<std::vector<spec::TracedModule>> modules;        // one per header
+    std::vector<std::string> headers;
+    std::vector<TimedFunction> functions;  // without inputs
+    size_t n = 0;
+    std::vector<std::string> flags;
+    std::unique_ptr<TimingProgram> program;
+  };
+  std::vector<CpuProgram> cpu_programs;
+
+  void plan_cpu() {
+    if (!o.cpu_timing) return;
+    std::set<std::pair<std::string, spec::Precision>> planned;  // by identity and C++ precision
+    for (spec::Precision cp : {spec::Precision::Fp32, spec::Precision::Fp16}) {
+      if (std::none_of(o.precisions.begin(), o.precisions.end(),
+                       [&](spec::Precision p) { return cpp_precision(p) == cp; }))
+        continue;
+      CpuProgram c{cp, {}, std::make_shared<std::vector<spec::TracedModule>>(), {}, {}, 0, {}, nullptr};
+      c.modules->reserve(o.profiles.size());
+      for (size_t i = 0; i < o.profiles.size(); ++i) {
+        std::vector<const spec::Term*> terms;
+        for (const spec::Term* t : o.terms[i])
+          if (planned.insert({id_of(t, o.profiles[i]), cp}).second) terms.push_back(t);
+        if (terms.empty()) continue;
+        c.modules->push_back(spec::trace_terms(terms));
+        const spec::TracedModule& tm = c.modules->back();
+        for (size_t k = 0; k < terms.size(); ++k) {
+          c.terms.push_back({o.profiles[i], terms[k]});
+          c.functions.push_back({&tm.module.at(tm.term_functions[k]), {}, cp, c.headers.size()});
+        }
+        c.headers.push_back(emit::emit_terms(terms, emit_options(emit::Target::Cpp, o.profiles[i], cp)));
+      }
+      c.n = cp == spec::Precision::Fp16 ? std::min(o.half_cpu_elements, o.timing_elements) : o.timing_elements;
+      for (const std::vector<std::string>& flags : {std::vector<std::string>{"-O2"}, {"-O3", "-march=native"}}) {
+        cpu_programs.push_back({c.precision, c.terms, c.modules, c.headers, c.functions, c.n, flags, nullptr});
+      }
+    }
+  }
+
+  void compile_cpu() {
+    for (CpuProgram& c : cpu_programs) {
+      c.program = std::make_unique<TimingProgram>(c.headers, c.functions, c.flags);
+      r.times.cpu_compile += c.program->compile_seconds();
+    }
+  }
+
+  void run_cpu() {
     if (!o.cpu_timing) return;
     const Clock::time_point t0 = Clock::now();
     std::map<std::pair<std::string, spec::Precision>, std::vector<CpuTime>> timed;  // by identity, C++ precision
-    for (spec::Precision cp : {spec::Precision::Fp32, spec::Precision::Fp16})
-      for (spec::Profile p : o.profiles) {
-        // The rows of |p| whose C++ is of precision |cp| (relaxed's is the float C++: cpp_precision).
-        std::vector<TermData*> rows;
-        std::vector<const spec::Term*> terms;
-        for (TermData& d : r.terms) {
-          if (d.profile != p || cpp_precision(d.precision) != cp) continue;
-          rows.push_back(&d);
-          if (!timed.count({id_of(d.term, p), cp}) && std::find(terms.begin(), terms.end(), d.term) == terms.end())
-            terms.push_back(d.term);
-        }
-        if (!terms.empty()) {
-          const spec::TracedModule tm = spec::trace_terms(terms);
-          const std::string cpp = emit::emit_terms(terms, emit_options(emit::Target::Cpp, p, cp));
-          std::vector<TimedFunction> fns;
-          for (size_t k = 0; k < terms.size(); ++k)
-            fns.push_back({&tm.module.at(tm.term_functions[k]),
-                           random_inputs(*terms[k], o.timing_elements, o.seed, cp).streams, cp});
-          for (const std::vector<std::string>& flags : {std::vector<std::string>{"-O2"}, {"-O3", "-march=native"}}) {
-            const std::vector<CpuTime> times = time_cpp_all(cpp, fns, o.timing_elements, flags, o.timing_runs);
-            for (size_t k = 0; k < terms.size(); ++k) timed[{id_of(terms[k], p), cp}].push_back(times[k]);
-          }
-        }
-        for (TermData* d : rows) d->cpu = timed.at({id_of(d->term, p), cp});
-      }
-    r.times.cpu += since(t0);
+    for (const CpuProgram& c : cpu_programs) {
+      std::vector<std::vector<std::vector<float>>> inputs;
+      for (const auto& [p, t] : c.terms) inputs.push_back(random_inputs(*t, c.n, o.seed, c.precision).streams);
+      const std::vector<CpuTime> times = c.program->run(inputs, c.n, o.timing_runs);
+      for (size_t k = 0; k < c.terms.size(); ++k)
+        timed[{id_of(c.terms[k].second, c.terms[k].first), c.precision}].push_back(times[k]);
+    }
+    for (TermData& d : r.terms) d.cpu = timed.at({id_of(d.term, d.profile), cpp_precision(d.precision)});
+    cpu_programs.clear();  // (their directories go)
+    r.times.cpu = since(t0);
   }
 
   // Model error and sweep per distinct (mathematics, precision): relaxed takes fp16's (both are evaluated as
@@ -204,20 +242,39 @@ struct Gatherer {
 
 std::string describe(const ReportTimes& t) {
   return fmt::format(
-      "conformance {:.1f} s, compile {:.1f} s, device timing {:.1f} s, C++ timing {:.1f} s, model {:.1f} s, "
-      "sweep {:.1f} s",
-      t.conformance, t.compile, t.device, t.cpu, t.model, t.sweep);
+      "conformance {:.1f} s, compile {:.1f} s, device timing {:.1f} s, C++ compile {:.1f} s, C++ timing {:.1f} s, "
+      "model {:.1f} s, sweep {:.1f} s",
+      t.conformance, t.compile, t.device, t.cpu_compile, t.cpu, t.model, t.sweep);
 }
 
 ReportData gather_report(const ReportOptions& o) {
   const Clock::time_point start = Clock::now();
   ReportData r;
   r.precisions = o.precisions;
-  Gatherer g{o, r, {}, {}, {}};
+  Gatherer g{o, r, {}, {}, {}, {}};
+  // The C++ timing programs compile on a thread of their own during the conformance runs (the compiler is a
+  // process of its own; nothing is timed meanwhile).
+  g.plan_cpu();
+  std::exception_ptr compile_error;
+  std::thread compiler([&] {
+    try {
+      g.compile_cpu();
+    } catch (...) {
+      compile_error = std::current_exception();
+    }
+  });
   Clock::time_point t0 = Clock::now();
-  for (spec::Precision p : o.precisions)
-    for (size_t i = 0; i < o.profiles.size(); ++i) g.measure_errors(o.profiles[i], p, o.terms[i]);
+  try {
+    for (spec::Precision p : o.precisions)
+      for (size_t i = 0; i < o.profiles.size(); ++i) g.measure_errors(o.profiles[i], p, o.terms[i]);
+  } catch (...) {
+    compiler.join();
+    throw;
+  }
   r.times.conformance = since(t0);
+  compiler.join();
+  if (compile_error) std::rethrow_exception(compile_error);
+  g.run_cpu();
   VulkanContext context(o.device, false);
   r.device_is_cpu = context.device_info().name.find("llvmpipe") != std::string::npos;
   size_t at = 0;
@@ -226,7 +283,6 @@ ReportData gather_report(const ReportOptions& o) {
       g.measure_costs(context, o.profiles[i], p, o.terms[i], r.terms.data() + at);
       at += o.terms[i].size();
     }
-  g.measure_cpu();
   g.measure_model_and_sweep();
   r.times.total = since(start);
   return r;

@@ -31,6 +31,9 @@ struct ReportOptions {
   uint64_t seed = 1;
   DeviceSelector device;
   size_t timing_elements = size_t{1} << 18;  // per timed dispatch and per CPU batch
+  // Per CPU batch of the fp16 C++: brdf::half is software (about 20 times float's time per evaluation) and
+  // compute-bound, so a smaller batch measures it as well and keeps the report's C++ timing short.
+  size_t half_cpu_elements = size_t{1} << 15;
   int timing_runs = 5;
   bool cpu_timing = true;
   size_t model_samples = 2048;
@@ -64,7 +67,8 @@ struct ReportTimes {
   double conformance = 0;       // the conformance runs
   double compile = 0;           // emission, SPIR-V compilation and optimization, static cost
   double device = 0;            // the kernels' timed dispatches (with their pipeline creation)
-  double cpu = 0;               // the emitted C++'s timing programs: compiles and runs
+  double cpu_compile = 0;       // the emitted C++'s timing programs: their compiles (during the conformance runs)
+  double cpu = 0;               // and their runs
   double model = 0, sweep = 0;  // model error and stability sweep (on every worker thread together)
   double total = 0;
 };
@@ -77,7 +81,8 @@ struct ReportData {
   ReportTimes times;
 };
 
-// "conformance 12.3 s, compile 1.2 s, device timing 3.4 s, C++ timing 5.6 s, model 0.7 s, sweep 2.1 s": the
+// "conformance 12.3 s, compile 1.2 s, device timing 3.4 s, C++ compile 4.5 s, C++ timing 5.6 s, model 0.7 s,
+// sweep 2.1 s": the
 // parts, on one line (|total| is the caller's to add, with its rendering).
 std::string describe(const ReportTimes& t);
 

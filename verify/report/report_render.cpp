@@ -245,6 +245,7 @@ nlohmann::ordered_json report_json(const ReportData& r) {
            {{"conformance", tm.conformance},
             {"compile", tm.compile},
             {"device_timing", tm.device},
+            {"cpu_compile", tm.cpu_compile},
             {"cpu_timing", tm.cpu},
             {"model", tm.model},
             {"sweep", tm.sweep},
