@@ -1,6 +1,6 @@
 // tests/cli/report_cli_test.cpp — `brdfgen report` end to end on lavapipe: the files it writes and what is in
-// them, --strict on a term with an unstable in-domain finding, --precision fp32,fp16,relaxed, every term of both
-// profiles in fp32 and fp16 (release only: about SECONDS s), and its usage and output errors.
+// them, --strict on a term with an unstable in-domain finding, --precision fp32,fp16,relaxed, and its usage and
+// output errors. (The whole report, every term in fp32 and fp16: tests/verify/report/report_data_test.cpp.)
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -126,25 +126,4 @@ TEST_CASE("report_cli_test: --precision fp32,fp16,relaxed: a row per precision, 
   const std::string svg = test::read_file(out + "/ndf.svg");
   CHECK(has(svg, ">D_GGX fp16</text>"));
   CHECK(has(svg, ">D_GGX relaxed</text>"));
-}
-
-// The suite's run of the whole report (issue 13): every term of both profiles in fp32 and fp16, few samples, no C++
-// timing. It takes tens of seconds on lavapipe: [release only] (the asan test preset leaves it out).
-TEST_CASE("report_cli_test: every term of both profiles in fp32 and fp16 [release only]") {
-  test::TempDir dir;
-  const std::string out = (dir.path / "r").string();
-  auto r = brdfgen(
-      {"report", "--api", "ue4,ue5", "--precision", "fp32,fp16", "--samples", "256", "--no-cpu-timing", "--out", out});
-  CAPTURE(r.output);
-  REQUIRE(r.status == 0);
-  const auto j = nlohmann::json::parse(test::read_file(out + "/report.json"));
-  size_t fp32 = 0, fp16 = 0;
-  for (const auto& t : j["terms"]) {
-    (t["precision"] == "fp32" ? fp32 : fp16) += 1;
-    CHECK_MESSAGE(t["backends"].size() > 0, t["term"]);
-  }
-  CHECK(fp32 == fp16);
-  CHECK(fp32 > 40);  // ue4's and ue5's terms
-  for (const char* family : {"diffuse", "ndf", "visibility", "fresnel", "environment"})
-    CHECK_MESSAGE(std::filesystem::exists(out + "/" + family + ".svg"), family);
 }

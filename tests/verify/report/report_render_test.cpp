@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "spec/registry.h"
+#include "tests/support/xml_check.h"
 
 using namespace brdf;
 using namespace brdf::verify;
@@ -21,42 +22,6 @@ size_t count(const std::string& s, const std::string& part) {
   size_t n = 0;
   for (size_t at = s.find(part); at != std::string::npos; at = s.find(part, at + 1)) ++n;
   return n;
-}
-
-// Well-formed XML (the subset the charts use): balanced, properly nested tags with quoted attributes, no
-// bare '<' or '&' in text; returns the first problem, or "" when there is none.
-std::string xml_problem(const std::string& s) {
-  std::vector<std::string> open;
-  size_t i = 0;
-  while (i < s.size()) {
-    if (s[i] == '&') {
-      const size_t semi = s.find(';', i);
-      const std::string e = semi == std::string::npos ? "" : s.substr(i, semi - i + 1);
-      if (e != "&lt;" && e != "&gt;" && e != "&amp;" && e != "&quot;" && e != "&apos;")
-        return "bad entity at " + s.substr(i, 10);
-      i = semi + 1;
-      continue;
-    }
-    if (s[i] != '<') {
-      ++i;
-      continue;
-    }
-    const size_t end = s.find('>', i);
-    if (end == std::string::npos) return "unclosed tag";
-    std::string tag = s.substr(i + 1, end - i - 1);
-    i = end + 1;
-    if (tag.empty()) return "empty tag";
-    if (tag[0] == '?' || tag[0] == '!') continue;
-    if (count(tag, "\"") % 2 != 0) return "unbalanced quotes in <" + tag + ">";
-    if (tag.find('<') != std::string::npos) return "'<' inside <" + tag + ">";
-    if (tag[0] == '/') {
-      if (open.empty() || open.back() != tag.substr(1)) return "</" + tag.substr(1) + "> closes nothing open";
-      open.pop_back();
-    } else if (tag.back() != '/') {
-      open.push_back(tag.substr(0, tag.find_first_of(" \n")));
-    }
-  }
-  return open.empty() ? "" : "<" + open.back() + "> left open";
 }
 
 UlpSummary ulps(uint64_t max, uint64_t p999, double mean) {
@@ -100,7 +65,8 @@ TEST_CASE("report_render_test: report.json, report.md, report.html and the SVG c
   const std::map<std::string, std::string> charts = family_charts(r);
   REQUIRE(charts.size() == 1);
   const std::string& svg = charts.at("ndf");
-  CHECK(xml_problem(svg) == "");
+  CHECK(test::xml_problem(svg) == "");
+  CHECK(test::xml_problem("<svg><g></svg>") == "</svg> closes nothing open");  // the check can fail
   CHECK(j["precisions"] == nlohmann::json::parse(R"(["fp32", "fp16"])"));
   REQUIRE(j["terms"].size() == 4);
   size_t points = 0, rows = 0;
