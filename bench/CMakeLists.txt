@@ -110,3 +110,12 @@ add_custom_target(bench-scene
   DEPENDS bench_scene
   COMMENT "read a generated 5 MB .gltf with 1,000 materials and compute its needs (11 runs)"
   USES_TERMINAL VERBATIM)
+
+# ---- 8. the whole report: `ninja bench-report` --------------------------------------------------------
+add_executable(bench_report report_bench.cpp)
+target_link_libraries(bench_report PRIVATE brdfgen_verify)
+add_custom_target(bench-report
+  COMMAND ${CMAKE_COMMAND} -E env MESA_SHADER_CACHE_DISABLE=true $<TARGET_FILE:bench_report> $<TARGET_FILE:brdfgen> 3
+  DEPENDS bench_report brdfgen
+  COMMENT "brdfgen report --api ue4,ue5 --precision fp32,fp16 at the default samples: wall time and its split (3 runs)"
+  USES_TERMINAL VERBATIM)

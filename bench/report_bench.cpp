@@ -1,7 +1,8 @@
 // bench/report_bench.cpp — `brdfgen report --api ue4,ue5 --precision fp32,fp16` at its default samples, run
 // RUNS times (default 3) as a user runs it: each run's wall time and the split the report prints (conformance,
 // compile, device timing, C++ timing, model, sweep, render), then the median of each. Issue 13's target: <= 90 s
-// wall. The machine's load (uptime) is printed before and after: a shared machine's numbers need it.
+// wall (exit status 0 when the median meets it, 1 when not, 2 on usage or a failed run). The machine's load
+// (uptime) is printed before and after: a shared machine's numbers need it.
 //   bench_report BRDFGEN [RUNS] [-- extra report arguments]
 #include <fmt/format.h>
 
@@ -45,9 +46,9 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     const brdf::verify::ProcessResult r = brdf::verify::run_process(args);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (r.status != 0) return fmt::print(stderr, "run {} failed (status {}):\n{}", run + 1, r.status, r.output), 1;
+    if (r.status != 0) return fmt::print(stderr, "run {} failed (status {}):\n{}", run + 1, r.status, r.output), 2;
     const size_t at = r.output.find("\ntime: ");
-    if (at == std::string::npos) return fmt::print(stderr, "run {}: no time line:\n{}", run + 1, r.output), 1;
+    if (at == std::string::npos) return fmt::print(stderr, "run {}: no time line:\n{}", run + 1, r.output), 2;
     const std::string line = r.output.substr(at + 7, r.output.find('\n', at + 1) - at - 7);
     fmt::print("run {}: wall {:.1f} s; {}\n", run + 1, wall, line);
     walls.push_back(wall);
@@ -59,8 +60,10 @@ int main(int argc, char** argv) {
     }
   }
   std::string split;
-  for (const std::string& name : order) split += fmt::format("{}{} {:.1f} s", split.empty() ? "" : ", ", name, median(parts[name]));
-  fmt::print("median of {} runs: wall {:.1f} s (target <= 90 s); {}\nload after: {}\n", runs, median(walls), split,
-             load());
-  return 0;
+  for (const std::string& name : order)
+    split += fmt::format("{}{} {:.1f} s", split.empty() ? "" : ", ", name, median(parts[name]));
+  const double wall = median(walls);
+  fmt::print("median of {} runs: wall {:.1f} s (target <= 90 s: {}); {}\nload after: {}\n", runs, wall,
+             wall <= 90 ? "met" : "not met", split, load());
+  return wall <= 90 ? 0 : 1;
 }
