@@ -40,7 +40,7 @@ verify::CpuTime time_term(const char* name, const std::vector<std::string>& flag
 }
 }  // namespace
 
-TEST_CASE("cpp_timing_test: -O2 and -O3 -march=native; three pow cost more than one product") {
+TEST_CASE("cpp_timing_test: -O2 and -O3 -march=native: three pow cost more than one product") {
   const Timed t = timed({"Diffuse_Lambert", "Diffuse_Gotanda"});
   for (const std::vector<std::string>& flags : {std::vector<std::string>{"-O2"}, {"-O3", "-march=native"}}) {
     const std::vector<verify::CpuTime> times = verify::time_cpp_all(t.header, t.functions, 1 << 16, flags, 5);

@@ -46,7 +46,7 @@ TEST_CASE(
   CHECK(quarter->model[0] == doctest::Approx(0.755929).epsilon(1e-5));
 }
 
-TEST_CASE("reference_model_test: statistics over sampled configurations; terms without a model say so") {
+TEST_CASE("reference_model_test: statistics over sampled configurations, and terms without a model say so") {
   const std::optional<verify::ModelError> e =
       verify::model_error(term(spec::Profile::Ue5, "Vis_SmithJointApprox"), 512);
   REQUIRE(e);
@@ -67,7 +67,8 @@ TEST_CASE("reference_model_test: statistics over sampled configurations; terms w
   CHECK(env->mean_abs > 0.002);
 }
 
-TEST_CASE("reference_model_test: in fp16 the approximation is brdf::half's, at half inputs; the model stays exact") {
+TEST_CASE(
+    "reference_model_test: in fp16 the approximation is brdf::half's, at half inputs, and the model stays exact") {
   // F_Schlick at F0 = 0.04, VoH = 0.5, each operation rounded to half: Fc = Pow5(0.5) = 0.03125 (exact);
   // saturate(50 F0) = 1; F0 is the half 0.040008544921875; (1 - Fc) F0 = 0.96875 F0 rounds to 0.03875732421875;
   // 0.03125 + that = 0.07000732421875 (a half; fp32 gives 0.07).

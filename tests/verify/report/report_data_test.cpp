@@ -51,7 +51,7 @@ TEST_CASE("report_data_test: fp16 without shaderFloat16: GPU rows and device tim
   CHECK(gpu == 8);  // glsl and hlsl, pinned and shipped, emitted and optimized
 }
 
-TEST_CASE("report_data_test: model error in fp32 (double) and fp16 (half semantics); relaxed takes fp16's") {
+TEST_CASE("report_data_test: model error in fp32 (double) and fp16 (half semantics), relaxed taking fp16's") {
   const ReportData r =
       gather_report(options("Vis_Schlick", {spec::Precision::Fp32, spec::Precision::Fp16, spec::Precision::Relaxed}));
   REQUIRE(r.terms.size() == 3);

@@ -42,7 +42,7 @@ struct Probe {
 };
 }  // namespace
 
-TEST_CASE("classify_test: (1 + x) - 1 near 0 is unstable; away from 0 it is fine") {
+TEST_CASE("classify_test: (1 + x) - 1 near 0 is unstable, away from 0 it is fine") {
   Probe p(spec::define_term(kTest("cancel", {}, {spec::weight("x", -1, 1)}), &cancel));
   const verify::StabilityVerdict near = p.at({1e-8f});  // 1 + 1e-8 rounds to 1: the result is 0, the exact 1e-8
   CHECK(near.classification == verify::Classification::Unstable);
@@ -101,7 +101,7 @@ TEST_CASE("classify_test: a term's guarded operands: Vis_Neumann's divisor and D
   CHECK(at_zero[0].args == std::vector<float>{0.0f, 1.0f});
 }
 
-TEST_CASE("classify_test: in fp16 (unit roundoff 2^-11) κ = 200 leaves under 4 bits: ill-conditioned; in fp32 not") {
+TEST_CASE("classify_test: in fp16 (unit roundoff 2^-11) κ = 200 leaves under 4 bits: ill-conditioned, in fp32 not") {
   // 1/NoV at NoV = 1/200: the renderer's κ is 200 (an absolute error of one rounding of 1 in NoV).
   verify::Condition c;
   c.value = 200, c.relative = 1, c.renderer = 200;
