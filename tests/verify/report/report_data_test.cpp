@@ -2,7 +2,7 @@
 // device that stands for one without shaderFloat16 marks the GPU rows and the device time skipped (the C++ still
 // runs, the kernels are still compiled and costed); fp16 and relaxed take the half evaluation's model error, fp32
 // the double one; and the whole report, every term of both profiles in fp32 and fp16, gathered and rendered, its
-// forms agreeing ([release only]: about 25 s on lavapipe; the asan test preset leaves it out).
+// forms agreeing ([release only]: 10 to 25 s on lavapipe; the asan test preset leaves it out).
 #include "verify/report/report_data.h"
 
 #include <doctest/doctest.h>
