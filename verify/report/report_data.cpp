@@ -100,6 +100,7 @@ struct Gatherer {
     const bool runs = !needs_shader_float16(precision) || o.fp16_support.value_or(context.fp16_support()).runs_fp16();
     CompileOptions co;
     co.hlsl_16bit_types = precision == spec::Precision::Fp16;
+    r.times.compile += since(t0);  // the emission and the trace
     for (size_t k = 0; k < terms.size(); ++k) {
       t0 = Clock::now();
       const ir::Function& f = tm.module.at(tm.term_functions[k]);
