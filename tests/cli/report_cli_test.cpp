@@ -1,5 +1,6 @@
 // tests/cli/report_cli_test.cpp — `brdfgen report` end to end on lavapipe: the files it writes and what is in
-// them, --strict on a term with an unstable in-domain finding, and its usage and output errors.
+// them, --strict on a term with an unstable in-domain finding, --precision fp32,fp16,relaxed, and its usage and
+// output errors. (The whole report, every term in fp32 and fp16: tests/verify/report/report_data_test.cpp.)
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -43,9 +44,9 @@ TEST_CASE("report_cli_test: D_GGX (with D_GGX_Stable beside it) and Vis_Neumann:
   CHECK(zero_over_zero);
   CHECK(fixed);
   const std::string md = test::read_file(out + "/report.md");
-  CHECK(has(md, "| term | api | backend | max ULP | p99.9 ULP | mean ULP | bits | extreme bits |"));
-  CHECK(has(md, "| D_GGX(float,float) | ue4 | glsl/shipped/optimized | "));
-  CHECK(has(md, "| D_GGX_Stable(float,float) (stable variant of D_GGX) | ue4 | glsl/shipped/optimized | "));
+  CHECK(has(md, "| term | api | precision | backend | max ULP | p99.9 ULP | mean ULP | bits | extreme bits |"));
+  CHECK(has(md, "| D_GGX(float,float) | ue4 | fp32 | glsl/shipped/optimized | "));
+  CHECK(has(md, "| D_GGX_Stable(float,float) (stable variant of D_GGX) | ue4 | fp32 | glsl/shipped/optimized | "));
   CHECK(has(md, "| samples | stable variant |"));
   CHECK(has(md, "lavapipe runs on this machine's CPU"));
   const std::string html = test::read_file(out + "/report.html");
@@ -67,10 +68,13 @@ TEST_CASE("report_cli_test: D_GGX (with D_GGX_Stable beside it) and Vis_Neumann:
   CHECK(brdfgen(strict).status == 1);
 }
 
-TEST_CASE("report_cli_test: a precision the report does not have yet, and an output it cannot write") {
-  auto r = brdfgen({"report", "--precision", "fp16", "--terms", "D_GGX"});
+TEST_CASE("report_cli_test: an unknown or repeated precision, and an output it cannot write") {
+  auto r = brdfgen({"report", "--precision", "fp64", "--terms", "D_GGX"});
   CHECK(r.status == 2);
-  CHECK(has(r.output, "--precision"));
+  CHECK(has(r.output, "--precision: unknown value 'fp64' (expected fp32, fp16 or relaxed)"));
+  auto twice = brdfgen({"report", "--precision", "fp16,fp32,fp16", "--terms", "D_GGX"});
+  CHECK(twice.status == 2);
+  CHECK(has(twice.output, "--precision names 'fp16' twice"));
   test::TempDir dir;
   const std::string file = (dir.path / "plain").string();
   { std::ofstream(file) << "x"; }
@@ -100,4 +104,36 @@ TEST_CASE("report_cli_test: --scene reports only the terms the scene needs, in i
       brdfgen({"report", "--scene", test::source_path("tests/fixtures/scenes/CompareRoughness.gltf"), "--api", "ue4"});
   CHECK(bad.status == 2);
   CHECK(has(bad.output, "--api excludes --scene"));
+}
+
+TEST_CASE("report_cli_test: --precision fp32,fp16,relaxed: a row per precision, half ULPs, the time split") {
+  test::TempDir dir;
+  const std::string out = (dir.path / "r").string();
+  auto r = brdfgen({"report", "--terms", "D_GGX", "--precision", "fp32,fp16,relaxed", "--samples", "1024",
+                    "--no-cpu-timing", "--out", out});
+  CAPTURE(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(has(r.output, "report: 3 terms on llvmpipe"));
+  CHECK(has(r.output, " in fp32, fp16, relaxed;"));
+  CHECK(has(r.output, "\ntime: conformance "));
+  CHECK(has(r.output, " s, render "));
+  CHECK(has(r.output, " s (model and sweep: thread-seconds"));
+  const auto j = nlohmann::json::parse(test::read_file(out + "/report.json"));
+  REQUIRE(j["terms"].size() == 3);
+  std::vector<std::string> precisions, units;
+  for (const auto& t : j["terms"]) precisions.push_back(t["precision"]), units.push_back(t["ulp"]);
+  CHECK(precisions == std::vector<std::string>{"fp32", "fp16", "relaxed"});
+  CHECK(units == std::vector<std::string>{"float", "half", "half"});
+  // The fp16 kernel is another program than the fp32 one: 16-bit arithmetic has its own static cost.
+  CHECK(j["terms"][1]["cost"]["glsl"] != nullptr);
+  CHECK(j["terms"][1]["device_time_ns"]["timestamps"] == true);
+  bool fp16_finding = false;
+  for (const auto& f : j["findings"]) fp16_finding = fp16_finding || f["precision"] == "fp16";
+  CHECK(fp16_finding);
+  const std::string md = test::read_file(out + "/report.md");
+  CHECK(has(md, "| D_GGX(float,float) | ue4 | fp16 | glsl/shipped/optimized | "));
+  CHECK(has(md, "| D_GGX(float,float) | ue4 | relaxed | cpp | "));
+  const std::string svg = test::read_file(out + "/ndf.svg");
+  CHECK(has(svg, ">D_GGX fp16</text>"));
+  CHECK(has(svg, ">D_GGX relaxed</text>"));
 }

@@ -12,6 +12,11 @@
 //     fit takes it (reference_model.cpp says how the angles come from N, V, L).
 // Terms with a sampled input (EnvBRDF, whose AB is the table's) have no model error: model_error says none,
 // and no_model_reason why.
+// In fp16 the approximation is what the emitted fp16 code computes: its arguments rounded to half and the
+// term evaluated with brdf::half semantics (gen/ir/half_evaluator.h); the model stays in double. Relaxed
+// has no one semantics (each operation may run in fp16 or fp32): it is evaluated as fp16, the narrowest
+// evaluation a device may choose (lavapipe runs it in fp32, where the fp32 row holds). fp32 keeps the
+// double evaluation: float's rounding (2^-24) is far below any model error, half's (2^-11) is not.
 #pragma once
 #include <optional>
 #include <string>
@@ -37,8 +42,9 @@ struct ModelValues {
   std::vector<double> approximation, model;  // per result component
 };
 
-// |term| and its model at |c|; none when the term has no model this build computes, or is its own.
-std::optional<ModelValues> model_values(const spec::Term& term, const ShadingConfiguration& c);
+// |term| (in |precision|) and its model at |c|; none when the term has no model this build computes, or is its own.
+std::optional<ModelValues> model_values(const spec::Term& term, const ShadingConfiguration& c,
+                                        spec::Precision precision = spec::Precision::Fp32);
 
 struct ModelError {
   std::string model;                                            // the reference
@@ -51,6 +57,7 @@ struct ModelError {
 // reference model in the spec"); empty when it has one.
 std::string no_model_reason(const spec::Term& term);
 
-std::optional<ModelError> model_error(const spec::Term& term, size_t samples = 4096, uint64_t seed = 1);
+std::optional<ModelError> model_error(const spec::Term& term, size_t samples = 4096, uint64_t seed = 1,
+                                      spec::Precision precision = spec::Precision::Fp32);
 
 }  // namespace brdf::verify
