@@ -109,8 +109,8 @@ TEST_CASE("report_cli_test: --scene reports only the terms the scene needs, in i
 TEST_CASE("report_cli_test: --precision fp32,fp16,relaxed: a row per precision, half ULPs, the time split") {
   test::TempDir dir;
   const std::string out = (dir.path / "r").string();
-  auto r = brdfgen({"report", "--terms", "D_GGX", "--precision", "fp32,fp16,relaxed", "--samples", "1024",
-                    "--no-cpu-timing", "--out", out});
+  auto r = brdfgen({"report", "--terms", "D_GGX", "--variant", "shipped", "--precision", "fp32,fp16,relaxed",
+                    "--samples", "1024", "--no-cpu-timing", "--out", out});
   CAPTURE(r.output);
   REQUIRE(r.status == 0);
   CHECK(has(r.output, "report: 3 terms on llvmpipe"));

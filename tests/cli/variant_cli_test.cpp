@@ -10,7 +10,7 @@ using namespace brdf;
 using test::brdfgen;
 using test::has;
 
-TEST_CASE("variant_cli_test: emit --variant stable prints the variants, each naming its original; default has none") {
+TEST_CASE("variant_cli_test: emit --variant stable prints the variants, each naming its original, default has none") {
   const auto shipped = brdfgen({"emit", "--target", "hlsl"});
   REQUIRE(shipped.status == 0);
   CHECK_FALSE(has(shipped.output, "_Stable"));

@@ -15,7 +15,7 @@ using namespace brdf;
 using spec::Profile;
 using spec::Variant;
 
-TEST_CASE("registry_test: stable variants are not a profile's terms; each is found from its original") {
+TEST_CASE("registry_test: stable variants are not a profile's terms, each is found from its original") {
   for (Profile p : spec::kProfiles)
     for (const spec::Term* t : spec::terms_in_profile(p)) CHECK(t->info.variant == Variant::Shipped);
   const std::vector<const spec::Term*> ue4 = spec::terms_in_profile(Profile::Ue4, Variant::Stable);

@@ -31,7 +31,7 @@ verify::VerifyOptions fp16_run(const char* term, size_t samples) {
 }
 }  // namespace
 
-TEST_CASE("exact_op_fp16_test: lavapipe's half + - * / sqrt and comparisons are correctly rounded; a fault is caught") {
+TEST_CASE("exact_op_fp16_test: lavapipe's half + - * / sqrt and comparisons are correctly rounded, a fault is caught") {
   verify::VulkanContext ctx(verify::DeviceSelector::lavapipe());
   const verify::OpProbe ok = verify::probe_basic_ops(ctx, spec::Precision::Fp16);
   CHECK(ok.inputs == verify::op_probe_half_inputs().size());

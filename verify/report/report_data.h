@@ -59,7 +59,8 @@ struct TermData {
   std::string device_skipped;          // why there is no device time (fp16 without shaderFloat16); empty: timed
   std::vector<CpuTime> cpu;            // -O2, then -O3 -march=native (empty without cpu_timing)
   std::optional<ModelError> model;
-  std::vector<Finding> findings;  // the C++ semantics' in the precision (the sweep), each naming the stable variant that fixes it
+  std::vector<Finding>
+      findings;  // the C++ semantics' in the precision (the sweep), each naming the stable variant that fixes it
 };
 
 // Wall seconds per part of gather_report (the render's are the caller's).

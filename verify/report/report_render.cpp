@@ -152,8 +152,9 @@ std::vector<std::string> finding_cells(const RowFinding& rf) {
           std::to_string(f.samples),
           f.stable_variant.empty() ? "-" : f.stable_variant};
 }
-const std::vector<std::string> kFindingHeader = {"term",    "precision", "kind", "class", "region",        "worst inputs",
-                                                 "value",   "exact",     "ULP",  "samples", "stable variant"};
+const std::vector<std::string> kFindingHeader = {"term",   "precision",    "kind",          "class",
+                                                 "region", "worst inputs", "value",         "exact",
+                                                 "ULP",    "samples",      "stable variant"};
 
 std::string device_note(const ReportData& r) {
   return r.device_is_cpu ? fmt::format(
@@ -312,11 +313,11 @@ std::map<std::string, std::string> family_charts(const ReportData& r) {
       for (const char* name : kChartBackends)
         if (const BackendError* b = backend(t, name); b && b->skipped.empty()) {
           const std::string unit = half_ulps(t) ? "half ULP" : "ULP";
-          points.push_back(
-              {t.term->info.name + " " + precision_of(t), precision_of(t) + " " + name, std::max(cost_of(t, name), 1.0),
-               chart_ulps(t, b->in_domain.max),
-               fmt::format("{} ({}, {}), max {} {}, p99.9 {} {}, mean {:.3f} {}", term_label(t), spec::to_string(t.profile),
-                           precision_of(t), b->in_domain.max, unit, b->in_domain.p999, unit, b->in_domain.mean, unit)});
+          points.push_back({t.term->info.name + " " + precision_of(t), precision_of(t) + " " + name,
+                            std::max(cost_of(t, name), 1.0), chart_ulps(t, b->in_domain.max),
+                            fmt::format("{} ({}, {}), max {} {}, p99.9 {} {}, mean {:.3f} {}", term_label(t),
+                                        spec::to_string(t.profile), precision_of(t), b->in_domain.max, unit,
+                                        b->in_domain.p999, unit, b->in_domain.mean, unit)});
         }
     }
     ChartOptions co{.title = fam + ": in-domain error against static cost"};

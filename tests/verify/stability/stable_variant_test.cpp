@@ -66,7 +66,7 @@ TEST_CASE(
   CHECK(zero->stable_variant.empty());
 }
 
-TEST_CASE("stable_variant_test: D_GGX's overflow at NoH = 1 names D_GGX_Stable; its underflowed a2 does not") {
+TEST_CASE("stable_variant_test: D_GGX's overflow at NoH = 1 names D_GGX_Stable, its underflowed a2 does not") {
   const spec::Term& ggx = *spec::find_terms(spec::Profile::Ue4, "D_GGX").at(0);
   const spec::Term* stable = spec::variant_of(ggx, spec::Variant::Stable);
   REQUIRE(stable);
