@@ -41,7 +41,11 @@ std::string CppEmitter::file_begin_impl(const EmitOptions& o) const {
       "// Header-only; standard library only. Results are defined for -ffp-contract=off (no fused\n"
       "// multiply-add), the semantics brdfgen verifies; other flags may change the last bits.\n";
   if (o.precision == spec::Precision::Fp16)
-    return head + "#pragma once\n#include <cmath>\n#include <cstdint>\n#include <cstring>\n\nnamespace brdf {\n\n" +
+    return head +
+           "// Where the compiler targets F16C (-mf16c, -march=x86-64-v3), float <-> half use its instructions\n"
+           "// (<immintrin.h>), else portable code: the same bits either way.\n"
+           "#pragma once\n#include <cmath>\n#include <cstdint>\n#include <cstring>\n#if defined(__F16C__)\n"
+           "#include <immintrin.h>\n#endif\n\nnamespace brdf {\n\n" +
            prelude_of(kCppHalfConversionsText) + "\n" + prelude_of(kCppHalfPreludeText) + "\n";
   return head + "#pragma once\n#include <cmath>\n\nnamespace brdf {\n\n" + prelude_of(kCppPreludeText) + "\n";
 }

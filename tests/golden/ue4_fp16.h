@@ -5,16 +5,22 @@
 // fp32 header's BRDF_USER_VECTOR_TYPES hook has no half counterpart.
 // Header-only; standard library only. Results are defined for -ffp-contract=off (no fused
 // multiply-add), the semantics brdfgen verifies; other flags may change the last bits.
+// Where the compiler targets F16C (-mf16c, -march=x86-64-v3), float <-> half use its instructions
+// (<immintrin.h>), else portable code: the same bits either way.
 #pragma once
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#if defined(__F16C__)
+#include <immintrin.h>
+#endif
 
 namespace brdf {
 
-// Both conversions are branch-free (selects of values computed for every case), so that loops over them
-// vectorize; both are exact (half -> float) or correctly rounded (float -> half) for every input.
-inline uint16_t half_from_float(float f) {
+// The portable conversions: branch-free (selects of values computed for every case), exact (half -> float)
+// or correctly rounded (float -> half) for every input. half_from_float and half_to_float below are these,
+// or the F16C instructions where the compiler targets them (-mf16c, -march=x86-64-v3): the same bits.
+inline uint16_t half_from_float_portable(float f) {
   uint32_t x;
   std::memcpy(&x, &f, sizeof x);
   const uint32_t sign = (x >> 16) & 0x8000u, a = x & 0x7fffffffu;
@@ -36,7 +42,7 @@ inline uint16_t half_from_float(float f) {
   return static_cast<uint16_t>(sign | h);
 }
 
-inline float half_to_float(uint16_t h) {
+inline float half_to_float_portable(uint16_t h) {
   const uint32_t sign = static_cast<uint32_t>(h & 0x8000u) << 16, a = h & 0x7fffu;
   // A normal half: rebias the exponent. A subnormal one (or zero): its count of 2^-24, exactly in float.
   const uint32_t normal = a >= 0x7c00u ? 0x7f800000u | ((a & 0x3ffu) << 13) : (a << 13) + ((127u - 15u) << 23);
@@ -48,6 +54,14 @@ inline float half_to_float(uint16_t h) {
   std::memcpy(&f, &x, sizeof f);
   return f;
 }
+
+#if defined(__F16C__)
+inline uint16_t half_from_float(float f) { return static_cast<uint16_t>(_cvtss_sh(f, _MM_FROUND_TO_NEAREST_INT)); }
+inline float half_to_float(uint16_t h) { return _cvtsh_ss(h); }
+#else
+inline uint16_t half_from_float(float f) { return half_from_float_portable(f); }
+inline float half_to_float(uint16_t h) { return half_to_float_portable(h); }
+#endif
 
 // |f| rounded to half and back: the float value a half holds, half_to_float(half_from_float(f)), computed
 // without leaving float: the fraction rounded to 10 bits (nearest even) for a normal half, |f| + 0.5 - 0.5

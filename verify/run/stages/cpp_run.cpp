@@ -19,6 +19,12 @@ CompiledCpp::CompiledCpp(const RunPlan& plan, const VerifyOptions& o) : fresh_(p
   }
   CppBackendOptions cpp_options;
   cpp_options.work_dir = o.cpp_work_dir;
+#if defined(__x86_64__) || defined(__i386__)
+  // brdf::half's conversions in F16C's instructions where this CPU has them (the emitted header's portable
+  // code gives the same bits: tests/gen/half_test.cpp); several times faster for the fp16 exact-op C++.
+  if (emitted.precision == spec::Precision::Fp16 && __builtin_cpu_supports("f16c"))
+    cpp_options.flags.push_back("-mf16c");
+#endif
   backend_ = std::make_unique<CppBackend>(std::move(units), cpp_options);
 }
 
