@@ -52,7 +52,7 @@ std::vector<size_t> pareto_front(const std::vector<ChartPoint>& points) {
 
 std::string svg_chart(const std::vector<ChartPoint>& points, const ChartOptions& o) {
   // The bottom margin holds the floor (0), the tick labels and the axis label below them.
-  const double left = 70, right = o.width - 170.0, top = 40, bottom = o.height - 66.0;
+  const double left = 70, right = o.width - 230.0, top = 40, bottom = o.height - 66.0;
   double cmin = 1, cmax = 10, emin = 1, emax = 10;
   bool first = true;
   for (const ChartPoint& p : points) {

@@ -20,7 +20,7 @@ struct ChartOptions {
   std::string title;
   std::string x_label = "cost (ALU operations, log)";
   std::string y_label = "max error (ULP, log)";
-  int width = 720, height = 440;
+  int width = 780, height = 440;  // (the legend takes the 230 px right of the plot)
 };
 
 // Indices of the points on the Pareto front (minimal cost and error; ties on both keep the first), by cost.
