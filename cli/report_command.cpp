@@ -5,6 +5,7 @@
 
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <optional>
@@ -17,10 +18,14 @@
 #include "emit/emit_options.h"
 #include "verify/backends/cpp_backend.h"
 #include "verify/device/shader_compiler.h"
+#include "verify/model/split_sum.h"
 #include "verify/report/report_render.h"
 #include "verify/run/parallel.h"
 
 namespace brdf::cli {
+
+// PreIntegratedGF.dds: 128 × 128 texels (NoV × Roughness), as Unreal's own table, 512 directions each.
+constexpr int kSplitSumTableSize = 128;
 
 CLI::App* add_report_command(CLI::App& app, ReportArgs& a) {
   CLI::App* cmd = app.add_subcommand(
@@ -109,6 +114,13 @@ int run_report(const ReportArgs& a) {
                                 {(dir / "report.md").string(), verify::report_markdown(r)},
                                 {(dir / "report.json").string(), verify::report_json(r).dump(2) + "\n"}};
   for (const auto& [family, svg] : verify::family_charts(r)) files.push_back({(dir / (family + ".svg")).string(), svg});
+  // The split-sum model the environment approximations are measured against, as a table an engine can load
+  // in place of Unreal's PreIntegratedGF (verify/model/split_sum.h says why DDS, R32G32_FLOAT).
+  if (std::any_of(r.terms.begin(), r.terms.end(),
+                  [](const verify::TermData& t) { return t.term->info.reference == verify::kSplitSumReference; })) {
+    const std::vector<uint8_t> dds = verify::split_sum_dds(verify::split_sum_table(kSplitSumTableSize, 512));
+    files.push_back({(dir / "PreIntegratedGF.dds").string(), std::string(dds.begin(), dds.end())});
+  }
   write_files_atomically(files);
   const double render = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   size_t in_domain = 0, unstable = 0;

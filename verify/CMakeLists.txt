@@ -48,7 +48,7 @@ target_sources(brdfgen_verify PRIVATE
 target_sources(brdfgen_verify PRIVATE device/op_probe.cpp)
 
 target_sources(brdfgen_verify PRIVATE report/report.cpp report/svg_chart.cpp report/findings_json.cpp
-  report/report_data.cpp report/report_render.cpp report/term_summary.cpp)
+  report/report_data.cpp report/report_render.cpp report/term_summary.cpp report/device_findings.cpp)
 # Numerical stability: condition numbers from the dual-number gradient, the classifier, singular points.
 target_sources(brdfgen_verify PRIVATE stability/condition.cpp stability/classify.cpp stability/singular_points.cpp
   stability/sweep.cpp stability/stable_variant.cpp)

@@ -3,6 +3,7 @@
 // output errors. (The whole report, every term in fp32 and fp16: tests/verify/report/report_data_test.cpp.)
 #include <doctest/doctest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -136,4 +137,35 @@ TEST_CASE("report_cli_test: --precision fp32,fp16,relaxed: a row per precision, 
   const std::string svg = test::read_file(out + "/ndf.svg");
   CHECK(has(svg, ">D_GGX fp16</text>"));
   CHECK(has(svg, ">D_GGX relaxed</text>"));
+}
+
+// The split-sum model the environment approximations are measured against, written as a table an engine can
+// load: PreIntegratedGF.dds, 128 x 128 R32G32_FLOAT (u = NoV, v = Roughness), only when such a term is reported.
+TEST_CASE("report_cli_test: an environment approximation writes PreIntegratedGF.dds, others do not") {
+  test::TempDir dir;
+  const std::string out = (dir.path / "r").string(), other = (dir.path / "o").string();
+  auto r = brdfgen({"report", "--terms", "EnvBRDFApproxNonmetal", "--samples", "256", "--no-cpu-timing", "--out", out});
+  CAPTURE(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(has(r.output, "wrote " + out + "/PreIntegratedGF.dds"));
+  const std::string dds = test::read_file(out + "/PreIntegratedGF.dds");
+  REQUIRE(dds.size() == 4 + 124 + 20 + 128 * 128 * 8);  // magic, DDS_HEADER, DX10 header, the texels
+  CHECK(dds.substr(0, 4) == "DDS ");
+  auto texel = [&](int i, int j, int c) {
+    float v;
+    std::memcpy(&v, dds.data() + 148 + (static_cast<size_t>(j) * 128 + i) * 8 + c * 4, sizeof v);
+    return v;
+  };
+  // Near the mirror (Roughness 0.5/128) at NoV = 127.5/128: A -> 1 - (1 - NoV)^5 = 1, B -> (1 - NoV)^5 = 0.
+  CHECK(texel(127, 0, 0) > 0.99f);
+  CHECK(texel(127, 0, 1) < 0.01f);
+  // Every texel a directional albedo: A, B >= 0 and A + B <= 1 (up to the integration's noise).
+  size_t bad = 0;
+  for (int j = 0; j < 128; ++j)
+    for (int i = 0; i < 128; ++i)
+      bad += !(texel(i, j, 0) >= 0 && texel(i, j, 1) >= 0 && texel(i, j, 0) + texel(i, j, 1) <= 1.001f);
+  CHECK(bad == 0);
+  auto d = brdfgen({"report", "--terms", "Vis_Neumann", "--samples", "256", "--no-cpu-timing", "--out", other});
+  REQUIRE(d.status == 0);
+  CHECK_FALSE(std::filesystem::exists(other + "/PreIntegratedGF.dds"));
 }

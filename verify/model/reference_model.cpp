@@ -141,7 +141,7 @@ std::optional<ModelValues> model_values(const spec::Term& term, const ShadingCon
     for (double f0 : c.colour) v.model.push_back(exact_fresnel(f0, c.voh));
   } else if (ref == "Oren-Nayar qualitative model") {
     for (double rho : c.colour) v.model.push_back(oren_nayar(rho, c));
-  } else if (ref == "split-sum pre-integrated GGX Smith Schlick") {
+  } else if (ref == kSplitSumReference) {
     const SplitSum s = integrate_split_sum(c.roughness, c.nov, 1024);
     const bool coloured = term.info.result.width == 3;
     for (size_t k = 0; k < v.approximation.size(); ++k) v.model.push_back((coloured ? c.colour[k] : 0.04) * s.a + s.b);

@@ -14,6 +14,9 @@
 
 namespace brdf::verify {
 
+// The reference name the environment terms give this model in the spec (spec/terms/environment.cpp).
+inline constexpr const char* kSplitSumReference = "split-sum pre-integrated GGX Smith Schlick";
+
 struct SplitSum {
   double a = 0, b = 0;  // the scale of F0 and the bias
 };

@@ -33,6 +33,7 @@ nlohmann::ordered_json finding_json(const Finding& f, std::string_view api, std:
   j["ulp"] = f.ulp == std::numeric_limits<uint64_t>::max() ? nlohmann::ordered_json() : nlohmann::ordered_json(f.ulp);
   j["condition"] = std::isnan(f.condition) ? nlohmann::ordered_json() : number(f.condition);
   j["stable_variant"] = f.stable_variant.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(f.stable_variant);
+  if (!f.note.empty()) j["note"] = f.note;
   j["component"] = f.component;
   j["samples"] = f.samples;
   j["region"] = region;

@@ -15,6 +15,7 @@
 #include "spec/registry.h"
 #include "verify/backends/kernel_source.h"
 #include "verify/device/shader_compiler.h"
+#include "verify/report/device_findings.h"
 #include "verify/run/conformance_run.h"
 #include "verify/run/input_generator.h"
 #include "verify/run/parallel.h"
@@ -88,6 +89,7 @@ struct Gatherer {
         d.backends.push_back({b.backend, b.to_exact[static_cast<size_t>(InputClass::InDomain)],
                               b.to_exact[static_cast<size_t>(InputClass::Extreme)], skipped});
       }
+      d.findings = device_findings(terms[k]->info, run.terms[k], on_half_grid(precision));  // (the sweep's go first)
       r.terms.push_back(std::move(d));
     }
   }
@@ -237,7 +239,8 @@ struct Gatherer {
     for (const Job& job : jobs) r.times.model += job.model_s, r.times.sweep += job.sweep_s;
     for (size_t i = 0; i < r.terms.size(); ++i) {
       r.terms[i].model = jobs[row_job[i]].model;
-      r.terms[i].findings = jobs[row_job[i]].findings;
+      std::vector<Finding>& f = r.terms[i].findings;  // the run's device findings until now
+      f.insert(f.begin(), jobs[row_job[i]].findings.begin(), jobs[row_job[i]].findings.end());
     }
   }
 };

@@ -82,7 +82,9 @@ std::vector<std::vector<std::string>> rows(const ReportData& r, const std::strin
       const std::string model = t.model ? fmt::format("{:.3g} / {:.3g}", t.model->max_abs, t.model->mean_rel) : "-";
       const std::string time =
           cpp ? ns(t.cpu, 0) + " / " + ns(t.cpu, 1) + cpp_note(t)
-              : (t.device_skipped.empty() ? fmt::format("{:.2f}", t.device_time.median_ns) : "skipped");
+              : (t.device_skipped.empty() ? fmt::format("{:.2f} ({:.2f}–{:.2f})", t.device_time.median_ns,
+                                                        t.device_time.min_ns, t.device_time.max_ns)
+                                          : "skipped");
       std::vector<std::string> row{term_label(t), std::string(spec::to_string(t.profile)), precision_of(t), name};
       if (!b->skipped.empty()) {
         for (int k = 0; k < 5; ++k) row.push_back(k ? "-" : "skipped: " + b->skipped);
@@ -108,7 +110,7 @@ const std::vector<std::string> kHeader = {"term",
                                           "bits",
                                           "extreme bits",
                                           "cost (ALU ops)",
-                                          "time (ns/eval; C++: -O2 / -O3 native)",
+                                          "time (ns/eval, median (min–max); C++: -O2 / -O3 native)",
                                           "model error: max abs / mean rel"};
 
 std::string md_row(const std::vector<std::string>& cells) {
@@ -265,7 +267,8 @@ nlohmann::ordered_json report_json(const ReportData& r) {
                          : nlohmann::ordered_json();
     terms.push_back(j);
     for (const Finding& f : t.findings)
-      findings.push_back(finding_json(f, spec::to_string(t.profile), spec::to_string(t.precision), "cpp"));
+      findings.push_back(finding_json(f, spec::to_string(t.profile), spec::to_string(t.precision),
+                                      f.backend.empty() ? "cpp" : f.backend));
   }
   nlohmann::ordered_json precisions = nlohmann::ordered_json::array();
   for (spec::Precision p : r.precisions) precisions.push_back(spec::to_string(p));

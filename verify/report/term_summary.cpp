@@ -23,7 +23,8 @@ std::string what(const Finding& f) {
     case FindingKind::Inf: return number(f.value);
     case FindingKind::Negative: return fmt::format("a negative result ({})", number(f.value));
     case FindingKind::Range: return fmt::format("a result outside its declared range ({})", number(f.value));
-    case FindingKind::Error: return fmt::format("{} against the exact {}", number(f.value), number(f.exact));
+    case FindingKind::Error:
+    case FindingKind::Device: return fmt::format("{} against the exact {}", number(f.value), number(f.exact));
   }
   return "";
 }
@@ -34,7 +35,8 @@ std::string how_badly(const Finding& f) {
   if (f.ulp == std::numeric_limits<uint64_t>::max() || std::isnan(f.exact)) return exact;
   if (f.ulp == 0) return "as is the exact value";
   const double bits = std::log2(1 + static_cast<double>(f.ulp));
-  if (f.kind == FindingKind::Error) return fmt::format("{} ULP ({:.1f} bits) off", f.ulp, bits);
+  if (f.kind == FindingKind::Error || f.kind == FindingKind::Device)
+    return fmt::format("{} ULP ({:.1f} bits) off", f.ulp, bits);
   return fmt::format("{}, {} ULP ({:.1f} bits) off", exact, f.ulp, bits);
 }
 
@@ -56,6 +58,8 @@ std::string why(const Finding& f) {
                        kappa(f.condition));
     case Classification::Model:
       return "the approximation's own: its exact mathematics leaves the range too, no rounding fault";
+    case Classification::Device:
+      return "the device's: a known deviation of its " + f.note + ", waived (the term's formula is not at fault)";
     case Classification::None:
     case Classification::OutOfDomain: break;
   }

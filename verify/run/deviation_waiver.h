@@ -30,6 +30,9 @@ struct Waiver {
   std::vector<DeviceDeviation> entries;  // the entries whose op met its range at this sample
   std::vector<FloatInterval> allowed;    // per result component: the interval with those bounds raised
   std::string reproducer;                // the sample's one-line reproducer (filled by the run)
+  // Filled by the run with the reproducer: the sample's flattened inputs, and per result component the
+  // device's value and the exact value (the report's `device` findings).
+  std::vector<float> inputs, value, exact;
 };
 
 // The entries that apply to one device.

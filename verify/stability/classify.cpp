@@ -15,6 +15,7 @@ std::string_view to_string(Classification c) {
     case Classification::Unstable: return "unstable";
     case Classification::OutOfDomain: return "out-of-domain";
     case Classification::Model: return "model";
+    case Classification::Device: return "device";
   }
   return "?";
 }

@@ -14,8 +14,9 @@
 
 namespace brdf::verify {
 
-enum class Classification { None, IllConditioned, Unstable, OutOfDomain, Model };
-// "none", "ill-conditioned", "unstable", "out-of-domain", "model"
+enum class Classification { None, IllConditioned, Unstable, OutOfDomain, Model, Device };
+// "none", "ill-conditioned", "unstable", "out-of-domain", "model", "device" (a known deviation of the device
+// that a conformance run met: verify/run/deviation_waiver.h)
 std::string_view to_string(Classification c);
 
 struct StabilityLimits {

@@ -87,7 +87,8 @@ bool exact_has(FindingKind k, float exact, const spec::OutputRange& range) {
     case FindingKind::Inf: return std::isinf(exact);
     case FindingKind::Negative:
     case FindingKind::Range: return exact < range.lo || exact > range.hi;
-    case FindingKind::Error: return false;
+    case FindingKind::Error:
+    case FindingKind::Device: return false;
   }
   return false;
 }
@@ -108,8 +109,9 @@ int severity(Classification c) {
     case Classification::Unstable: return 0;
     case Classification::IllConditioned: return 1;
     case Classification::Model: return 2;
-    case Classification::OutOfDomain: return 3;
-    case Classification::None: return 4;
+    case Classification::Device: return 3;
+    case Classification::OutOfDomain: return 4;
+    case Classification::None: return 5;
   }
   return 5;
 }
@@ -129,6 +131,7 @@ std::string_view to_string(FindingKind k) {
     case FindingKind::Negative: return "negative";
     case FindingKind::Range: return "range";
     case FindingKind::Error: return "error";
+    case FindingKind::Device: return "device";
   }
   return "?";
 }

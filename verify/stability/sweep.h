@@ -28,8 +28,9 @@
 
 namespace brdf::verify {
 
-enum class FindingKind { Nan, Inf, Negative, Range, Error };
-std::string_view to_string(FindingKind k);  // "nan", "inf", "negative", "range", "error"
+enum class FindingKind { Nan, Inf, Negative, Range, Error, Device };
+// "nan", "inf", "negative", "range", "error", "device" (a known device deviation a run met; never the sweep's)
+std::string_view to_string(FindingKind k);
 
 struct Finding {
   std::string term;  // the key: "D_GGX(float,float)"
@@ -51,6 +52,9 @@ struct Finding {
   // The stable variant of the term (spec/term.h) that is stable over this region: name_stable_variant
   // (stable_variant.h) sets it on an unstable in-domain finding; empty where there is none.
   std::string stable_variant{};
+  // A device finding: which known deviation (op, input range, excess), as the run's deviation table says it,
+  // and the backend that met it (empty: the sweep's, the C++ semantics).
+  std::string note{}, backend{};
 };
 
 struct SweepOptions {

@@ -88,11 +88,12 @@ TEST_CASE("report_render_test: report.json, report.md, report.html and the SVG c
       const uint64_t max = in["max_ulp"];
       const double mean = in["mean_ulp"], bits = in["max_bits"], xbits = b["extreme"]["max_bits"];
       const double cost = t["cost"][backend.starts_with("hlsl") ? "hlsl" : "glsl"];
-      const std::string time = backend == "cpp"
-                                   ? fmt::format("{:.2f} / {:.2f}{}", double(t["cpu_time_ns"]["-O2"]["median_ns"]),
-                                                 double(t["cpu_time_ns"]["-O3 -march=native"]["median_ns"]),
-                                                 precision == "fp16" ? " (software half)" : "")
-                                   : fmt::format("{:.2f}", double(t["device_time_ns"]["median"]));
+      const std::string time =
+          backend == "cpp" ? fmt::format("{:.2f} / {:.2f}{}", double(t["cpu_time_ns"]["-O2"]["median_ns"]),
+                                         double(t["cpu_time_ns"]["-O3 -march=native"]["median_ns"]),
+                                         precision == "fp16" ? " (software half)" : "")
+                           : fmt::format("{:.2f} ({:.2f}–{:.2f})", double(t["device_time_ns"]["median"]),
+                                         double(t["device_time_ns"]["min"]), double(t["device_time_ns"]["max"]));
       const std::vector<std::string> cells = {std::to_string(max),
                                               std::to_string(uint64_t(in["p999_ulp"])),
                                               fmt::format("{:.3f}", mean),

@@ -75,6 +75,11 @@ BackendResult judge_variant(TermState& s, const TermScans& t, CompiledCpp& cpp, 
   const BatchPredicate pred = still_fails(s, cpp, waivers, v, check, b.budget);
   ReproducerLines lines(s, cpp);
   add_lines(s, lines, b, scan, s.cpp, &pred);
+  for (Waiver& w : b.waivers) {
+    w.inputs = row(s.inputs.streams, w.sample);
+    for (int q = 0; q < s.width(); ++q)
+      w.value.push_back(s.gpu.of(v)[q][w.sample]), w.exact.push_back(s.exact[q][w.sample]);
+  }
   return b;
 }
 
