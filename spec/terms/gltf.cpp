@@ -26,6 +26,15 @@ Float d_ggx_alpha(Float NoH, Float alpha) {
   return a2 / (PI * f * f);
 }
 
+// D_GGXalpha's stable variant: f = NoH²(a2 − 1) + 1 cancels to 0 as NoH → 1 with a small a2 (as Unreal's
+// D_GGX's d does), giving +inf where the exact value is 1/(π·a2). 1 − NoH² as (1 − NoH)(1 + NoH) keeps a2, and
+// (a2/f)/(π·f) avoids f·f's underflow; the same form as D_GGX_Stable, in glTF's parameter order.
+Float d_ggx_alpha_stable(Float NoH, Float alpha) {
+  Float a2 = let("a2", alpha * alpha);
+  Float f = let("f", (1 - NoH) * (1 + NoH) + NoH * NoH * a2);
+  return a2 / f / (PI * f);
+}
+
 // KHR_materials_anisotropy: |at| along the tangent T, |ab| along the bitangent B.
 Float d_ggx_anisotropic(Float NoH, Float ToH, Float BoH, Float at, Float ab) {
   Float a2 = let("a2", at * ab);
@@ -118,6 +127,11 @@ void add_gltf_terms(std::vector<Term>& terms) {
   terms.push_back(
       define_term(vis("V_GGXCorrelated", gltf, {kNoL, kNoV, alpha("alpha")}, heitz, ""), &v_ggx_correlated));
   terms.push_back(define_term(ndf("D_GGXalpha", gltf, {kNoH, alpha("alpha")}, walter), &d_ggx_alpha));
+  terms.push_back(define_term(stable_variant(terms.back().info,
+                                             "1 - NoH^2 as (1 - NoH)(1 + NoH): f keeps a2 where glTF's f cancels "
+                                             "to 0 (NoH -> 1, small alpha); (a2 / f) / (PI * f): f * f would "
+                                             "underflow"),
+                              &d_ggx_alpha_stable));
   terms.push_back(define_term(
       ndf("D_GGXAnisotropic", gltf, {kNoH, projection("ToH", Semantic::XoH), projection("BoH", Semantic::YoH), at, ab},
           "[Burley 2012, \"Physically-Based Shading at Disney\"]"),

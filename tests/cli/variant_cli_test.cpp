@@ -50,7 +50,7 @@ TEST_CASE("variant_cli_test: list shows the variants only with --variant stable"
   CHECK_FALSE(has(plain.output, "_Stable"));
   const auto stable = brdfgen({"list", "--variant", "stable"});
   REQUIRE(stable.status == 0);
-  CHECK(std::count(stable.output.begin(), stable.output.end(), '\n') == 1 + 5);  // header, five variants
+  CHECK(std::count(stable.output.begin(), stable.output.end(), '\n') == 1 + 6);  // header, six variants
   CHECK(has(stable.output, "float D_GGX_Stable(float a2, float NoH)"));
   CHECK(has(stable.output, "stable variant of F_Fresnel: n*n - 1 as 4s/(1 - s)^2"));
 }

@@ -69,5 +69,6 @@ TEST_CASE("registry_test: every stable variant's exact value is its original's o
     CHECK(compared > 1000);
     ++variants;
   }
-  CHECK(variants == 5);  // D_GGX_Stable in ue4 and in ue5; F_Schlick_Stable, both overloads; F_Fresnel_Stable
+  CHECK(variants == 6);  // D_GGX_Stable in ue4 and in ue5; F_Schlick_Stable, both overloads; F_Fresnel_Stable;
+                         // D_GGXalpha_Stable (gltf)
 }
